@@ -1,0 +1,122 @@
+"""The thesis's §5 simulations on the Appendix C path, faithful and default.
+
+Four runs: the Appendix C settings and the Table 3 settings, each with the thesis's
+own loop (``thesis-*``: bang-bang planner, point-mass model) and with the default
+follower (``default-*``: time-optimal profile, kinematic bicycle of the RC10T3).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fleet.agent import AgentBatch, AgentParams, Controller, Trace, simulate
+from fleet.path import Path, chain
+from fleet.speed import Limits, time_optimal_time
+
+
+def appendix_c_path() -> Path:
+    """The reference path of Appendix C and Figures 20-21 (THESIS.md §1).
+
+    10 m straight at heading 0, a quarter circle of radius 2 m (curvature 0.5) and
+    10 m straight at heading pi/2, from (0, 0) to (12, 12).
+    """
+    return chain(0.0, 0.0, 0.0, [(10.0, 0.0), (2 * np.pi * 2 / 4, 0.5), (10.0, 0.0)])
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Inputs of one simulation (Table 3 layout)."""
+
+    name: str
+    dt: float
+    vmax: float
+    amaxlat: float
+    amaxlon: float
+    mass: float
+    k_path: float
+    k_heading: float
+
+
+#: Appendix C: dt 0.1 s, vmax 8 m/s, 3/4 g, Kpath 100, Kheading 10, m 1.75 kg.
+APPENDIX_C = Settings("appc", 0.1, 8.0, 7.35, 7.35, 1.75, 100.0, 10.0)
+#: Table 3: dt 0.05 s, vmax 10 m/s, 3/4 g, m 10 kg, Kpath 2000, Kheading 100.
+TABLE_3 = Settings("table3", 0.05, 10.0, 7.35, 7.35, 10.0, 2000.0, 100.0)
+
+
+@dataclass
+class RunResult:
+    """Figures of one run, plus its trace for plots."""
+
+    name: str
+    traversal_time_s: float
+    time_optimal_s: float
+    max_cross_track_m: float
+    rms_cross_track_m: float
+    peak_speed_mps: float
+    peak_lateral_accel_mps2: float
+    limits_exceeded: bool
+    completed: bool
+    trace: Trace
+
+    @property
+    def time_ratio(self) -> float:
+        return self.traversal_time_s / self.time_optimal_s
+
+    def summary(self) -> dict:
+        """The run as the ``--json`` object."""
+        return {
+            "name": self.name,
+            "traversal_time_s": self.traversal_time_s,
+            "time_optimal_s": self.time_optimal_s,
+            "time_ratio": self.time_ratio,
+            "max_cross_track_m": self.max_cross_track_m,
+            "rms_cross_track_m": self.rms_cross_track_m,
+            "peak_speed_mps": self.peak_speed_mps,
+            "peak_lateral_accel_mps2": self.peak_lateral_accel_mps2,
+            "limits_exceeded": self.limits_exceeded,
+            "completed": self.completed,
+        }
+
+
+def run(settings: Settings, follower: str, path: Path | None = None, max_time: float = 60.0) -> RunResult:
+    """One run of ``follower`` (``"thesis"`` or ``"default"``) with ``settings``."""
+    path = appendix_c_path() if path is None else path
+    if follower == "thesis":
+        controller = Controller.thesis(settings.dt)
+    elif follower == "default":
+        controller = Controller(dt=settings.dt)
+    else:
+        raise ValueError(f"follower {follower!r} is unknown; use 'thesis' or 'default'")
+    params = AgentParams.broadcast(
+        1,
+        vmax=settings.vmax,
+        amaxlat=settings.amaxlat,
+        amaxlon=settings.amaxlon,
+        k_path=settings.k_path,
+        k_heading=settings.k_heading,
+        mass=settings.mass,
+        vehicle_preset="rc10t3",
+    )
+    batch = AgentBatch([path], [0], params, controller)
+    state, trace = simulate(batch, batch.initial_state(), max_time, trace_agents=[0])
+    m = state.metrics
+    bound = time_optimal_time(path, Limits(settings.vmax, settings.amaxlat, settings.amaxlon))
+    return RunResult(
+        name=f"{follower}-{settings.name}",
+        traversal_time_s=float(state.arrival_time[0]),
+        time_optimal_s=bound,
+        max_cross_track_m=float(m.max_abs_cross_track[0]),
+        rms_cross_track_m=float(m.rms_cross_track[0]),
+        peak_speed_mps=float(m.peak_speed[0]),
+        peak_lateral_accel_mps2=float(m.peak_lateral_accel[0]),
+        limits_exceeded=bool(m.any_limit_exceeded[0]),
+        completed=bool(state.arrived[0]),
+        trace=trace,
+    )
+
+
+def run_all() -> list[RunResult]:
+    """The four runs of ``pathfleet thesis``, in a fixed order."""
+    return [run(s, f) for f in ("thesis", "default") for s in (APPENDIX_C, TABLE_3)]

@@ -1,0 +1,515 @@
+"""The batched thesis follower: agent parameters, state and one step (thesis Appendix B).
+
+Every array has a leading agent axis, so one truck and 100,000 agents run the same
+code. :meth:`AgentBatch.step` reads as the thesis's loop, one call per stage:
+
+1. where am I on the path (step 4-5, exact projection, done at the end of the
+   previous step and carried in the state);
+2. speed decision (steps 6-10): the thesis planner or the time-optimal profile;
+3. steering force (steps 11-15): nominal, path and heading terms;
+4. plant (step 16): the thesis point mass or the kinematic bicycle;
+5. project the new pose, check arrival, add metrics.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, fields, replace
+
+import numpy as np
+
+from fleet import speed, steering, vehicle
+from fleet.metrics import Metrics
+from fleet.path import PackedPaths, Path, wrap_angle
+
+PLANNERS = ("time-optimal", "thesis")
+PLANTS = ("bicycle", "point-mass")
+FEEDFORWARDS = ("step-mean", "point", "off")
+
+
+@dataclass(frozen=True)
+class Controller:
+    """Choices shared by a batch (static, like a Brax ``System``).
+
+    Attributes:
+        dt: control period [s] (thesis: 0.1 in Appendix C, 0.05 in Table 3).
+        planner: ``"time-optimal"`` (default) or ``"thesis"`` (eqs. 1-11).
+        plant: ``"bicycle"`` (default) or ``"point-mass"`` (the thesis's turn model).
+        feedforward: the nominal term's curvature. ``"step-mean"`` (default) is the
+            path's mean curvature over the distance driven in the coming step, so a
+            step that straddles a line-arc joint turns by the path's heading change;
+            ``"point"`` is the thesis's curvature at the closest point (step 14);
+            ``"off"`` drops the nominal term.
+        delay_compensation: act on the error predicted half a step ahead. A command
+            held for a step acts on average half a step late; with the thesis's lightly
+            damped gains that delay alone destabilizes an exact-arc plant (Table 3 gains:
+            spectral radius 1.09 at 8 m/s). The thesis's point mass hides it by turning
+            before it moves (Appendix C). Off in the faithful mode.
+        lateral_limit: cap the commanded curvature at ``amaxlat/v^2``. The profile
+            drives curves at exactly ``amaxlat``, so any steering correction beyond it
+            asks for grip the tyres do not have (§2.2 assumption 7). Off in the
+            faithful mode.
+        arrival_tolerance: an agent has arrived within this distance of the end [m].
+    """
+
+    dt: float = 0.05
+    planner: str = "time-optimal"
+    plant: str = "bicycle"
+    feedforward: str = "step-mean"
+    delay_compensation: bool = True
+    lateral_limit: bool = True
+    arrival_tolerance: float = 1e-3
+
+    def __post_init__(self):
+        for name, allowed in (("planner", PLANNERS), ("plant", PLANTS), ("feedforward", FEEDFORWARDS)):
+            if getattr(self, name) not in allowed:
+                raise ValueError(
+                    f"controller {name}={getattr(self, name)!r} is unknown; choose one of {allowed}"
+                )
+        if not self.dt > 0:
+            raise ValueError(f"controller dt={self.dt!r} s must be positive")
+
+    @classmethod
+    def thesis(cls, dt: float) -> Controller:
+        """The thesis's own loop: bang-bang planner, point mass, nominal term at the closest point."""
+        return cls(
+            dt=dt,
+            planner="thesis",
+            plant="point-mass",
+            feedforward="point",
+            delay_compensation=False,
+            lateral_limit=False,
+        )
+
+
+@dataclass(frozen=True)
+class AgentParams:
+    """Per-agent numbers, each an array of shape ``(N,)``.
+
+    Attributes:
+        vmax [m/s], amaxlat [m/s^2], amaxlon [m/s^2]: limits (Table 3).
+        mass [kg], k_path [N/m], k_heading [N/rad]: steering law (§2.4).
+        wheelbase [m], max_steer [rad], max_steer_rate [rad/s]: bicycle plant.
+        min_steering_speed [m/s]: guard for ``F/(m*v^2)`` at rest.
+        v_start, v_end [m/s]: route start and end speeds.
+        friction_circle: the default planner shares braking and cornering grip.
+        lateral_margin: share of ``amaxlat`` the default planner leaves unused in
+            curves, so that steering corrections have grip to work with.
+    """
+
+    vmax: np.ndarray
+    amaxlat: np.ndarray
+    amaxlon: np.ndarray
+    mass: np.ndarray
+    k_path: np.ndarray
+    k_heading: np.ndarray
+    wheelbase: np.ndarray
+    max_steer: np.ndarray
+    max_steer_rate: np.ndarray
+    min_steering_speed: np.ndarray
+    v_start: np.ndarray
+    v_end: np.ndarray
+    friction_circle: np.ndarray
+    lateral_margin: np.ndarray
+
+    @classmethod
+    def broadcast(
+        cls,
+        n: int,
+        *,
+        vmax,
+        amaxlat,
+        amaxlon,
+        k_path,
+        k_heading,
+        vehicle_preset: vehicle.VehiclePreset | str = "rc10t3",
+        mass=None,
+        min_steering_speed=steering.DEFAULT_MIN_STEERING_SPEED,
+        v_start=0.0,
+        v_end=0.0,
+        friction_circle=False,
+        lateral_margin=0.05,
+        **overrides,
+    ) -> AgentParams:
+        """Parameters for ``n`` agents from scalars or ``(n,)`` arrays, with a vehicle preset."""
+        car = vehicle.preset(vehicle_preset) if isinstance(vehicle_preset, str) else vehicle_preset
+        values = dict(
+            vmax=vmax,
+            amaxlat=amaxlat,
+            amaxlon=amaxlon,
+            mass=car.mass if mass is None else mass,
+            k_path=k_path,
+            k_heading=k_heading,
+            wheelbase=car.wheelbase,
+            max_steer=car.max_steer,
+            max_steer_rate=car.max_steer_rate,
+            min_steering_speed=min_steering_speed,
+            v_start=v_start,
+            v_end=v_end,
+            friction_circle=friction_circle,
+            lateral_margin=lateral_margin,
+        )
+        values.update(overrides)
+        out = {}
+        unknown = set(overrides) - {f.name for f in fields(cls)}
+        if unknown:
+            raise ValueError(
+                f"unknown agent parameters {sorted(unknown)}; known: {[f.name for f in fields(cls)]}"
+            )
+        for f in fields(cls):
+            dtype = bool if f.name == "friction_circle" else float
+            arr = np.broadcast_to(np.asarray(values[f.name], dtype=dtype), (n,)).copy()
+            if dtype is float and not np.all(np.isfinite(arr)):
+                raise ValueError(f"agent parameter {f.name} has non-finite values; give finite numbers")
+            out[f.name] = arr
+        for name in ("vmax", "amaxlat", "amaxlon", "mass", "wheelbase", "max_steer", "max_steer_rate"):
+            if np.any(out[name] <= 0):
+                bad = out[name][out[name] <= 0][0]
+                raise ValueError(f"agent parameter {name}={bad!r} must be positive")
+        if np.any((out["lateral_margin"] < 0) | (out["lateral_margin"] >= 1)):
+            raise ValueError("agent parameter lateral_margin must lie in [0, 1)")
+        return cls(**out)
+
+
+@dataclass(frozen=True)
+class AgentState:
+    """State of every agent, arrays of shape ``(N,)``; ``t`` is the batch clock [s].
+
+    Attributes:
+        x, y [m], heading [rad], v [m/s], steer [rad]: the true vehicle state.
+        curvature [1/m]: the curvature driven in the last step.
+        seg: global segment of the closest path point; s [m], e [m]: its station and
+            signed cross-track error; heading_error [rad].
+        arrived: reached the end; arrival_time [s] (NaN until then), interpolated
+            within the step.
+    """
+
+    t: float
+    x: np.ndarray
+    y: np.ndarray
+    heading: np.ndarray
+    v: np.ndarray
+    steer: np.ndarray
+    curvature: np.ndarray
+    seg: np.ndarray
+    s: np.ndarray
+    e: np.ndarray
+    heading_error: np.ndarray
+    arrived: np.ndarray
+    arrival_time: np.ndarray
+    metrics: Metrics
+
+    @property
+    def n(self) -> int:
+        return self.x.size
+
+
+@dataclass(frozen=True)
+class StepInfo:
+    """What the step decided, for traces: acceleration, commanded and driven curvature."""
+
+    accel: np.ndarray
+    curvature_cmd: np.ndarray
+    curvature: np.ndarray
+    lateral_accel: np.ndarray
+
+
+class AgentBatch:
+    """N agents, each on one of ``paths``, running the thesis follower together.
+
+    Agents that share a path share its geometry; agents that share a path and
+    limits share one speed profile.
+    """
+
+    def __init__(self, paths: Sequence[Path], path_of_agent, params: AgentParams, controller: Controller):
+        self.paths = list(paths)
+        self.packed = PackedPaths(self.paths)
+        self.path_of_agent = np.asarray(path_of_agent, dtype=np.int64)
+        if self.path_of_agent.shape != params.vmax.shape:
+            raise ValueError(
+                f"path_of_agent has shape {self.path_of_agent.shape} but params are for "
+                f"{params.vmax.size} agents; give one path index per agent"
+            )
+        if self.path_of_agent.size and (
+            self.path_of_agent.min() < 0 or self.path_of_agent.max() >= len(self.paths)
+        ):
+            raise ValueError(f"path_of_agent must index the {len(self.paths)} paths given")
+        self.params, self.controller = params, controller
+        # The thesis planner has no margin; the default profile plans below amaxlat.
+        margin = 0.0 if controller.planner == "thesis" else params.lateral_margin
+        self.planned_amaxlat = params.amaxlat * (1.0 - margin)
+        self.profiles = speed.SpeedProfiles(
+            self.paths,
+            self.packed,
+            self.path_of_agent,
+            params.vmax,
+            self.planned_amaxlat,
+            params.amaxlon,
+            params.v_start,
+            params.v_end,
+            params.friction_circle,
+        )
+        self.end_station = self.packed.path_length[self.path_of_agent]
+        self.last_seg = self.packed.last[self.path_of_agent]
+
+    @property
+    def n(self) -> int:
+        return self.path_of_agent.size
+
+    def time_optimal(self) -> np.ndarray:
+        """Each agent's time-optimal traversal time [s] under its full limits (no margin)."""
+        p = self.params
+        bound = speed.SpeedProfiles(
+            self.paths,
+            self.packed,
+            self.path_of_agent,
+            p.vmax,
+            p.amaxlat,
+            p.amaxlon,
+            p.v_start,
+            p.v_end,
+            p.friction_circle,
+        )
+        return bound.time_of_agent
+
+    def initial_state(self, lateral_offset=0.0, heading_offset=0.0, speed=None) -> AgentState:
+        """Agents at the start of their paths, optionally displaced left by ``lateral_offset`` [m]."""
+        first = self.packed.first[self.path_of_agent]
+        x0, y0, h0 = self.packed.pose(first, self.packed.s0[first])
+        x = x0 - np.sin(h0) * lateral_offset
+        y = y0 + np.cos(h0) * lateral_offset
+        heading = h0 + heading_offset
+        n = self.n
+        v = (
+            self.params.v_start.copy()
+            if speed is None
+            else np.broadcast_to(np.asarray(speed, float), (n,)).copy()
+        )
+        s, e, seg = self.packed.track(first, x, y)
+        return AgentState(
+            t=0.0,
+            x=x,
+            y=y,
+            heading=heading,
+            v=v,
+            steer=np.zeros(n),
+            curvature=np.zeros(n),
+            seg=seg,
+            s=s,
+            e=e,
+            heading_error=wrap_angle(heading - self._path_heading(seg, s)),
+            arrived=np.zeros(n, dtype=bool),
+            arrival_time=np.full(n, np.nan),
+            metrics=Metrics.zeros(n),
+        )
+
+    # -- stages ---------------------------------------------------------------------------
+
+    def _path_heading(self, seg, s):
+        packed = self.packed
+        return packed.h0[seg] + packed.curvature[seg] * (s - packed.s0[seg])
+
+    def _segment_top_speed(self, seg):
+        p = self.params
+        return speed.segment_top_speed(self.packed.curvature[seg], p.vmax, p.amaxlat)
+
+    def speed_command(self, state: AgentState):
+        """End speed [m/s], distance [m] and moving time [s] of this step (steps 6-10)."""
+        p, dt = self.params, self.controller.dt
+        if self.controller.planner == "thesis":
+            seg = state.seg
+            d3 = self.packed.s0[seg] + self.packed.length[seg] - state.s
+            v1 = self._segment_top_speed(seg)
+            nxt = np.minimum(seg + 1, self.last_seg)
+            v3 = np.where(seg < self.last_seg, self._segment_top_speed(nxt), 0.0)
+            u = speed.thesis_command(state.v, d3, v1, v3, p.amaxlon)
+            # The thesis lets the speed go negative; it is held at zero here.
+            v_new = np.maximum(state.v + p.amaxlon * u * dt, 0.0)
+            return v_new, v_new * dt, np.full(self.n, dt)  # Appendix C: ds = velocity*dt after the update
+        packed, profiles = self.packed, self.profiles
+
+        def profile_at(station):
+            seg = packed.locate(state.seg, station)
+            return profiles.speed2(packed, seg, station, p.amaxlon, self.planned_amaxlat)
+
+        return speed.track_profile(state.v, state.s, dt, p.amaxlon, profile_at)
+
+    def feedforward_curvature(self, state: AgentState, ds):
+        """The nominal term's path curvature [1/m] (step 14), per :class:`Controller`."""
+        mode = self.controller.feedforward
+        if mode == "off":
+            return np.zeros(self.n)
+        here = self.packed.curvature[state.seg]
+        if mode == "point":
+            return here
+        ahead = np.minimum(state.s + ds, self.end_station)
+        seg = self.packed.locate(state.seg, ahead)
+        turn = wrap_angle(self._path_heading(seg, ahead) - self._path_heading(state.seg, state.s))
+        span = ahead - state.s
+        return np.where(span > 1e-9, turn / np.where(span > 1e-9, span, 1.0), here)
+
+    def tracking_errors(self, state: AgentState, ds):
+        """Cross-track and heading errors the steering law acts on [m, rad].
+
+        With delay compensation, they are predicted half a step ahead in the path's
+        frame, driving the last curvature: ``e' = sin(psi)``, ``psi' = kappa - rho``.
+        """
+        if not self.controller.delay_compensation:
+            return state.e, state.heading_error
+        half = 0.5 * ds
+        rel = state.curvature - self.packed.curvature[state.seg]
+        e = (
+            state.e
+            + half * np.sin(state.heading_error)
+            + 0.5 * half * half * rel * np.cos(state.heading_error)
+        )
+        return e, state.heading_error + half * rel
+
+    def step(self, state: AgentState) -> tuple[AgentState, StepInfo]:
+        """Advance every agent by one control period."""
+        p, c = self.params, self.controller
+        dt = c.dt
+        active = ~state.arrived
+
+        v_new, ds, moving_time = self.speed_command(state)
+        accel = (v_new - state.v) / moving_time
+        v_steer = v_new if c.planner == "thesis" else ds / moving_time
+        rho = self.feedforward_curvature(state, ds)
+        e, heading_error = self.tracking_errors(state, ds)
+        force = steering.steering_force(p.mass, v_steer, rho, e, heading_error, p.k_path, p.k_heading)
+        curvature_cmd = steering.commanded_curvature(force, p.mass, v_steer, p.min_steering_speed)
+        v_peak = np.maximum(state.v, v_new)
+        if c.lateral_limit:
+            grip = p.amaxlat / np.maximum(v_peak, p.min_steering_speed) ** 2
+            curvature_cmd = np.clip(curvature_cmd, -grip, grip)
+
+        if c.plant == "point-mass":
+            x, y, heading = vehicle.point_mass_step(state.x, state.y, state.heading, curvature_cmd, ds)
+            steer, curvature = state.steer, curvature_cmd
+        else:
+            x, y, heading, steer, curvature = vehicle.bicycle_step(
+                state.x,
+                state.y,
+                state.heading,
+                state.steer,
+                curvature_cmd,
+                ds,
+                dt,
+                p.wheelbase,
+                p.max_steer,
+                p.max_steer_rate,
+            )
+
+        def keep(new, old):
+            return np.where(active, new, old)
+
+        x, y, heading, steer = (
+            keep(x, state.x),
+            keep(y, state.y),
+            keep(heading, state.heading),
+            keep(steer, state.steer),
+        )
+        v_new = keep(v_new, 0.0)
+        s, e, seg = self.packed.track(state.seg, x, y)
+        heading_error = wrap_angle(heading - self._path_heading(seg, s))
+
+        lateral_accel = v_peak**2 * np.abs(curvature)
+        metrics = state.metrics.update(
+            active, e, v_peak, lateral_accel, np.abs(accel), p.vmax, p.amaxlat, p.amaxlon
+        )
+        reached = active & (s >= self.end_station - c.arrival_tolerance)
+        arrival_time = state.arrival_time
+        if reached.any():
+            # Past the end the projection clamps; measure along the end tangent instead.
+            ex, ey, eh = self.packed.pose(self.last_seg, self.end_station)
+            beyond = (x - ex) * np.cos(eh) + (y - ey) * np.sin(eh)
+            reach = np.where(beyond > 0, self.end_station + beyond, s)
+            goal = np.minimum(reach, self.end_station)
+            crossing = _crossing_time(state.s, reach, goal, state.v, accel, moving_time)
+            arrival_time = np.where(reached, state.t + crossing, arrival_time)
+        new_state = replace(
+            state,
+            t=state.t + dt,
+            x=x,
+            y=y,
+            heading=heading,
+            v=np.where(reached, 0.0, v_new),  # an arrived agent is parked
+            steer=steer,
+            curvature=keep(curvature, state.curvature),
+            seg=seg,
+            s=s,
+            e=e,
+            heading_error=heading_error,
+            arrived=state.arrived | reached,
+            arrival_time=arrival_time,
+            metrics=metrics,
+        )
+        return new_state, StepInfo(accel, curvature_cmd, curvature, lateral_accel)
+
+
+def _crossing_time(s_old, s_new, goal, v_old, accel, moving_time):
+    """Time into the step [s] at which the station reached ``goal``.
+
+    The step drives ``v_old*tau + accel*tau^2/2`` for ``tau <= moving_time``; the
+    share of that distance needed is the share of the projected station change.
+    """
+    need = np.clip((goal - s_old) / np.where(s_new > s_old, s_new - s_old, 1.0), 0.0, 1.0)
+    distance = need * (v_old * moving_time + 0.5 * accel * moving_time**2)
+    a, b = 0.5 * accel, v_old
+    disc = np.sqrt(np.maximum(b * b + 4.0 * a * distance, 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tau = np.where(np.abs(a) > 1e-12, (disc - b) / (2.0 * a), distance / np.where(b > 0, b, 1.0))
+    return np.clip(np.nan_to_num(tau, nan=moving_time), 0.0, moving_time)
+
+
+@dataclass
+class Trace:
+    """Per-step records of chosen agents, shape ``(steps, k)`` each."""
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    heading: np.ndarray
+    v: np.ndarray
+    s: np.ndarray
+    e: np.ndarray
+    lateral_accel: np.ndarray
+
+
+def simulate(batch: AgentBatch, state: AgentState, max_time: float, trace_agents=None):
+    """Step until every agent has arrived or ``max_time`` [s] has passed.
+
+    Returns ``(state, trace)``; ``trace`` holds the agents in ``trace_agents``
+    (indices) from the initial state on, or is ``None``.
+    """
+    idx = None if trace_agents is None else np.asarray(trace_agents, dtype=np.int64)
+    rows = []
+
+    def record(st, lat):
+        rows.append((st.t, st.x[idx], st.y[idx], st.heading[idx], st.v[idx], st.s[idx], st.e[idx], lat))
+
+    if idx is not None:
+        record(state, np.zeros(idx.size))
+    n_steps = int(np.ceil(max_time / batch.controller.dt - 1e-9))
+    for _ in range(n_steps):
+        if state.arrived.all():
+            break
+        state, info = batch.step(state)
+        if idx is not None:
+            record(state, info.lateral_accel[idx])
+    if idx is None:
+        return state, None
+    cols = list(zip(*rows))
+    t = np.repeat(np.asarray(cols[0])[:, None], idx.size, axis=1)
+    return state, Trace(t, *(np.asarray(c) for c in cols[1:]))
+
+
+__all__ = [
+    "AgentBatch",
+    "AgentParams",
+    "AgentState",
+    "Controller",
+    "StepInfo",
+    "Trace",
+    "simulate",
+]

@@ -1,0 +1,77 @@
+"""The ``pathfleet`` command."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+
+def _format_table(rows: list[dict], columns: list[tuple[str, str, str]]) -> str:
+    """Rows as an aligned text table; ``columns`` are ``(key, header, format)``."""
+    cells = [[h for _, h, _ in columns]]
+    for row in rows:
+        cells.append([format(row[k], f) if f else str(row[k]) for k, _, f in columns])
+    widths = [max(len(r[i]) for r in cells) for i in range(len(columns))]
+    lines = ["  ".join(c.rjust(w) for c, w in zip(r, widths)) for r in cells]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+THESIS_COLUMNS = [
+    ("name", "run", ""),
+    ("traversal_time_s", "time [s]", ".3f"),
+    ("time_optimal_s", "bound [s]", ".3f"),
+    ("time_ratio", "ratio", ".4f"),
+    ("max_cross_track_m", "max |e| [m]", ".4f"),
+    ("rms_cross_track_m", "rms e [m]", ".4f"),
+    ("peak_speed_mps", "peak v [m/s]", ".3f"),
+    ("peak_lateral_accel_mps2", "peak a_lat [m/s2]", ".3f"),
+    ("limits_exceeded", "limit exceeded", ""),
+]
+
+
+def cmd_thesis(args) -> int:
+    from experiments import thesis
+
+    results = thesis.run_all()
+    rows = [r.summary() for r in results]
+    if args.json:
+        print(json.dumps(rows, indent=2))
+    else:
+        print(_format_table(rows, THESIS_COLUMNS))
+    if args.out:
+        from experiments.plots import thesis_figures
+
+        files = thesis_figures(results, thesis.appendix_c_path(), args.out)
+        with open(f"{args.out}/thesis.json", "w") as fh:
+            json.dump(rows, fh, indent=2)
+        if not args.json:
+            print("\nwrote " + ", ".join(str(f) for f in files))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="pathfleet",
+        description="Midha's path-following controller (MIT 2001), batched from one truck to a fleet.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("thesis", help="reproduce the thesis's §5 runs on the Appendix C path")
+    p.add_argument("--json", action="store_true", help="print the runs as a JSON list")
+    p.add_argument("--out", metavar="DIR", help="write Figures 17-19 as PNG and thesis.json here")
+    p.set_defaults(func=cmd_thesis)
+    return parser
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ValueError, OSError) as exc:
+        print(f"pathfleet: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,172 @@
+"""Vehicle presets, plants and rear-wheel kinematics (thesis §3.2, eqs. 12-20, Appendix D).
+
+Two plants, both batched over agents:
+
+* :func:`point_mass_step`, the thesis's turn model ``dtheta = F*ds/(m*v^2)`` with a
+  forward-Euler move along the new heading (Appendix B step 16, Appendix C);
+* :func:`bicycle_step`, the default: a kinematic bicycle about the rear axle,
+  ``R = l_wb/tan(delta)`` (eq. 13), with a steering-angle and a steering-rate limit,
+  integrated exactly along the arc it drives in one step.
+
+The wheel functions are eqs. (12)-(20), for dead reckoning from rear-wheel encoders.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fleet.path import advance_pose
+
+
+@dataclass(frozen=True)
+class VehiclePreset:
+    """Physical parameters of one vehicle type.
+
+    Attributes:
+        name: preset name.
+        mass: mass [kg].
+        wheelbase: front to rear axle ``l_wb`` [m].
+        track: distance between the rear wheels ``l_t`` [m].
+        wheel_diameter: rear wheel diameter [m].
+        max_steer: front wheel steering-angle limit [rad].
+        max_steer_rate: steering-rate limit [rad/s].
+        length, width: body size [m].
+        encoder_slots: encoder counts per wheel revolution.
+    """
+
+    name: str
+    mass: float
+    wheelbase: float
+    track: float
+    wheel_diameter: float
+    max_steer: float
+    max_steer_rate: float
+    length: float
+    width: float
+    encoder_slots: int = 4
+
+    @property
+    def min_radius(self) -> float:
+        """Smallest turning radius of the rear axle [m], ``l_wb/tan(max_steer)`` (eq. 13)."""
+        return self.wheelbase / np.tan(self.max_steer)
+
+
+PRESETS = {
+    # Associated RC10T3 (Table 4, Appendix D). The thesis gives no steering limits; 0.5 rad
+    # and 5 rad/s are those of a standard hobby servo (about 0.2 s per 60 degrees).
+    "rc10t3": VehiclePreset(
+        name="rc10t3",
+        mass=1.655,
+        wheelbase=0.2794,
+        track=0.254,
+        wheel_diameter=0.05588,
+        max_steer=0.5,
+        max_steer_rate=5.0,
+        length=0.42,
+        width=0.30,
+        encoder_slots=4,
+    ),
+    # A mid-size passenger car: 35 degrees at the wheels, a 0.6 rad/s wheel rate
+    # (about 500 degrees/s at the steering wheel with a 15:1 ratio).
+    "passenger": VehiclePreset(
+        name="passenger",
+        mass=1500.0,
+        wheelbase=2.7,
+        track=1.6,
+        wheel_diameter=0.65,
+        max_steer=np.deg2rad(35.0),
+        max_steer_rate=0.6,
+        length=5.0,
+        width=1.8,
+        encoder_slots=48,
+    ),
+}
+
+
+def preset(name: str) -> VehiclePreset:
+    """The preset called ``name``; the error lists the known ones."""
+    try:
+        return PRESETS[name]
+    except KeyError:
+        raise ValueError(f"vehicle preset {name!r} is unknown; choose one of {sorted(PRESETS)}") from None
+
+
+def point_mass_step(x, y, heading, curvature, ds):
+    """Thesis turn model: turn by ``dtheta = kappa*ds`` then move ``ds`` along the new heading.
+
+    ``kappa = F/(m*v^2)``, so ``dtheta = F*ds/(m*v^2)`` (Appendix B step 16); the move is
+    the thesis's forward Euler ``dx = ds*cos(theta)``, ``dy = ds*sin(theta)``.
+    """
+    heading = heading + curvature * ds
+    return x + ds * np.cos(heading), y + ds * np.sin(heading), heading
+
+
+def bicycle_step(x, y, heading, steer, curvature_cmd, ds, dt, wheelbase, max_steer, max_steer_rate):
+    """Kinematic bicycle about the rear axle, exact over one step.
+
+    The commanded curvature becomes a front-wheel angle ``delta = atan(l_wb*kappa)``
+    (eq. 13), limited to ``max_steer`` and moved toward at most ``max_steer_rate*dt``
+    per step; the angle is then held for the step (zero-order hold) and the rear axle
+    drives the arc ``kappa = tan(delta)/l_wb`` for ``ds`` exactly.
+
+    Returns ``(x, y, heading, steer, curvature)``.
+    """
+    target = np.clip(np.arctan(wheelbase * curvature_cmd), -max_steer, max_steer)
+    max_change = max_steer_rate * dt
+    steer = steer + np.clip(target - steer, -max_change, max_change)
+    curvature = np.tan(steer) / wheelbase
+    x, y, heading = advance_pose(x, y, heading, ds, curvature)
+    return x, y, heading, steer, curvature
+
+
+# ----------------------------------------------------------------------------- rear-wheel kinematics
+
+
+def radius_from_wheel_speeds(v_left, v_right, track):
+    """Turn radius ``R = l_t*(v_r + v_l)/(2*(v_r - v_l))`` [m], positive left (eq. 12)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return track * (v_right + v_left) / (2.0 * (v_right - v_left))
+
+
+def speed_from_wheel_speeds(v_left, v_right):
+    """Vehicle speed ``v = (v_r + v_l)/2`` [m/s] at the rear axle centre (eq. 14)."""
+    return 0.5 * (v_right + v_left)
+
+
+def wheel_speeds(v, radius, track):
+    """Rear wheel speeds ``(v_l, v_r)`` for speed ``v`` on radius ``R`` (eqs. 15-16)."""
+    return v * (1.0 - track / (2.0 * radius)), v * (1.0 + track / (2.0 * radius))
+
+
+def wheel_speeds_from_curvature(v, curvature, track):
+    """Eqs. (15)-(16) written with curvature ``1/R``, defined on straights too."""
+    return v * (1.0 - 0.5 * track * curvature), v * (1.0 + 0.5 * track * curvature)
+
+
+def counts_to_distance(counts, wheel_diameter, slots=4):
+    """Wheel travel [m] from encoder counts: ``counts*pi*D/slots`` (Appendix D, 4 slots)."""
+    return np.asarray(counts) * np.pi * wheel_diameter / slots
+
+
+def dead_reckon(x, y, heading, d_left, d_right, track, method="exact"):
+    """Pose after the rear wheels travel ``d_left`` and ``d_right`` [m] (eqs. 12-20).
+
+    ``method="thesis"`` uses the local displacement of eqs. (17)-(20),
+    ``dx = d*cos(d/R)``, ``dy = d*sin(d/R)``, which puts the end point at the full turn
+    angle instead of half of it. ``"exact"`` (default) moves along the arc: the chord
+    ``2R*sin(phi/2)`` at angle ``phi/2``, with ``phi = d/R``.
+    """
+    d = 0.5 * (d_left + d_right)  # eq. (14), integrated over the step
+    curvature = (d_right - d_left) / track / np.where(d != 0, d, 1.0)  # 1/R from eq. (12)
+    curvature = np.where(d != 0, curvature, 0.0)
+    turn = (d_right - d_left) / track
+    if method == "thesis":
+        dx, dy = d * np.cos(turn), d * np.sin(turn)
+        cos_h, sin_h = np.cos(heading), np.sin(heading)
+        return x + dx * cos_h - dy * sin_h, y + dx * sin_h + dy * cos_h, heading + turn
+    if method == "exact":
+        new_x, new_y, _ = advance_pose(x, y, heading, d, curvature)
+        return new_x, new_y, heading + turn
+    raise ValueError(f"dead-reckoning method {method!r} is unknown; use 'exact' or 'thesis'")

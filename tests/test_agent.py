@@ -1,0 +1,100 @@
+"""The batched agent: batching invariance, the §5 runs, guards (thesis Appendix B)."""
+
+import numpy as np
+import pytest
+
+from experiments.thesis import APPENDIX_C, TABLE_3, appendix_c_path, run
+from fleet.agent import AgentBatch, AgentParams, Controller, simulate
+from fleet.path import chain
+
+
+def mixed_batch(n, controller):
+    rng = np.random.default_rng(7)
+    paths = [appendix_c_path(), chain(0, 0, 1.0, [(5, 0), (4, -0.3), (2, 0.6), (6, 0)])]
+    params = AgentParams.broadcast(
+        n,
+        vmax=rng.uniform(3, 9, n),
+        amaxlat=rng.uniform(3, 8, n),
+        amaxlon=rng.uniform(2, 7, n),
+        k_path=rng.uniform(50, 300, n),
+        k_heading=rng.uniform(5, 40, n),
+        mass=1.75,
+    )
+    return AgentBatch(paths, rng.integers(0, 2, n), params, controller), rng.uniform(-0.2, 0.2, n)
+
+
+@pytest.mark.parametrize("controller", [Controller(dt=0.05), Controller.thesis(0.05)])
+def test_a_batch_runs_each_agent_exactly_as_alone(controller):
+    batch, offsets = mixed_batch(12, controller)
+    together, _ = simulate(batch, batch.initial_state(lateral_offset=offsets), 30.0)
+    for i in (0, 5, 11):
+        params = AgentParams(**{k: v[i : i + 1] for k, v in vars(batch.params).items()})
+        alone_batch = AgentBatch(batch.paths, batch.path_of_agent[i : i + 1], params, controller)
+        alone, _ = simulate(alone_batch, alone_batch.initial_state(lateral_offset=offsets[i : i + 1]), 30.0)
+        for field in ("x", "y", "heading", "v", "arrival_time"):
+            assert abs(getattr(alone, field)[0] - getattr(together, field)[i]) <= 1e-12
+        assert alone.metrics.max_abs_cross_track[0] == together.metrics.max_abs_cross_track[i]
+    assert together.arrived.all()
+
+
+def test_identical_agents_share_one_profile():
+    batch, _ = mixed_batch(4, Controller())
+    same = AgentParams.broadcast(50, vmax=5, amaxlat=5, amaxlon=5, k_path=100, k_heading=10)
+    shared = AgentBatch(batch.paths, np.zeros(50, dtype=int), same, Controller())
+    assert shared.profiles.cap2.size == len(batch.paths[0])
+
+
+@pytest.mark.parametrize("settings", [APPENDIX_C, TABLE_3], ids=["appc", "table3"])
+def test_default_runs_reach_the_bound_within_the_limits(settings):
+    result = run(settings, "default")
+    assert result.completed
+    assert 1.0 <= result.time_ratio < 1.02
+    assert result.peak_lateral_accel_mps2 <= 1.02 * settings.amaxlat
+    assert result.peak_speed_mps <= settings.vmax * (1 + 1e-9)
+    assert result.max_cross_track_m < 0.02
+
+
+@pytest.mark.parametrize("settings", [APPENDIX_C, TABLE_3], ids=["appc", "table3"])
+def test_thesis_runs_follow_closely_but_break_the_lateral_limit(settings):
+    result = run(settings, "thesis")
+    assert result.completed
+    assert result.max_cross_track_m < 0.05  # "the vehicle follows closely" (Fig. 17)
+    assert result.peak_lateral_accel_mps2 > 1.2 * settings.amaxlat
+    assert result.limits_exceeded
+
+
+def test_without_delay_compensation_table3_gains_go_unstable_on_the_bicycle():
+    path = appendix_c_path()
+    errors = {}
+    for compensate in (True, False):
+        params = AgentParams.broadcast(
+            1, vmax=10, amaxlat=7.35, amaxlon=7.35, k_path=2000, k_heading=100, mass=10
+        )
+        batch = AgentBatch([path], [0], params, Controller(dt=0.05, delay_compensation=compensate))
+        state, _ = simulate(batch, batch.initial_state(), 20.0)
+        errors[compensate] = state.metrics.max_abs_cross_track[0]
+    assert errors[True] < 0.01
+    assert errors[False] > 5 * errors[True]
+
+
+def test_start_at_rest_off_the_path_stays_finite():
+    params = AgentParams.broadcast(3, vmax=5, amaxlat=5, amaxlon=5, k_path=2000, k_heading=100, mass=1.0)
+    batch = AgentBatch([appendix_c_path()], [0, 0, 0], params, Controller())
+    state = batch.initial_state(
+        lateral_offset=np.array([0.5, -0.5, 0.0]), heading_offset=np.array([0.3, -0.3, 0])
+    )
+    for _ in range(20):
+        state, info = batch.step(state)
+        assert np.all(np.isfinite(info.curvature_cmd)) and np.all(np.isfinite(state.x))
+
+
+def test_bad_parameters_are_named():
+    with pytest.raises(ValueError, match="vmax"):
+        AgentParams.broadcast(2, vmax=[1.0, -1.0], amaxlat=1, amaxlon=1, k_path=1, k_heading=1)
+    with pytest.raises(ValueError, match="k_paht"):
+        AgentParams.broadcast(1, vmax=1, amaxlat=1, amaxlon=1, k_path=1, k_heading=1, k_paht=3)
+    with pytest.raises(ValueError, match="planner"):
+        Controller(planner="fast")
+    params = AgentParams.broadcast(2, vmax=1, amaxlat=1, amaxlon=1, k_path=1, k_heading=1)
+    with pytest.raises(ValueError, match="path_of_agent"):
+        AgentBatch([appendix_c_path()], [0, 3], params, Controller())

@@ -1,0 +1,117 @@
+"""Exact geometry and projection (thesis §2.2, Appendix B step 4)."""
+
+import numpy as np
+import pytest
+
+from fleet.path import PackedPaths, Path, PathError, Segment, chain, wrap_angle
+
+
+def random_arc(rng, sweep_max=1.9 * np.pi):
+    k = rng.choice([-1, 1]) * rng.uniform(0.01, 2.0)
+    length = rng.uniform(0.1, sweep_max / abs(k))
+    return Segment(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-np.pi, np.pi), length, k)
+
+
+def test_arc_positions_lie_on_their_circle():
+    rng = np.random.default_rng(1)
+    for _ in range(50):
+        seg = random_arc(rng)
+        centre = (seg.x - np.sin(seg.heading) / seg.curvature, seg.y + np.cos(seg.heading) / seg.curvature)
+        s = np.linspace(0, seg.length, 101)
+        x, y = seg.position(s)
+        radius = np.hypot(x - centre[0], y - centre[1])
+        assert np.max(np.abs(radius - 1 / abs(seg.curvature))) < 1e-12
+        # arc length between samples matches the angle swept
+        chord = np.hypot(np.diff(x), np.diff(y))
+        assert np.allclose(
+            chord, 2 / abs(seg.curvature) * np.sin(abs(seg.curvature) * np.diff(s) / 2), atol=1e-12
+        )
+
+
+def test_projection_onto_arcs_is_exact():
+    rng = np.random.default_rng(2)
+    worst = 0.0
+    for _ in range(200):
+        seg = random_arc(rng)
+        path = Path([seg])
+        s = rng.uniform(0, seg.length, 20)
+        e = rng.uniform(-0.4, 0.4, 20) / max(1.0, abs(seg.curvature))
+        x, y = seg.position(s)
+        h = seg.heading_at(s)
+        px, py = x - np.sin(h) * e, y + np.cos(h) * e
+        s_hat, e_hat = path.project(px, py)
+        worst = max(worst, np.max(np.abs(s_hat - s)), np.max(np.abs(e_hat - e)))
+    assert worst < 1e-9
+
+
+@pytest.mark.parametrize("k", [0.0, 1e-14, 1e-9, 1e-6, -1e-6])
+def test_projection_stays_exact_as_curvature_vanishes(k):
+    seg = Segment(0, 0, 0.3, 100.0, k)
+    x, y = seg.position(50.0)
+    h = seg.heading_at(50.0)
+    s, e = Path([seg]).project(x - np.sin(h) * 0.3, y + np.cos(h) * 0.3)
+    assert abs(s[0] - 50.0) < 1e-9 and abs(e[0] - 0.3) < 1e-9
+
+
+def test_pose_matches_closed_form_on_the_appendix_c_path():
+    path = chain(0, 0, 0, [(10, 0), (np.pi, 0.5), (10, 0)])
+    x, y, h = path.pose([0, 5, 10, 10 + np.pi / 2, 10 + np.pi, path.length])
+    assert np.allclose(x, [0, 5, 10, 10 + 2 * np.sin(np.pi / 4), 12, 12], atol=1e-12)
+    assert np.allclose(y, [0, 0, 0, 2 - 2 * np.cos(np.pi / 4), 2, 12], atol=1e-12)
+    assert np.allclose(h, [0, 0, 0, np.pi / 4, np.pi / 2, np.pi / 2], atol=1e-12)
+    assert path.curvature(11.0) == 0.5 and path.curvature(1.0) == 0.0
+
+
+def test_non_tangent_chain_is_refused_naming_the_segment():
+    a = Segment(0, 0, 0, 10, 0)
+    with pytest.raises(PathError, match="segment 1 starts with a heading jump"):
+        Path([a, Segment(10, 0, 0.1, 5, 0)])
+    with pytest.raises(PathError, match="segment 1 starts 0.5 m from the end of segment 0"):
+        Path([a, Segment(10.5, 0, 0, 5, 0)])
+
+
+@pytest.mark.parametrize("length", [0.0, -1.0])
+def test_non_positive_length_is_refused_naming_the_segment(length):
+    with pytest.raises(PathError, match=r"segment 2: length .* is not positive"):
+        chain(0, 0, 0, [(1, 0), (1, 0.1), (length, 0)])
+
+
+def test_heading_wraps_between_segments_are_tangent():
+    # A segment may restate its heading with a 2*pi offset; that is still tangent.
+    path = Path(
+        [
+            Segment(0, 0, np.pi - 0.1, 1, 0.2),
+            Segment(*Segment(0, 0, np.pi - 0.1, 1, 0.2).end_pose()[:2], np.pi + 0.1 - 2 * np.pi, 1, 0),
+        ]
+    )
+    assert len(path) == 2
+
+
+def test_windowed_projection_picks_the_stretch_the_vehicle_is_on():
+    # A loop that passes its start again: (0, 0) is both s = 0 and s = 2*pi*R.
+    r = 5.0
+    path = chain(0, 0, 0, [(np.pi * r, 1 / r), (np.pi * r, 1 / r), (5.0, 0)])
+    s_early, _ = path.project([0.0], [0.01], s_last=0.5, window=(2.0, 2.0))
+    s_late, _ = path.project([0.0], [0.01], s_last=2 * np.pi * r - 0.5, window=(2.0, 2.0))
+    assert abs(s_early[0]) < 0.02
+    assert abs(s_late[0] - 2 * np.pi * r) < 0.02
+
+
+def test_packed_paths_keep_each_agent_on_its_own_path():
+    p0 = chain(0, 0, 0, [(10, 0), (np.pi, 0.5), (10, 0)])
+    p1 = chain(100, 0, np.pi / 2, [(1.0, 0)] * 30)  # many short segments
+    packed = PackedPaths([p0, p1])
+    assert list(packed.first) == [0, 3] and list(packed.last) == [2, 32]
+    # both agents jump far ahead in one step; the window slides forward to catch up
+    x = np.array([12.0, 100.0])
+    y = np.array([5.0, 17.3])
+    s, e, seg = packed.track(np.array([0, 3]), x, y)
+    assert seg[0] == 2 and abs(s[0] - (10 + np.pi + 3.0)) < 1e-12 and abs(e[0]) < 1e-12
+    assert seg[1] == 3 + 17 and abs(s[1] - 17.3) < 1e-12
+
+
+def test_wrap_angle_range():
+    raw = np.array([-3 * np.pi, -np.pi, 0, 0.5, np.pi, 3 * np.pi + 0.1, 1e4])
+    a = wrap_angle(raw)
+    assert np.all(np.abs(a) <= np.pi)
+    assert np.allclose(np.cos(a), np.cos(raw)) and np.allclose(np.sin(a), np.sin(raw))
