@@ -1,0 +1,99 @@
+"""Agent-steps per second of the batched follower on the Appendix C path.
+
+Rows: the default follower (time-optimal profile, bicycle) and the faithful thesis
+follower, for 1, 1,000 and 100,000 agents, and the peer timed in the same run: the
+plain scalar port of the Appendix C loop in ``thesis_loop.py``. Ratios are to the peer.
+
+    python benchmarks/agent_step.py [--json] [--agents 1 1000 100000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import numpy as np  # noqa: E402
+import thesis_loop  # noqa: E402
+from _common import best_rate, emit  # noqa: E402
+
+from experiments.thesis import APPENDIX_C, appendix_c_path  # noqa: E402
+from fleet.agent import AgentBatch, AgentParams, Controller  # noqa: E402
+
+
+def follower_rate(n: int, controller: Controller, steps: int = 5) -> float:
+    s = APPENDIX_C
+    params = AgentParams.broadcast(
+        n,
+        vmax=s.vmax,
+        amaxlat=s.amaxlat,
+        amaxlon=s.amaxlon,
+        k_path=s.k_path,
+        k_heading=s.k_heading,
+        mass=s.mass,
+    )
+    batch = AgentBatch([appendix_c_path()], np.zeros(n, dtype=np.int64), params, controller)
+    rng = np.random.default_rng(0)
+    start = batch.initial_state(lateral_offset=rng.uniform(-0.1, 0.1, n))
+    # Warm up into mid-route, where agents are moving on every kind of segment.
+    warm = start
+    for _ in range(15):
+        warm, _ = batch.step(warm)
+
+    def work():
+        state = warm
+        for _ in range(steps):
+            state, _ = batch.step(state)
+
+    return best_rate(work, n * steps)
+
+
+def peer_rate() -> float:
+    steps, _ = thesis_loop.run(thesis_loop.APPENDIX_C)
+    return best_rate(lambda: thesis_loop.run(thesis_loop.APPENDIX_C), steps)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--json", action="store_true", help="print the rows as JSON")
+    parser.add_argument("--agents", type=int, nargs="+", default=[1, 1000, 100_000])
+    args = parser.parse_args(argv)
+
+    peer = peer_rate()
+    rows = [{"system": "scalar-appendix-c", "agents": 1, "sensors": False, "agent_steps_per_s": peer}]
+    for n in args.agents:
+        rows.append(
+            {
+                "system": "pathfleet-default",
+                "agents": n,
+                "sensors": False,
+                "agent_steps_per_s": follower_rate(n, Controller(dt=APPENDIX_C.dt)),
+            }
+        )
+        rows.append(
+            {
+                "system": "pathfleet-thesis",
+                "agents": n,
+                "sensors": False,
+                "agent_steps_per_s": follower_rate(n, Controller.thesis(APPENDIX_C.dt)),
+            }
+        )
+    for row in rows:
+        row["ratio_to_peer"] = row["agent_steps_per_s"] / peer
+    columns = [
+        ("system", "system", ""),
+        ("agents", "agents", ","),
+        ("sensors", "sensors", ""),
+        ("agent_steps_per_s", "agent-steps/s", ",.0f"),
+        ("ratio_to_peer", "x scalar port", ".2f"),
+    ]
+    emit(rows, columns, args.json, ["peer: the scalar Appendix C loop (benchmarks/thesis_loop.py), same run"])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

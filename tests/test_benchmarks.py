@@ -1,0 +1,35 @@
+"""Benchmark scripts run and print the documented JSON rows (figures are measured, not asserted)."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_agent_step_json_rows():
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "agent_step.py"), "--json", "--agents", "1", "50"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    rows = json.loads(out.stdout)
+    assert {r["system"] for r in rows} == {"scalar-appendix-c", "pathfleet-default", "pathfleet-thesis"}
+    for row in rows:
+        assert {"system", "agents", "sensors", "agent_steps_per_s"} <= set(row)
+        assert row["agent_steps_per_s"] > 0 and row["sensors"] is False
+
+
+def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import thesis_loop
+
+    from experiments.thesis import APPENDIX_C, run
+
+    steps, max_error = thesis_loop.run(thesis_loop.APPENDIX_C)
+    batched = run(APPENDIX_C, "thesis")
+    # same algorithm, point-sampled instead of exact geometry: same step count, similar error
+    assert abs(steps - round(batched.traversal_time_s / APPENDIX_C.dt)) <= 2
+    assert abs(max_error - batched.max_cross_track_m) < 0.01
