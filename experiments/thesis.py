@@ -13,6 +13,7 @@ import numpy as np
 
 from fleet.agent import AgentBatch, AgentParams, Controller, Trace, simulate
 from fleet.path import Path, chain
+from fleet.sensors import GPS_PRESETS, SensorModel
 from fleet.speed import Limits, time_optimal_time
 
 
@@ -59,6 +60,9 @@ class RunResult:
     limits_exceeded: bool
     completed: bool
     trace: Trace
+    localizer: str = "truth"
+    max_estimate_error_m: float = 0.0
+    rms_estimate_error_m: float = 0.0
 
     @property
     def time_ratio(self) -> float:
@@ -77,11 +81,26 @@ class RunResult:
             "peak_lateral_accel_mps2": self.peak_lateral_accel_mps2,
             "limits_exceeded": self.limits_exceeded,
             "completed": self.completed,
+            "localizer": self.localizer,
+            "max_estimate_error_m": self.max_estimate_error_m,
+            "rms_estimate_error_m": self.rms_estimate_error_m,
         }
 
 
-def run(settings: Settings, follower: str, path: Path | None = None, max_time: float = 60.0) -> RunResult:
-    """One run of ``follower`` (``"thesis"`` or ``"default"``) with ``settings``."""
+def run(
+    settings: Settings,
+    follower: str,
+    path: Path | None = None,
+    max_time: float = 60.0,
+    sensors: SensorModel | None = None,
+    localizer: str | None = None,
+    name: str | None = None,
+) -> RunResult:
+    """One run of ``follower`` (``"thesis"`` or ``"default"``) with ``settings``.
+
+    With ``sensors`` and ``localizer`` the follower steers on the estimate; the
+    metrics stay on the truth.
+    """
     path = appendix_c_path() if path is None else path
     if follower == "thesis":
         controller = Controller.thesis(settings.dt)
@@ -99,12 +118,12 @@ def run(settings: Settings, follower: str, path: Path | None = None, max_time: f
         mass=settings.mass,
         vehicle_preset="rc10t3",
     )
-    batch = AgentBatch([path], [0], params, controller)
+    batch = AgentBatch([path], [0], params, controller, sensors=sensors, localizer=localizer)
     state, trace = simulate(batch, batch.initial_state(), max_time, trace_agents=[0])
     m = state.metrics
     bound = time_optimal_time(path, Limits(settings.vmax, settings.amaxlat, settings.amaxlon))
     return RunResult(
-        name=f"{follower}-{settings.name}",
+        name=name or f"{follower}-{settings.name}",
         traversal_time_s=float(state.arrival_time[0]),
         time_optimal_s=bound,
         max_cross_track_m=float(m.max_abs_cross_track[0]),
@@ -114,9 +133,41 @@ def run(settings: Settings, follower: str, path: Path | None = None, max_time: f
         limits_exceeded=bool(m.any_limit_exceeded[0]),
         completed=bool(state.arrived[0]),
         trace=trace,
+        localizer=localizer or "truth",
+        max_estimate_error_m=float(m.max_estimate_error[0]),
+        rms_estimate_error_m=float(m.rms_estimate_error[0]),
     )
 
 
 def run_all() -> list[RunResult]:
     """The four runs of ``pathfleet thesis``, in a fixed order."""
     return [run(s, f) for f in ("thesis", "default") for s in (APPENDIX_C, TABLE_3)]
+
+
+def _truck_sensors(**overrides) -> SensorModel:
+    """The RC10T3's encoders (4 slots, Appendix D) with 1 % wheel slip, plus ``overrides``."""
+    base = dict(encoder_slots=4, wheel_diameter=0.05588, track=0.254, slip_sigma=0.01, seed=2001)
+    base.update(overrides)
+    return SensorModel(**base)
+
+
+#: §5.3 and §7: sensor cases, each run with both localizers. The thesis's simulation
+#: took a GPS fix every control step and an encoder position with white noise;
+#: Figs. 20-21 differ in the encoder noise only.
+NOISE_CASES = {
+    "fig20": _truck_sensors(gps_sigma=1.0, gps_rate_hz=10.0, encoder_sigma=0.02),
+    "fig21": _truck_sensors(gps_sigma=1.0, gps_rate_hz=10.0, encoder_sigma=0.20),
+    # §7: the receivers of §6.2 as the only position source; the encoders give odometry.
+    "gps4hz": _truck_sensors(encoder_sigma=np.inf, **GPS_PRESETS["1m-4hz"]),
+    "gps10hz": _truck_sensors(encoder_sigma=np.inf, **GPS_PRESETS["2cm-10hz"]),
+}
+
+
+def run_noise(settings: Settings = APPENDIX_C) -> list[RunResult]:
+    """The noisy runs of ``pathfleet thesis --noise``: the default follower on each
+    sensor case, once with each localizer, named ``<case>-<localizer>``."""
+    return [
+        run(settings, "default", sensors=model, localizer=loc, name=f"{case}-{loc}")
+        for case, model in NOISE_CASES.items()
+        for loc in ("thesis", "default")
+    ]

@@ -14,13 +14,15 @@ code. :meth:`AgentBatch.step` reads as the thesis's loop, one call per stage:
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, fields
 
 import numpy as np
 
 from fleet import speed, steering, vehicle
+from fleet.localizer import LOCALIZERS, OdometryFilter, ThesisFilter
 from fleet.metrics import Metrics
 from fleet.path import PackedPaths, Path, wrap_angle
+from fleet.sensors import SensorModel, Sensors, SensorState
 
 PLANNERS = ("time-optimal", "thesis")
 PLANTS = ("bicycle", "point-mass")
@@ -95,6 +97,8 @@ class AgentParams:
         friction_circle: the default planner shares braking and cornering grip.
         lateral_margin: share of ``amaxlat`` the default planner leaves unused in
             curves, so that steering corrections have grip to work with.
+        curvature_bias: a disturbance the plant adds to every command [1/m], such
+            as a steering trim error; the controller does not know it.
     """
 
     vmax: np.ndarray
@@ -111,6 +115,7 @@ class AgentParams:
     v_end: np.ndarray
     friction_circle: np.ndarray
     lateral_margin: np.ndarray
+    curvature_bias: np.ndarray
 
     @classmethod
     def broadcast(
@@ -129,6 +134,7 @@ class AgentParams:
         v_end=0.0,
         friction_circle=False,
         lateral_margin=0.05,
+        curvature_bias=0.0,
         **overrides,
     ) -> AgentParams:
         """Parameters for ``n`` agents from scalars or ``(n,)`` arrays, with a vehicle preset."""
@@ -148,6 +154,7 @@ class AgentParams:
             v_end=v_end,
             friction_circle=friction_circle,
             lateral_margin=lateral_margin,
+            curvature_bias=curvature_bias,
         )
         values.update(overrides)
         out = {}
@@ -172,16 +179,29 @@ class AgentParams:
 
 
 @dataclass(frozen=True)
+class Tracking:
+    """Where a pose is relative to its path: global segment, station [m], signed
+    cross-track error [m] (positive left) and heading error [rad]."""
+
+    seg: np.ndarray
+    s: np.ndarray
+    e: np.ndarray
+    heading_error: np.ndarray
+
+
+@dataclass(frozen=True)
 class AgentState:
     """State of every agent, arrays of shape ``(N,)``; ``t`` is the batch clock [s].
 
     Attributes:
         x, y [m], heading [rad], v [m/s], steer [rad]: the true vehicle state.
         curvature [1/m]: the curvature driven in the last step.
-        seg: global segment of the closest path point; s [m], e [m]: its station and
-            signed cross-track error; heading_error [rad].
+        truth: the true pose against the path (metrics use it).
+        nav: the estimated pose against the path (the controller steers on it);
+            the truth itself when the batch has no localizer.
         arrived: reached the end; arrival_time [s] (NaN until then), interpolated
             within the step.
+        sensors, localizer: their states, or ``None``.
     """
 
     t: float
@@ -191,17 +211,26 @@ class AgentState:
     v: np.ndarray
     steer: np.ndarray
     curvature: np.ndarray
-    seg: np.ndarray
-    s: np.ndarray
-    e: np.ndarray
-    heading_error: np.ndarray
+    truth: Tracking
+    nav: Tracking
     arrived: np.ndarray
     arrival_time: np.ndarray
     metrics: Metrics
+    sensors: SensorState | None = None
+    localizer: object | None = None
 
     @property
     def n(self) -> int:
         return self.x.size
+
+    # The truth's tracking, by the names traces and metrics use.
+    @property
+    def s(self) -> np.ndarray:
+        return self.truth.s
+
+    @property
+    def e(self) -> np.ndarray:
+        return self.truth.e
 
 
 @dataclass(frozen=True)
@@ -221,7 +250,18 @@ class AgentBatch:
     limits share one speed profile.
     """
 
-    def __init__(self, paths: Sequence[Path], path_of_agent, params: AgentParams, controller: Controller):
+    def __init__(
+        self,
+        paths: Sequence[Path],
+        path_of_agent,
+        params: AgentParams,
+        controller: Controller,
+        sensors: SensorModel | None = None,
+        localizer: str | None = None,
+        agent_ids=None,
+    ):
+        """``sensors`` and ``localizer`` (``"thesis"`` or ``"default"``) come together;
+        ``agent_ids`` name each agent's noise stream (default ``0..N-1``)."""
         self.paths = list(paths)
         self.packed = PackedPaths(self.paths)
         self.path_of_agent = np.asarray(path_of_agent, dtype=np.int64)
@@ -251,6 +291,19 @@ class AgentBatch:
         )
         self.end_station = self.packed.path_length[self.path_of_agent]
         self.last_seg = self.packed.last[self.path_of_agent]
+        if (sensors is None) != (localizer is None):
+            raise ValueError("give sensors and a localizer together, or neither")
+        self.sensors = self.localizer = None
+        if localizer is not None:
+            if localizer not in LOCALIZERS:
+                raise ValueError(f"localizer {localizer!r} is unknown; choose one of {sorted(LOCALIZERS)}")
+            ids = np.arange(self.n) if agent_ids is None else np.asarray(agent_ids)
+            self.sensors = Sensors(sensors, ids, controller.dt)
+            model = self.sensors.model
+            if localizer == "thesis":
+                self.localizer = ThesisFilter(model, controller.dt)
+            else:
+                self.localizer = OdometryFilter(model, controller.dt, self.sensors.latency_steps)
 
     @property
     def n(self) -> int:
@@ -285,7 +338,12 @@ class AgentBatch:
             if speed is None
             else np.broadcast_to(np.asarray(speed, float), (n,)).copy()
         )
-        s, e, seg = self.packed.track(first, x, y)
+        truth = self.tracking(first, x, y, heading)
+        sensor_state = loc_state = None
+        if self.localizer is not None:
+            sensor_state = self.sensors.initial_state(x, y)
+            # The start pose is known, as the thesis's model starts on it.
+            loc_state = self.localizer.initial_state(x, y, heading)
         return AgentState(
             t=0.0,
             x=x,
@@ -294,14 +352,19 @@ class AgentBatch:
             v=v,
             steer=np.zeros(n),
             curvature=np.zeros(n),
-            seg=seg,
-            s=s,
-            e=e,
-            heading_error=wrap_angle(heading - self._path_heading(seg, s)),
+            truth=truth,
+            nav=truth,
             arrived=np.zeros(n, dtype=bool),
             arrival_time=np.full(n, np.nan),
             metrics=Metrics.zeros(n),
+            sensors=sensor_state,
+            localizer=loc_state,
         )
+
+    def tracking(self, seg, x, y, heading) -> Tracking:
+        """Project poses onto the agents' paths, searching from ``seg``."""
+        s, e, seg = self.packed.track(seg, x, y)
+        return Tracking(seg, s, e, wrap_angle(heading - self._path_heading(seg, s)))
 
     # -- stages ---------------------------------------------------------------------------
 
@@ -316,9 +379,10 @@ class AgentBatch:
     def speed_command(self, state: AgentState):
         """End speed [m/s], distance [m] and moving time [s] of this step (steps 6-10)."""
         p, dt = self.params, self.controller.dt
+        nav = state.nav
         if self.controller.planner == "thesis":
-            seg = state.seg
-            d3 = self.packed.s0[seg] + self.packed.length[seg] - state.s
+            seg = nav.seg
+            d3 = self.packed.s0[seg] + self.packed.length[seg] - nav.s
             v1 = self._segment_top_speed(seg)
             nxt = np.minimum(seg + 1, self.last_seg)
             v3 = np.where(seg < self.last_seg, self._segment_top_speed(nxt), 0.0)
@@ -329,23 +393,24 @@ class AgentBatch:
         packed, profiles = self.packed, self.profiles
 
         def profile_at(station):
-            seg = packed.locate(state.seg, station)
+            seg = packed.locate(nav.seg, station)
             return profiles.speed2(packed, seg, station, p.amaxlon, self.planned_amaxlat)
 
-        return speed.track_profile(state.v, state.s, dt, p.amaxlon, profile_at)
+        return speed.track_profile(state.v, nav.s, dt, p.amaxlon, profile_at)
 
     def feedforward_curvature(self, state: AgentState, ds):
         """The nominal term's path curvature [1/m] (step 14), per :class:`Controller`."""
         mode = self.controller.feedforward
         if mode == "off":
             return np.zeros(self.n)
-        here = self.packed.curvature[state.seg]
+        nav = state.nav
+        here = self.packed.curvature[nav.seg]
         if mode == "point":
             return here
-        ahead = np.minimum(state.s + ds, self.end_station)
-        seg = self.packed.locate(state.seg, ahead)
-        turn = wrap_angle(self._path_heading(seg, ahead) - self._path_heading(state.seg, state.s))
-        span = ahead - state.s
+        ahead = np.minimum(nav.s + ds, self.end_station)
+        seg = self.packed.locate(nav.seg, ahead)
+        turn = wrap_angle(self._path_heading(seg, ahead) - self._path_heading(nav.seg, nav.s))
+        span = ahead - nav.s
         return np.where(span > 1e-9, turn / np.where(span > 1e-9, span, 1.0), here)
 
     def tracking_errors(self, state: AgentState, ds):
@@ -354,16 +419,13 @@ class AgentBatch:
         With delay compensation, they are predicted half a step ahead in the path's
         frame, driving the last curvature: ``e' = sin(psi)``, ``psi' = kappa - rho``.
         """
+        nav = state.nav
         if not self.controller.delay_compensation:
-            return state.e, state.heading_error
+            return nav.e, nav.heading_error
         half = 0.5 * ds
-        rel = state.curvature - self.packed.curvature[state.seg]
-        e = (
-            state.e
-            + half * np.sin(state.heading_error)
-            + 0.5 * half * half * rel * np.cos(state.heading_error)
-        )
-        return e, state.heading_error + half * rel
+        rel = state.curvature - self.packed.curvature[nav.seg]
+        e = nav.e + half * np.sin(nav.heading_error) + 0.5 * half * half * rel * np.cos(nav.heading_error)
+        return e, nav.heading_error + half * rel
 
     def step(self, state: AgentState) -> tuple[AgentState, StepInfo]:
         """Advance every agent by one control period."""
@@ -383,16 +445,17 @@ class AgentBatch:
             grip = p.amaxlat / np.maximum(v_peak, p.min_steering_speed) ** 2
             curvature_cmd = np.clip(curvature_cmd, -grip, grip)
 
+        driven_cmd = curvature_cmd + p.curvature_bias
         if c.plant == "point-mass":
-            x, y, heading = vehicle.point_mass_step(state.x, state.y, state.heading, curvature_cmd, ds)
-            steer, curvature = state.steer, curvature_cmd
+            x, y, heading = vehicle.point_mass_step(state.x, state.y, state.heading, driven_cmd, ds)
+            steer, curvature = state.steer, driven_cmd
         else:
             x, y, heading, steer, curvature = vehicle.bicycle_step(
                 state.x,
                 state.y,
                 state.heading,
                 state.steer,
-                curvature_cmd,
+                driven_cmd,
                 ds,
                 dt,
                 p.wheelbase,
@@ -410,39 +473,59 @@ class AgentBatch:
             keep(steer, state.steer),
         )
         v_new = keep(v_new, 0.0)
-        s, e, seg = self.packed.track(state.seg, x, y)
-        heading_error = wrap_angle(heading - self._path_heading(seg, s))
+        curvature = keep(curvature, state.curvature)
+        ds = np.where(active, ds, 0.0)
+        truth = self.tracking(state.truth.seg, x, y, heading)
+        nav, sensor_state, loc_state, estimate_error = truth, None, None, np.zeros(self.n)
+        if self.localizer is not None:
+            sensor_state, readings = self.sensors.read(
+                state.sensors, state.t + dt, x, y, heading, ds, curvature
+            )
+            loc_state = self.localizer.step(state.localizer, readings, curvature_cmd, ds)
+            est = loc_state.estimate
+            nav = self.tracking(state.nav.seg, est.x, est.y, est.heading)
+            estimate_error = np.hypot(est.x - x, est.y - y)
 
         lateral_accel = v_peak**2 * np.abs(curvature)
         metrics = state.metrics.update(
-            active, e, v_peak, lateral_accel, np.abs(accel), p.vmax, p.amaxlat, p.amaxlon
+            active,
+            truth.e,
+            v_peak,
+            lateral_accel,
+            np.abs(accel),
+            p.vmax,
+            p.amaxlat,
+            p.amaxlon,
+            estimate_error,
         )
+        # The agent stops where it believes the end is (the truth without a localizer).
+        s = nav.s
         reached = active & (s >= self.end_station - c.arrival_tolerance)
         arrival_time = state.arrival_time
         if reached.any():
             # Past the end the projection clamps; measure along the end tangent instead.
             ex, ey, eh = self.packed.pose(self.last_seg, self.end_station)
-            beyond = (x - ex) * np.cos(eh) + (y - ey) * np.sin(eh)
+            px, py = (x, y) if self.localizer is None else (est.x, est.y)
+            beyond = (px - ex) * np.cos(eh) + (py - ey) * np.sin(eh)
             reach = np.where(beyond > 0, self.end_station + beyond, s)
             goal = np.minimum(reach, self.end_station)
-            crossing = _crossing_time(state.s, reach, goal, state.v, accel, moving_time)
+            crossing = _crossing_time(state.nav.s, reach, goal, state.v, accel, moving_time)
             arrival_time = np.where(reached, state.t + crossing, arrival_time)
-        new_state = replace(
-            state,
+        new_state = AgentState(
             t=state.t + dt,
             x=x,
             y=y,
             heading=heading,
             v=np.where(reached, 0.0, v_new),  # an arrived agent is parked
             steer=steer,
-            curvature=keep(curvature, state.curvature),
-            seg=seg,
-            s=s,
-            e=e,
-            heading_error=heading_error,
+            curvature=curvature,
+            truth=truth,
+            nav=nav,
             arrived=state.arrived | reached,
             arrival_time=arrival_time,
             metrics=metrics,
+            sensors=sensor_state,
+            localizer=loc_state,
         )
         return new_state, StepInfo(accel, curvature_cmd, curvature, lateral_accel)
 

@@ -23,6 +23,8 @@ class Metrics:
         peak_longitudinal_accel: largest ``|dv/dt|`` [m/s^2].
         speed_violations, lateral_violations, longitudinal_violations: steps over
             ``vmax``, ``amaxlat`` and ``amaxlon``.
+        max_estimate_error, sum_sq_estimate_error: distance from the localizer's
+            estimate to the true position [m], largest and summed squares.
     """
 
     steps: np.ndarray
@@ -34,6 +36,8 @@ class Metrics:
     speed_violations: np.ndarray
     lateral_violations: np.ndarray
     longitudinal_violations: np.ndarray
+    max_estimate_error: np.ndarray
+    sum_sq_estimate_error: np.ndarray
 
     @classmethod
     def zeros(cls, n: int) -> Metrics:
@@ -45,9 +49,19 @@ class Metrics:
         )
 
     def update(
-        self, active, cross_track, speed, lateral_accel, longitudinal_accel, vmax, amaxlat, amaxlon
+        self,
+        active,
+        cross_track,
+        speed,
+        lateral_accel,
+        longitudinal_accel,
+        vmax,
+        amaxlat,
+        amaxlon,
+        estimate_error,
     ) -> Metrics:
         """Add one step for the ``active`` agents."""
+        est = np.where(active, estimate_error, 0.0)
         on = active.astype(np.int64)
         abs_e = np.where(active, np.abs(cross_track), 0.0)
         over = 1.0 + LIMIT_MARGIN
@@ -65,11 +79,17 @@ class Metrics:
             lateral_violations=self.lateral_violations + (active & (lateral_accel > amaxlat * over)),
             longitudinal_violations=self.longitudinal_violations
             + (active & (longitudinal_accel > amaxlon * over)),
+            max_estimate_error=np.maximum(self.max_estimate_error, est),
+            sum_sq_estimate_error=self.sum_sq_estimate_error + est * est,
         )
 
     @property
     def rms_cross_track(self) -> np.ndarray:
         return np.sqrt(self.sum_sq_cross_track / np.maximum(self.steps, 1))
+
+    @property
+    def rms_estimate_error(self) -> np.ndarray:
+        return np.sqrt(self.sum_sq_estimate_error / np.maximum(self.steps, 1))
 
     @property
     def any_limit_exceeded(self) -> np.ndarray:

@@ -1,0 +1,299 @@
+"""Localizers: the thesis's error-state filter and the default odometry EKF (thesis §4.3).
+
+Both are batched over agents and fed by :class:`fleet.sensors.Readings`.
+
+* :class:`ThesisFilter` is §4.3 exactly: the state is the error of the model-predicted
+  position, ``Phi = I``, ``Q = 0``, ``H`` stacks the GPS and the encoder position,
+  ``R = diag(r_gps, r_gps, r_enc, r_enc)``, ``x0 = 0``, ``P0 = 0.1*I`` (eqs. 32-41).
+  The model is the thesis's point mass driven by the commanded steering
+  (Appendix B step 16). Because ``P0`` is isotropic and both measurements observe
+  x and y alike, ``P`` stays ``p*I`` and is kept as the scalar ``p``. With ``Q = 0``
+  it shrinks forever and the filter stops listening: the weakness the tests show.
+* :class:`OdometryFilter` is the default: an extended Kalman filter over position,
+  heading and speed, predicted from wheel odometry (eqs. 12-20), with non-zero
+  process noise from the encoder model, GPS updates at their own rate with latency
+  compensation, Mahalanobis gating of outliers, and prediction alone through
+  outages, with a covariance that grows.
+
+Invalid readings (NaN, infinite) are rejected and counted by both; gated outliers
+are counted by the default. Neither ever lets them reach the state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from fleet.path import wrap_angle
+from fleet.sensors import Readings, SensorModel
+
+#: Chi-square gate for a 2-D position innovation at 99.9 % (and 1-D heading).
+GATE_2D = 13.8155
+GATE_1D = 10.8276
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """The pose the controller steers on [m, m, rad]."""
+
+    x: np.ndarray
+    y: np.ndarray
+    heading: np.ndarray
+
+
+# ----------------------------------------------------------------------------- thesis filter
+
+
+@dataclass(frozen=True)
+class ThesisFilterState:
+    err: np.ndarray  # (N, 2) estimated error of the model position [m]
+    p: np.ndarray  # (N,) covariance, P = p*I [m^2]
+    x_model: np.ndarray
+    y_model: np.ndarray
+    heading_model: np.ndarray
+    rejected_invalid: np.ndarray
+    rejected_outlier: np.ndarray
+
+    @property
+    def estimate(self) -> Estimate:
+        """Estimated position = model minus estimated error (eq. 41)."""
+        return Estimate(self.x_model - self.err[:, 0], self.y_model - self.err[:, 1], self.heading_model)
+
+    @property
+    def position_variance(self):
+        return self.p
+
+
+class ThesisFilter:
+    """The §4.3 error-state Kalman filter, batched."""
+
+    name = "thesis"
+
+    def __init__(self, model: SensorModel, dt: float):
+        self.model, self.dt = model, dt
+
+    def initial_state(self, x, y, heading) -> ThesisFilterState:
+        n = np.size(x)
+        zeros = np.zeros(n, dtype=np.int64)
+        return ThesisFilterState(
+            np.zeros((n, 2)), np.full(n, 0.1), x.copy(), y.copy(), heading.copy(), zeros, zeros
+        )
+
+    def step(self, state: ThesisFilterState, readings: Readings, curvature_cmd, ds) -> ThesisFilterState:
+        # The vehicle model, Appendix B step 16: turn, then move along the new heading.
+        heading = state.heading_model + curvature_cmd * ds
+        x_model = state.x_model + ds * np.cos(heading)
+        y_model = state.y_model + ds * np.sin(heading)
+        # Predict, eqs. (36)-(37): Phi = I, Q = 0, so nothing changes.
+        info = 1.0 / state.p
+        weighted = state.err * info[:, None]
+        invalid = np.zeros(state.p.shape, dtype=np.int64)
+        for mx, my, sigma, valid in (
+            (readings.gps_x, readings.gps_y, self.model.gps_sigma, readings.gps_valid),
+            (
+                readings.encoder_x,
+                readings.encoder_y,
+                self.model.encoder_sigma,
+                np.isfinite(self.model.encoder_sigma),
+            ),
+        ):
+            finite = np.isfinite(mx) & np.isfinite(my)
+            invalid += (valid & ~finite).astype(np.int64)
+            use = valid & finite
+            r = np.where(use, np.maximum(sigma, 1e-9), 1.0) ** 2
+            z = np.stack([x_model - np.where(use, mx, 0.0), y_model - np.where(use, my, 0.0)], axis=1)
+            info = info + np.where(use, 1.0 / r, 0.0)
+            weighted = weighted + np.where(use, 1.0 / r, 0.0)[:, None] * z
+        # Update, eqs. (38)-(40), in information form (exact for P = p*I and diagonal R).
+        p = 1.0 / info
+        return replace(
+            state,
+            err=weighted * p[:, None],
+            p=p,
+            x_model=x_model,
+            y_model=y_model,
+            heading_model=heading,
+            rejected_invalid=state.rejected_invalid + invalid,
+        )
+
+
+# ----------------------------------------------------------------------------- default filter
+
+
+@dataclass(frozen=True)
+class OdometryFilterState:
+    x: np.ndarray  # (N, 4): x [m], y [m], heading [rad], speed [m/s]
+    P: np.ndarray  # (N, 4, 4)
+    history: np.ndarray  # (N, L + 1, 2) estimated positions of the last L steps, newest last
+    rejected_invalid: np.ndarray
+    rejected_outlier: np.ndarray
+
+    @property
+    def estimate(self) -> Estimate:
+        return Estimate(self.x[:, 0], self.x[:, 1], self.x[:, 2])
+
+    @property
+    def position_variance(self):
+        """Larger eigenvalue bound of the position covariance (its trace / 2 is the mean)."""
+        return 0.5 * (self.P[:, 0, 0] + self.P[:, 1, 1])
+
+
+@dataclass(frozen=True)
+class OdometryNoise:
+    """Process noise floors the encoder model does not cover (unmodelled motion)."""
+
+    position: float = 1e-4  # [m^2] per step
+    heading: float = 1e-4  # [rad^2] per step
+    speed: float = 1e-2  # [(m/s)^2] per step
+    steering: float = 0.02  # how far the driven curvature strays from the command [1/m]
+
+
+class OdometryFilter:
+    """Extended Kalman filter over ``[x, y, heading, v]`` predicted from wheel odometry."""
+
+    name = "default"
+
+    def __init__(
+        self, model: SensorModel, dt: float, latency_steps: int = 0, floors: OdometryNoise | None = None
+    ):
+        self.model, self.dt = model, dt
+        self.latency_steps = latency_steps
+        self.floors = floors or OdometryNoise()
+
+    def initial_state(self, x, y, heading, v=None) -> OdometryFilterState:
+        n = np.size(x)
+        v = np.zeros(n) if v is None else v
+        P = np.zeros((n, 4, 4))
+        P[:, 0, 0] = P[:, 1, 1] = 0.1  # as the thesis's P0
+        P[:, 2, 2] = 0.01
+        P[:, 3, 3] = 0.1
+        history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps + 1, axis=1)
+        zeros = np.zeros(n, dtype=np.int64)
+        return OdometryFilterState(np.stack([x, y, heading, v], axis=1), P, history, zeros, zeros)
+
+    def predict(self, state: OdometryFilterState, d_left, d_right, curvature_cmd):
+        """Odometry prediction: returns ``(x, P, F, Q)`` (eqs. 12-20, exact-arc midpoint heading).
+
+        The turn of the step has two independent estimates: the wheels'
+        ``(d_r - d_l)/l_t`` (eq. 12), coarse with few encoder slots, and the steering
+        command's ``kappa*d``. They are fused by inverse variance before the turn is
+        applied, so a 4-slot truck does not steer on its count quantization.
+        """
+        m = self.model
+        x = state.x
+        d = 0.5 * (d_left + d_right)  # eq. (14) over the step
+        # Wheel travel variance per step: count quantization (two uniform residuals),
+        # reading noise (two readings) and slip in proportion to the travel.
+        q_wheel = 2.0 * m.count_length**2 / 12.0 + 2.0 * m.wheel_travel_sigma**2 + (m.slip_sigma * d) ** 2
+        var_d, var_wheel_turn = 0.5 * q_wheel, 2.0 * q_wheel / m.track**2
+        var_command_turn = (self.floors.steering * d) ** 2 + 1e-12
+        w = var_command_turn / (var_command_turn + var_wheel_turn)
+        turn = w * (d_right - d_left) / m.track + (1.0 - w) * curvature_cmd * d
+        var_turn = var_wheel_turn * var_command_turn / (var_wheel_turn + var_command_turn)
+        mid = x[:, 2] + 0.5 * turn
+        c, s = np.cos(mid), np.sin(mid)
+        # The chord of an arc of turn angle phi is d*sinc(phi/2) long, along the midpoint heading.
+        chord = d * np.sinc(0.5 * turn / np.pi)
+        x_new = np.stack([x[:, 0] + chord * c, x[:, 1] + chord * s, x[:, 2] + turn, d / self.dt], axis=1)
+        n = x.shape[0]
+        F = np.zeros((n, 4, 4))
+        F[:, 0, 0] = F[:, 1, 1] = F[:, 2, 2] = 1.0
+        F[:, 0, 2] = -chord * s
+        F[:, 1, 2] = chord * c
+        G = np.zeros((n, 4, 2))
+        G[:, 0, 0], G[:, 0, 1] = c, -0.5 * chord * s
+        G[:, 1, 0], G[:, 1, 1] = s, 0.5 * chord * c
+        G[:, 2, 1] = 1.0
+        G[:, 3, 0] = 1.0 / self.dt
+        Q = np.einsum("nij,nj,nkj->nik", G, np.stack([var_d, var_turn], axis=1), G)
+        f = self.floors
+        Q[:, 0, 0] += f.position
+        Q[:, 1, 1] += f.position
+        Q[:, 2, 2] += f.heading
+        Q[:, 3, 3] += f.speed
+        P = F @ state.P @ np.swapaxes(F, 1, 2) + Q
+        return x_new, P, F, Q
+
+    def step(self, state: OdometryFilterState, readings: Readings, curvature_cmd, ds=None):
+        x, P, _, _ = self.predict(state, readings.d_left, readings.d_right, curvature_cmd)
+        m = self.model
+        # GPS: a fix measured `latency` steps ago is moved by the motion estimated since then.
+        shift = x[:, :2] - state.history[:, 0] if self.latency_steps else 0.0
+        gps = np.stack([readings.gps_x, readings.gps_y], axis=1) + shift
+        x, P, bad_gps, out_gps = position_update(x, P, gps, readings.gps_valid, m.gps_sigma)
+        enc = np.stack([readings.encoder_x, readings.encoder_y], axis=1)
+        x, P, bad_enc, out_enc = position_update(x, P, enc, np.isfinite(m.encoder_sigma), m.encoder_sigma)
+        x, P, bad_h, out_h = heading_update(
+            x, P, readings.heading, np.isfinite(m.heading_sigma), m.heading_sigma
+        )
+        history = np.concatenate([state.history[:, 1:], x[:, None, :2]], axis=1)
+        return OdometryFilterState(
+            x,
+            P,
+            history,
+            state.rejected_invalid + bad_gps + bad_enc + bad_h,
+            state.rejected_outlier + out_gps + out_enc + out_h,
+        )
+
+
+def position_update(x, P, z, valid, sigma, gate=GATE_2D):
+    """Gated Kalman update with a position fix ``z`` (N, 2), ``R = sigma^2*I``, Joseph form.
+
+    Returns ``(x, P, invalid, outliers)``: the counts are 0/1 per agent for this update.
+    """
+    finite = np.all(np.isfinite(z), axis=1)
+    invalid = valid & ~finite
+    z = np.where(finite[:, None], z, 0.0)
+    r = np.where(np.isfinite(sigma), np.maximum(sigma, 1e-9), 1.0) ** 2
+    innovation = z - x[:, :2]
+    S = P[:, :2, :2] + r[:, None, None] * np.eye(2)
+    det = S[:, 0, 0] * S[:, 1, 1] - S[:, 0, 1] * S[:, 1, 0]
+    S_inv = (
+        np.stack([S[:, 1, 1], -S[:, 0, 1], -S[:, 1, 0], S[:, 0, 0]], axis=1).reshape(-1, 2, 2)
+        / det[:, None, None]
+    )
+    d2 = np.einsum("ni,nij,nj->n", innovation, S_inv, innovation)
+    outlier = valid & finite & ~(d2 < gate)
+    use = valid & finite & ~outlier
+    K = P[:, :, :2] @ S_inv  # (N, 4, 2)
+    x_new = x + np.einsum("nij,nj->ni", K, innovation)
+    IKH = np.broadcast_to(np.eye(4), P.shape).copy()
+    IKH[:, :, :2] -= K
+    P_new = IKH @ P @ np.swapaxes(IKH, 1, 2) + r[:, None, None] * (K @ np.swapaxes(K, 1, 2))
+    return (
+        np.where(use[:, None], x_new, x),
+        np.where(use[:, None, None], P_new, P),
+        invalid.astype(np.int64),
+        outlier.astype(np.int64),
+    )
+
+
+def heading_update(x, P, z, valid, sigma, gate=GATE_1D):
+    """Gated Kalman update with a heading reading ``z`` [rad], Joseph form."""
+    finite = np.isfinite(z)
+    available = valid & np.any(valid)
+    if not np.any(available):
+        zeros = np.zeros(x.shape[0], dtype=np.int64)
+        return x, P, zeros, zeros
+    invalid = available & ~finite
+    r = np.where(np.isfinite(sigma), np.maximum(sigma, 1e-9), 1.0) ** 2
+    innovation = wrap_angle(np.where(finite, z, 0.0) - x[:, 2])
+    S = P[:, 2, 2] + r
+    d2 = innovation**2 / S
+    outlier = available & finite & ~(d2 < gate)
+    use = available & finite & ~outlier
+    K = P[:, :, 2] / S[:, None]
+    x_new = x + K * innovation[:, None]
+    IKH = np.broadcast_to(np.eye(4), P.shape).copy()
+    IKH[:, :, 2] -= K
+    P_new = IKH @ P @ np.swapaxes(IKH, 1, 2) + r[:, None, None] * np.einsum("ni,nj->nij", K, K)
+    return (
+        np.where(use[:, None], x_new, x),
+        np.where(use[:, None, None], P_new, P),
+        invalid.astype(np.int64),
+        outlier.astype(np.int64),
+    )
+
+
+LOCALIZERS = {"thesis": ThesisFilter, "default": OdometryFilter}

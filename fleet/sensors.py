@@ -1,0 +1,195 @@
+"""Batched sensor models: GPS and rear-wheel encoders (thesis §4, §5.3, §6.2, Appendix D).
+
+Each agent draws from its own counter-based stream (:mod:`fleet.noise`), derived
+from one seed, so runs are reproducible and agents independent of each other and of
+the fleet size. Numeric fields are per agent: scalars broadcast to ``(N,)``.
+
+Channels per control step, read after the plant has moved:
+
+* GPS: a position fix at the receiver's rate with noise ``sigma``, a ``latency``,
+  random dropouts, occasional outlier jumps and (for robustness tests) invalid
+  readings (NaN). Presets are the two receivers of §6.2.
+* Wheel encoders on each rear wheel: cumulative counts of ``slots`` per revolution
+  (Appendix D counts 4), so travel is quantized; a per-agent slip bias and a
+  per-step reading noise on each wheel's travel. Odometry is the count increments
+  (eqs. 12-20 turn them into motion).
+* The thesis's encoder position (§5.3): the simulation there added white noise to
+  the true position to make the encoder signal, i.e. a dead-reckoned position whose
+  error does not drift. It is kept as its own channel so both filters see the data
+  the thesis's filter saw.
+* Optionally, a heading sensor with white noise.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+
+import numpy as np
+
+from fleet import noise
+from fleet.vehicle import wheel_speeds_from_curvature
+
+# Noise channels (one stream each per agent and step).
+_GPS_X, _GPS_Y, _GPS_DROP, _GPS_OUT, _GPS_DIR, _GPS_BAD = 1, 2, 3, 4, 5, 6
+_ENC_X, _ENC_Y, _WHEEL_L, _WHEEL_R, _HEADING, _SLIP_L, _SLIP_R, _PHASE = 7, 8, 9, 10, 11, 12, 13, 14
+
+
+@dataclass(frozen=True)
+class SensorModel:
+    """Sensor settings; every numeric field is a scalar or a per-agent array.
+
+    Attributes:
+        gps_sigma: GPS noise per axis [m].
+        gps_rate_hz: GPS fixes per second.
+        gps_latency_s: age of a fix when it arrives [s], rounded to whole steps.
+        gps_dropout: probability that a due fix is missing.
+        gps_outlier: probability that a fix jumps by ``gps_outlier_m``.
+        gps_outlier_m: outlier jump distance [m].
+        gps_invalid: probability that a fix reads NaN (a corrupt message).
+        encoder_slots: encoder counts per wheel revolution.
+        wheel_diameter: rear wheel diameter [m].
+        track: rear track ``l_t`` [m].
+        encoder_sigma: noise of the thesis's encoder position (§5.3) [m]; ``inf``
+            for no such channel (real encoders give odometry only).
+        wheel_travel_sigma: reading noise of each wheel's travel per step [m].
+        slip_sigma: spread of each agent's wheel slip (fraction of travel).
+        heading_sigma: heading sensor noise [rad]; ``inf`` for no heading sensor.
+        seed: the experiment seed every agent's stream derives from.
+    """
+
+    gps_sigma: np.ndarray | float = 1.0
+    gps_rate_hz: np.ndarray | float = 4.0
+    gps_latency_s: float = 0.0
+    gps_dropout: np.ndarray | float = 0.0
+    gps_outlier: np.ndarray | float = 0.0
+    gps_outlier_m: np.ndarray | float = 10.0
+    gps_invalid: np.ndarray | float = 0.0
+    encoder_slots: np.ndarray | float = 4
+    wheel_diameter: np.ndarray | float = 0.05588
+    track: np.ndarray | float = 0.254
+    encoder_sigma: np.ndarray | float = 0.02
+    wheel_travel_sigma: np.ndarray | float = 0.0
+    slip_sigma: np.ndarray | float = 0.0
+    heading_sigma: np.ndarray | float = np.inf
+    seed: int = 0
+
+    def broadcast(self, n: int) -> SensorModel:
+        """The same model with every per-agent field as an ``(n,)`` array, validated."""
+        out = {}
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name in ("seed", "gps_latency_s"):
+                out[f.name] = value
+                continue
+            arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+            if np.any(np.isnan(arr)) or np.any(arr < 0):
+                raise ValueError(f"sensor {f.name}={value!r} must be non-negative numbers")
+            out[f.name] = arr
+        for name in ("gps_rate_hz", "encoder_slots", "wheel_diameter", "track"):
+            if np.any(out[name] <= 0) or not np.all(np.isfinite(out[name])):
+                raise ValueError(f"sensor {name}={getattr(self, name)!r} must be positive and finite")
+        for name in ("gps_dropout", "gps_outlier", "gps_invalid"):
+            if np.any(out[name] > 1):
+                raise ValueError(
+                    f"sensor {name}={getattr(self, name)!r} is a probability: give a value in [0, 1]"
+                )
+        if self.gps_latency_s < 0:
+            raise ValueError(f"sensor gps_latency_s={self.gps_latency_s!r} must be non-negative")
+        return replace(self, **out)
+
+    @property
+    def count_length(self):
+        """Wheel travel per encoder count [m]: ``pi*D/slots`` (Appendix D)."""
+        return np.pi * self.wheel_diameter / self.encoder_slots
+
+
+#: The two receivers of §6.2: the one used (1 m, 4 Hz) and the one wanted (0.02 m, 10 Hz).
+GPS_PRESETS = {
+    "1m-4hz": {"gps_sigma": 1.0, "gps_rate_hz": 4.0},
+    "2cm-10hz": {"gps_sigma": 0.02, "gps_rate_hz": 10.0},
+}
+
+
+@dataclass(frozen=True)
+class SensorState:
+    """What the sensors carry between steps (arrays with a leading agent axis)."""
+
+    step: int
+    travel: np.ndarray  # (N, 2) true cumulative wheel travel [m], slip included
+    counts: np.ndarray  # (N, 2) cumulative encoder counts
+    next_fix: np.ndarray  # (N,) time of the next GPS fix [s]
+    history: np.ndarray  # (N, L + 1, 2) true positions of the last L steps, newest last
+    slip: np.ndarray  # (N, 2) each agent's slip fraction per wheel
+
+
+@dataclass(frozen=True)
+class Readings:
+    """One step's readings. GPS fields hold NaN where no fix arrived."""
+
+    gps_valid: np.ndarray
+    gps_x: np.ndarray
+    gps_y: np.ndarray
+    d_left: np.ndarray
+    d_right: np.ndarray
+    encoder_x: np.ndarray
+    encoder_y: np.ndarray
+    heading: np.ndarray  # NaN without a heading sensor
+
+
+class Sensors:
+    """A batch of sensor suites, one per agent; ``ids`` name each agent's stream."""
+
+    def __init__(self, model: SensorModel, ids, dt: float):
+        self.ids = np.asarray(ids, dtype=np.int64)
+        self.model = model.broadcast(self.ids.size)
+        self.dt = dt
+        self.latency_steps = int(round(model.gps_latency_s / dt))
+
+    def initial_state(self, x, y) -> SensorState:
+        m, n = self.model, self.ids.size
+        phase = noise.uniform(m.seed, self.ids, 0, _PHASE) / m.gps_rate_hz
+        slip = np.stack(
+            [m.slip_sigma * noise.normal(m.seed, self.ids, 0, c) for c in (_SLIP_L, _SLIP_R)], axis=1
+        )
+        history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps + 1, axis=1)
+        return SensorState(0, np.zeros((n, 2)), np.zeros((n, 2)), phase, history, slip)
+
+    def read(self, state: SensorState, t: float, x, y, heading, ds, curvature):
+        """Readings after a step that drove ``ds`` at ``curvature`` to ``(x, y, heading)`` at ``t``."""
+        m, ids, k = self.model, self.ids, state.step + 1
+        seed = m.seed
+        # Wheels: eqs. (15)-(16) per step, slip, then whole counts of the cumulative travel.
+        d_l, d_r = wheel_speeds_from_curvature(ds, curvature, m.track)
+        travel = state.travel + np.stack([d_l, d_r], axis=1) * (1.0 + state.slip)
+        jitter = np.stack([noise.normal(seed, ids, k, c) for c in (_WHEEL_L, _WHEEL_R)], axis=1)
+        reading = travel + m.wheel_travel_sigma[:, None] * jitter
+        counts = np.floor(reading / m.count_length[:, None])
+        odometry = (counts - state.counts) * m.count_length[:, None]
+
+        # GPS: due fixes, from the position `latency` steps ago.
+        history = np.concatenate([state.history[:, 1:], np.stack([x, y], axis=1)[:, None, :]], axis=1)
+        due = t + 1e-9 >= state.next_fix
+        next_fix = np.where(due, state.next_fix + 1.0 / m.gps_rate_hz, state.next_fix)
+        arrives = due & (noise.uniform(seed, ids, k, _GPS_DROP) >= m.gps_dropout)
+        old = history[:, 0]
+        gx = old[:, 0] + m.gps_sigma * noise.normal(seed, ids, k, _GPS_X)
+        gy = old[:, 1] + m.gps_sigma * noise.normal(seed, ids, k, _GPS_Y)
+        jump = noise.uniform(seed, ids, k, _GPS_OUT) < m.gps_outlier
+        angle = 2 * np.pi * noise.uniform(seed, ids, k, _GPS_DIR)
+        gx = gx + np.where(jump, m.gps_outlier_m * np.cos(angle), 0.0)
+        gy = gy + np.where(jump, m.gps_outlier_m * np.sin(angle), 0.0)
+        corrupt = noise.uniform(seed, ids, k, _GPS_BAD) < m.gps_invalid
+        gx = np.where(arrives, np.where(corrupt, np.nan, gx), np.nan)
+        gy = np.where(arrives, gy, np.nan)
+
+        has_fix = np.isfinite(m.encoder_sigma)
+        spread = np.where(has_fix, m.encoder_sigma, 0.0)
+        ex = np.where(has_fix, x + spread * noise.normal(seed, ids, k, _ENC_X), np.nan)
+        ey = np.where(has_fix, y + spread * noise.normal(seed, ids, k, _ENC_Y), np.nan)
+        has_heading = np.isfinite(m.heading_sigma)
+        h_spread = np.where(has_heading, m.heading_sigma, 0.0)
+        h = np.where(has_heading, heading + h_spread * noise.normal(seed, ids, k, _HEADING), np.nan)
+        readings = Readings(arrives, gx, gy, odometry[:, 0], odometry[:, 1], ex, ey, h)
+        return replace(
+            state, step=k, travel=travel, counts=counts, next_fix=next_fix, history=history
+        ), readings

@@ -1,0 +1,274 @@
+"""Sensors and localizers (thesis §4.3, §5.3, Figs. 20-21), checked against filterpy."""
+
+import numpy as np
+import pytest
+from filterpy.kalman import KalmanFilter
+
+from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path, run
+from fleet.agent import AgentBatch, AgentParams, Controller, simulate
+from fleet.localizer import GATE_2D, OdometryFilter, ThesisFilter
+from fleet.path import chain
+from fleet.sensors import SensorModel, Sensors
+
+
+def circle_truth(n, steps, dt=0.1):
+    """Bicycle-like truth for ``n`` agents: each drives its own speed and curvature."""
+    v = 2.0 + np.arange(n)
+    kappa = 0.3 * np.sin(np.arange(n) + 1.0)
+    x = y = h = np.zeros(n)
+    for _ in range(steps):
+        ds = v * dt
+        turn = kappa * ds
+        x = x + ds * np.sinc(turn / 2 / np.pi) * np.cos(h + turn / 2)
+        y = y + ds * np.sinc(turn / 2 / np.pi) * np.sin(h + turn / 2)
+        h = h + turn
+        yield x, y, h, ds, kappa
+
+
+def recorded(model, n=5, steps=80, dt=0.1):
+    sensors = Sensors(model, np.arange(n), dt)
+    state = sensors.initial_state(np.zeros(n), np.zeros(n))
+    out = []
+    for k, (x, y, h, ds, kappa) in enumerate(circle_truth(n, steps, dt)):
+        state, readings = sensors.read(state, (k + 1) * dt, x, y, h, ds, kappa)
+        out.append((readings, kappa, ds, x, y))
+    return sensors.model, out
+
+
+MODEL = SensorModel(
+    gps_sigma=0.5,
+    gps_rate_hz=4.0,
+    encoder_sigma=0.05,
+    encoder_slots=32,
+    slip_sigma=0.01,
+    gps_outlier=0.05,
+    gps_outlier_m=8.0,
+    seed=11,
+)
+
+
+def test_thesis_filter_matches_filterpy_per_agent():
+    model, data = recorded(MODEL)
+    n = 5
+    filt = ThesisFilter(model, 0.1)
+    state = filt.initial_state(np.zeros(n), np.zeros(n), np.zeros(n))
+    refs = []
+    for _ in range(n):
+        kf = KalmanFilter(dim_x=2, dim_z=4)
+        kf.x = np.zeros(2)
+        kf.F = np.eye(2)
+        kf.Q = np.zeros((2, 2))
+        kf.P = 0.1 * np.eye(2)
+        refs.append({"kf": kf, "x": 0.0, "y": 0.0, "h": 0.0})
+    for readings, kappa, ds, _, _ in data:
+        state = filt.step(state, readings, kappa, ds)
+        est = state.estimate
+        for i, ref in enumerate(refs):
+            ref["h"] += kappa[i] * ds[i]
+            ref["x"] += ds[i] * np.cos(ref["h"])
+            ref["y"] += ds[i] * np.sin(ref["h"])
+            kf = ref["kf"]
+            kf.predict()
+            z_enc = [ref["x"] - readings.encoder_x[i], ref["y"] - readings.encoder_y[i]]
+            r_enc = model.encoder_sigma[i] ** 2
+            if readings.gps_valid[i]:
+                z = [ref["x"] - readings.gps_x[i], ref["y"] - readings.gps_y[i], *z_enc]
+                R = np.diag([model.gps_sigma[i] ** 2] * 2 + [r_enc] * 2)
+                kf.update(np.array(z), R=R, H=np.array([[1, 0], [0, 1], [1, 0], [0, 1.0]]))
+            else:
+                kf.update(np.array(z_enc), R=r_enc * np.eye(2), H=np.eye(2))
+            assert abs(est.x[i] - (ref["x"] - kf.x[0])) < 1e-9
+            assert abs(est.y[i] - (ref["y"] - kf.x[1])) < 1e-9
+            assert abs(state.p[i] - kf.P[0, 0]) < 1e-12 and abs(kf.P[0, 1]) < 1e-15
+
+
+def test_default_filter_matches_filterpy_per_agent():
+    model, data = recorded(MODEL)
+    n = 5
+    filt = OdometryFilter(model, 0.1)
+    state = filt.initial_state(np.zeros(n), np.zeros(n), np.zeros(n))
+    refs = []
+    for i in range(n):
+        kf = KalmanFilter(dim_x=4, dim_z=2)
+        kf.x = state.x[i].copy()
+        kf.P = state.P[i].copy()
+        refs.append(kf)
+    outliers = 0
+    for readings, kappa, ds, _, _ in data:
+        x_pred, _, F, Q = filt.predict(state, readings.d_left, readings.d_right, kappa)
+        new = filt.step(state, readings, kappa, ds)
+        for i, kf in enumerate(refs):
+            # filterpy's linear predict reproduces the EKF mean with B*u = f(x) - F*x.
+            kf.predict(u=np.array([1.0]), B=(x_pred[i] - F[i] @ kf.x)[:, None], F=F[i], Q=Q[i])
+            for z, sigma, valid in (
+                ((readings.gps_x[i], readings.gps_y[i]), model.gps_sigma[i], readings.gps_valid[i]),
+                ((readings.encoder_x[i], readings.encoder_y[i]), model.encoder_sigma[i], True),
+            ):
+                if not valid:
+                    continue
+                H = np.eye(4)[:2]
+                R = sigma**2 * np.eye(2)
+                y = np.asarray(z) - H @ kf.x
+                S = H @ kf.P @ H.T + R
+                if y @ np.linalg.solve(S, y) >= GATE_2D:
+                    outliers += 1
+                    continue
+                kf.update(np.asarray(z), R=R, H=H)
+            assert np.max(np.abs(new.x[i] - kf.x)) < 1e-9
+            assert np.max(np.abs(new.P[i] - kf.P)) < 1e-9
+        state = new
+    assert outliers > 0 and outliers == int(state.rejected_outlier.sum())
+
+
+def test_each_agent_draws_its_own_stream_whatever_the_batch():
+    model = MODEL.broadcast(1)
+    alone = Sensors(MODEL, [3], 0.1)
+    crowd = Sensors(MODEL, [0, 1, 2, 3, 4], 0.1)
+    s1 = alone.initial_state(np.zeros(1), np.zeros(1))
+    s5 = crowd.initial_state(np.zeros(5), np.zeros(5))
+    for k in range(20):
+        s1, r1 = alone.read(
+            s1, 0.1 * (k + 1), np.ones(1), np.ones(1), np.zeros(1), np.full(1, 0.2), np.zeros(1)
+        )
+        s5, r5 = crowd.read(
+            s5, 0.1 * (k + 1), np.ones(5), np.ones(5), np.zeros(5), np.full(5, 0.2), np.zeros(5)
+        )
+        assert r1.encoder_x[0] == r5.encoder_x[3]
+        assert np.isnan(r1.gps_x[0]) == np.isnan(r5.gps_x[3])
+    assert len(set(np.round(r5.encoder_x, 12))) == 5  # agents differ
+    assert model.gps_sigma.shape == (1,)
+
+
+def test_gps_rate_and_encoder_quantization():
+    model, data = recorded(SensorModel(gps_rate_hz=4.0, encoder_slots=4, seed=1), n=3, steps=100)
+    fixes = np.array([r.gps_valid for r, *_ in data]).sum(axis=0)
+    assert np.all(np.abs(fixes - 40) <= 1)  # 10 s at 4 Hz
+    travel = np.array([r.d_left for r, *_ in data])
+    count = np.pi * 0.05588 / 4
+    assert np.allclose(travel / count, np.round(travel / count))  # whole counts only
+
+
+def follower(sensors, localizer, path=None, max_time=60.0, **overrides):
+    s = APPENDIX_C
+    params = AgentParams.broadcast(
+        1,
+        vmax=s.vmax,
+        amaxlat=s.amaxlat,
+        amaxlon=s.amaxlon,
+        k_path=s.k_path,
+        k_heading=s.k_heading,
+        mass=s.mass,
+        **overrides,
+    )
+    controller = Controller(dt=s.dt)
+    batch = AgentBatch(
+        [path or appendix_c_path()], [0], params, controller, sensors=sensors, localizer=localizer
+    )
+    return batch, simulate(batch, batch.initial_state(), max_time, trace_agents=[0])
+
+
+def test_fig21_encoder_noise_is_erratic_with_the_thesis_filter():
+    fig20 = run(APPENDIX_C, "default", sensors=NOISE_CASES["fig20"], localizer="thesis")
+    fig21 = run(APPENDIX_C, "default", sensors=NOISE_CASES["fig21"], localizer="thesis")
+    assert fig21.max_cross_track_m >= 2 * fig20.max_cross_track_m
+
+
+def test_default_filter_estimates_fig20_better_than_the_thesis_filter():
+    thesis = run(APPENDIX_C, "default", sensors=NOISE_CASES["fig20"], localizer="thesis")
+    default = run(APPENDIX_C, "default", sensors=NOISE_CASES["fig20"], localizer="default")
+    assert default.rms_estimate_error_m < 0.5 * thesis.rms_estimate_error_m
+
+
+def long_route():
+    wiggle = [(20.0, 0.0), (3.0, 0.1), (6.0, -0.1), (3.0, 0.1)]
+    return chain(0, 0, 0, wiggle * 10)  # 320 m of gentle S-bends
+
+
+TRIM = {"curvature_bias": 0.01}  # the truck pulls with a 100 m radius: a steering trim error
+
+
+def estimate_errors(localizer):
+    batch, _ = follower(NOISE_CASES["fig20"], localizer, long_route(), 120.0, **TRIM)
+    state, errors, gains = batch.initial_state(), [], []
+    while not state.arrived.all() and state.t < 120.0:
+        if localizer == "thesis":  # the encoder's Kalman gain per axis, from the prior P = p*I
+            gains.append(state.localizer.p[0] / (state.localizer.p[0] + 0.02**2))
+        state, _ = batch.step(state)
+        est = state.localizer.estimate
+        errors.append(np.hypot(est.x[0] - state.x[0], est.y[0] - state.y[0]))
+        if localizer == "thesis":
+            gains.append(state.localizer.p[0] / (state.localizer.p[0] + 0.02**2))
+    return state, np.asarray(errors), np.asarray(gains)
+
+
+def test_thesis_gain_collapses_and_its_estimate_drifts_over_a_long_run():
+    state, errors, gains = estimate_errors("thesis")
+    q = errors.size // 4
+    assert gains[0] > 0.99 and gains[-1] < 0.005
+    assert errors[-q:].mean() > 3 * errors[:q].mean()
+    assert errors[-q:].mean() > 0.3
+
+
+def test_default_filter_error_stays_bounded_over_the_same_run():
+    state, errors, _ = estimate_errors("default")
+    q = errors.size // 4
+    assert state.arrived[0]
+    assert errors[-q:].mean() < 1.5 * errors[:q].mean() + 0.01
+    assert errors.max() < 0.15
+
+
+def test_outages_only_predict_and_the_covariance_grows():
+    model = SensorModel(gps_dropout=1.0, encoder_sigma=np.inf, encoder_slots=32, seed=3)
+    m, data = recorded(model, n=2, steps=50)
+    filt = OdometryFilter(m, 0.1)
+    state = filt.initial_state(np.zeros(2), np.zeros(2), np.zeros(2))
+    variance = []
+    for readings, kappa, ds, _, _ in data:
+        assert not readings.gps_valid.any()
+        state = filt.step(state, readings, kappa, ds)
+        variance.append(state.position_variance.copy())
+    variance = np.array(variance)
+    # prediction alone: the position uncertainty only grows (sampled every 10 steps)
+    assert np.all(np.diff(variance[::10], axis=0) > 0)
+    assert np.all(variance[-1] > 3 * variance[0])
+
+
+@pytest.mark.parametrize("localizer", ["thesis", "default"])
+def test_corrupt_and_jumping_fixes_are_rejected_and_counted(localizer):
+    # The faithful filter has no gate, so it only gets corrupt (NaN) fixes; the default gets 50 m jumps too.
+    jumps = 0.2 if localizer == "default" else 0.0
+    bad = SensorModel(
+        gps_sigma=0.05,
+        gps_rate_hz=10.0,
+        gps_invalid=0.3,
+        gps_outlier=jumps,
+        gps_outlier_m=50.0,
+        encoder_sigma=np.inf,
+        encoder_slots=64,
+        seed=5,
+    )
+    batch, (state, trace) = follower(bad, localizer)
+    loc = state.localizer
+    assert state.arrived[0]
+    assert loc.rejected_invalid[0] > 5
+    if localizer == "default":
+        assert loc.rejected_outlier[0] > 3
+    # the thesis filter drifts anyway (its model is the point mass); neither goes wild
+    assert state.metrics.max_estimate_error[0] < (0.5 if localizer == "default" else 2.0)
+    est = loc.estimate
+    assert np.isfinite(est.x).all() and np.isfinite(est.y).all() and np.isfinite(trace.x).all()
+
+
+def test_sensor_settings_are_validated():
+    with pytest.raises(ValueError, match="gps_dropout"):
+        SensorModel(gps_dropout=2.0).broadcast(1)
+    with pytest.raises(ValueError, match="gps_rate_hz"):
+        SensorModel(gps_rate_hz=0.0).broadcast(1)
+    with pytest.raises(ValueError, match="together"):
+        AgentBatch(
+            [appendix_c_path()],
+            [0],
+            AgentParams.broadcast(1, vmax=1, amaxlat=1, amaxlon=1, k_path=1, k_heading=1),
+            Controller(),
+            sensors=MODEL,
+        )
