@@ -13,7 +13,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/pathfleet thesis --out results/thesis
+	$(BIN)/pathfleet thesis --noise --out results/thesis
 
 test: $(STAMP)
 	$(BIN)/ruff check .

@@ -1,8 +1,10 @@
 """Agent-steps per second of the batched follower on the Appendix C path.
 
-Rows: the default follower (time-optimal profile, bicycle) and the faithful thesis
-follower, for 1, 1,000 and 100,000 agents, and the peer timed in the same run: the
-plain scalar port of the Appendix C loop in ``thesis_loop.py``. Ratios are to the peer.
+Rows: the default follower (time-optimal profile, bicycle), the faithful thesis
+follower, and the default follower with sensors and the default localizer on
+(``sensors: true``), for 1, 1,000 and 100,000 agents; and the peer timed in the same
+run: the plain scalar port of the Appendix C loop in ``thesis_loop.py``. Ratios are
+to the peer.
 
     python benchmarks/agent_step.py [--json] [--agents 1 1000 100000]
 """
@@ -19,11 +21,11 @@ import numpy as np  # noqa: E402
 import thesis_loop  # noqa: E402
 from _common import best_rate, emit  # noqa: E402
 
-from experiments.thesis import APPENDIX_C, appendix_c_path  # noqa: E402
+from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path  # noqa: E402
 from fleet.agent import AgentBatch, AgentParams, Controller  # noqa: E402
 
 
-def follower_rate(n: int, controller: Controller, steps: int = 5) -> float:
+def follower_rate(n: int, controller: Controller, steps: int = 5, sensors: bool = False) -> float:
     s = APPENDIX_C
     params = AgentParams.broadcast(
         n,
@@ -34,7 +36,8 @@ def follower_rate(n: int, controller: Controller, steps: int = 5) -> float:
         k_heading=s.k_heading,
         mass=s.mass,
     )
-    batch = AgentBatch([appendix_c_path()], np.zeros(n, dtype=np.int64), params, controller)
+    noisy = dict(sensors=NOISE_CASES["gps4hz"], localizer="default") if sensors else {}
+    batch = AgentBatch([appendix_c_path()], np.zeros(n, dtype=np.int64), params, controller, **noisy)
     rng = np.random.default_rng(0)
     start = batch.initial_state(lateral_offset=rng.uniform(-0.1, 0.1, n))
     # Warm up into mid-route, where agents are moving on every kind of segment.
@@ -65,23 +68,17 @@ def main(argv=None) -> int:
 
     peer = peer_rate()
     rows = [{"system": "scalar-appendix-c", "agents": 1, "sensors": False, "agent_steps_per_s": peer}]
+    dt = APPENDIX_C.dt
+    # The full stack: GPS (1 m, 4 Hz) and 4-slot encoders per agent, the default EKF.
+    variants = [
+        ("pathfleet-default", Controller(dt=dt), False),
+        ("pathfleet-thesis", Controller.thesis(dt), False),
+        ("pathfleet-default", Controller(dt=dt), True),
+    ]
     for n in args.agents:
-        rows.append(
-            {
-                "system": "pathfleet-default",
-                "agents": n,
-                "sensors": False,
-                "agent_steps_per_s": follower_rate(n, Controller(dt=APPENDIX_C.dt)),
-            }
-        )
-        rows.append(
-            {
-                "system": "pathfleet-thesis",
-                "agents": n,
-                "sensors": False,
-                "agent_steps_per_s": follower_rate(n, Controller.thesis(APPENDIX_C.dt)),
-            }
-        )
+        for system, controller, sensors in variants:
+            rate = follower_rate(n, controller, sensors=sensors)
+            rows.append({"system": system, "agents": n, "sensors": sensors, "agent_steps_per_s": rate})
     for row in rows:
         row["ratio_to_peer"] = row["agent_steps_per_s"] / peer
     columns = [

@@ -58,6 +58,31 @@ def thesis_figures(results, path: Path, out_dir) -> list[FsPath]:
     return written
 
 
+def noise_figures(results, path: Path, out_dir) -> list[FsPath]:
+    """Figures 20 and 21: vehicle positions with noisy sensors, one panel per localizer."""
+    out = FsPath(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    px, py = _path_xy(path)
+    written = []
+    cases = sorted({r.name.rsplit("-", 1)[0] for r in results})
+    for case in cases:
+        runs = [r for r in results if r.name.rsplit("-", 1)[0] == case]
+        fig, axes = plt.subplots(1, len(runs), figsize=(5 * len(runs), 5), squeeze=False)
+        for ax, r in zip(axes[0], runs):
+            ax.plot(px, py, "k-", lw=1)
+            ax.plot(r.trace.x[:, 0], r.trace.y[:, 0], "s", ms=3, mfc="none")
+            ax.set(
+                xlabel="X-position (m)",
+                ylabel="Y-position (m)",
+                title=f"{r.name}: max |e| {r.max_cross_track_m:.2f} m",
+            )
+            ax.set_aspect("equal")
+        label = {"fig20": "Fig. 20", "fig21": "Fig. 21"}.get(case, case)
+        fig.suptitle(f"{label}: vehicle position with noisy sensors")
+        written.append(_save(fig, out / f"{case}_noise.png"))
+    return written
+
+
 def _save(fig, file: FsPath) -> FsPath:
     fig.tight_layout()
     fig.savefig(file, dpi=110)

@@ -29,21 +29,32 @@ THESIS_COLUMNS = [
     ("peak_lateral_accel_mps2", "peak a_lat [m/s2]", ".3f"),
     ("limits_exceeded", "limit exceeded", ""),
 ]
+NOISE_COLUMNS = [
+    ("localizer", "localizer", ""),
+    ("max_estimate_error_m", "max est err [m]", ".4f"),
+    ("rms_estimate_error_m", "rms est err [m]", ".4f"),
+]
 
 
 def cmd_thesis(args) -> int:
     from experiments import thesis
 
     results = thesis.run_all()
-    rows = [r.summary() for r in results]
+    noisy = thesis.run_noise() if args.noise else []
+    rows = [r.summary() for r in results + noisy]
     if args.json:
         print(json.dumps(rows, indent=2))
     else:
-        print(_format_table(rows, THESIS_COLUMNS))
+        columns = THESIS_COLUMNS + (NOISE_COLUMNS if args.noise else [])
+        print(_format_table(rows, columns))
     if args.out:
         from experiments.plots import thesis_figures
 
         files = thesis_figures(results, thesis.appendix_c_path(), args.out)
+        if noisy:
+            from experiments.plots import noise_figures
+
+            files += noise_figures(noisy, thesis.appendix_c_path(), args.out)
         with open(f"{args.out}/thesis.json", "w") as fh:
             json.dump(rows, fh, indent=2)
         if not args.json:
@@ -59,7 +70,12 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("thesis", help="reproduce the thesis's §5 runs on the Appendix C path")
     p.add_argument("--json", action="store_true", help="print the runs as a JSON list")
-    p.add_argument("--out", metavar="DIR", help="write Figures 17-19 as PNG and thesis.json here")
+    p.add_argument(
+        "--noise", action="store_true", help="add the noisy runs of Figs. 20-21 and §7 (both localizers)"
+    )
+    p.add_argument(
+        "--out", metavar="DIR", help="write Figures 17-19 (20-21 with --noise) as PNG and thesis.json"
+    )
     p.set_defaults(func=cmd_thesis)
     return parser
 

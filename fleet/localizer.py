@@ -123,8 +123,15 @@ class ThesisFilter:
 
 @dataclass(frozen=True)
 class OdometryFilterState:
-    x: np.ndarray  # (N, 4): x [m], y [m], heading [rad], speed [m/s]
-    P: np.ndarray  # (N, 4, 4)
+    """Default filter state. ``x`` is ``(N, 4)``: x [m], y [m], heading [rad], speed [m/s].
+
+    ``P`` is stored as ``(4, 4, N)``: each covariance entry is one contiguous array
+    over agents, so the 4x4 algebra is a few dozen vector operations instead of a
+    Python-level loop or N tiny matrix products. ``P[:, :, i]`` is agent i's matrix.
+    """
+
+    x: np.ndarray
+    P: np.ndarray
     history: np.ndarray  # (N, L + 1, 2) estimated positions of the last L steps, newest last
     rejected_invalid: np.ndarray
     rejected_outlier: np.ndarray
@@ -135,8 +142,8 @@ class OdometryFilterState:
 
     @property
     def position_variance(self):
-        """Larger eigenvalue bound of the position covariance (its trace / 2 is the mean)."""
-        return 0.5 * (self.P[:, 0, 0] + self.P[:, 1, 1])
+        """Mean of the x and y variances [m^2]."""
+        return 0.5 * (self.P[0, 0] + self.P[1, 1])
 
 
 @dataclass(frozen=True)
@@ -164,70 +171,89 @@ class OdometryFilter:
     def initial_state(self, x, y, heading, v=None) -> OdometryFilterState:
         n = np.size(x)
         v = np.zeros(n) if v is None else v
-        P = np.zeros((n, 4, 4))
-        P[:, 0, 0] = P[:, 1, 1] = 0.1  # as the thesis's P0
-        P[:, 2, 2] = 0.01
-        P[:, 3, 3] = 0.1
+        P = np.zeros((4, 4, n))
+        P[0, 0] = P[1, 1] = 0.1  # as the thesis's P0
+        P[2, 2] = 0.01
+        P[3, 3] = 0.1
         history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps + 1, axis=1)
         zeros = np.zeros(n, dtype=np.int64)
         return OdometryFilterState(np.stack([x, y, heading, v], axis=1), P, history, zeros, zeros)
 
-    def predict(self, state: OdometryFilterState, d_left, d_right, curvature_cmd):
-        """Odometry prediction: returns ``(x, P, F, Q)`` (eqs. 12-20, exact-arc midpoint heading).
+    def predict(self, state: OdometryFilterState, d_left, d_right, curvature_cmd, jacobians=False):
+        """Odometry prediction (eqs. 12-20, exact-arc chord): returns ``(x, P)``, and
+        ``F`` and ``Q`` too with ``jacobians``.
 
         The turn of the step has two independent estimates: the wheels'
         ``(d_r - d_l)/l_t`` (eq. 12), coarse with few encoder slots, and the steering
         command's ``kappa*d``. They are fused by inverse variance before the turn is
         applied, so a 4-slot truck does not steer on its count quantization.
+        ``F`` and ``Q`` are ``(4, 4, N)`` like ``P``.
         """
-        m = self.model
-        x = state.x
+        m, x, f = self.model, state.x, self.floors
         d = 0.5 * (d_left + d_right)  # eq. (14) over the step
         # Wheel travel variance per step: count quantization (two uniform residuals),
         # reading noise (two readings) and slip in proportion to the travel.
         q_wheel = 2.0 * m.count_length**2 / 12.0 + 2.0 * m.wheel_travel_sigma**2 + (m.slip_sigma * d) ** 2
         var_d, var_wheel_turn = 0.5 * q_wheel, 2.0 * q_wheel / m.track**2
-        var_command_turn = (self.floors.steering * d) ** 2 + 1e-12
+        var_command_turn = (f.steering * d) ** 2 + 1e-12
         w = var_command_turn / (var_command_turn + var_wheel_turn)
         turn = w * (d_right - d_left) / m.track + (1.0 - w) * curvature_cmd * d
-        var_turn = var_wheel_turn * var_command_turn / (var_wheel_turn + var_command_turn)
+        var_turn = var_wheel_turn * w
         mid = x[:, 2] + 0.5 * turn
         c, s = np.cos(mid), np.sin(mid)
         # The chord of an arc of turn angle phi is d*sinc(phi/2) long, along the midpoint heading.
         chord = d * np.sinc(0.5 * turn / np.pi)
         x_new = np.stack([x[:, 0] + chord * c, x[:, 1] + chord * s, x[:, 2] + turn, d / self.dt], axis=1)
+        f0, f1 = -chord * s, chord * c  # d(x, y)/d(heading); F is I with these, and v replaced
+        # Q = G diag(var_d, var_turn) G^T with G = d(x, y, heading, v)/d(d, turn).
+        g = ((c, 0.5 * f0), (s, 0.5 * f1), (0.0, 1.0), (1.0 / self.dt, 0.0))
+        P = state.P
         n = x.shape[0]
-        F = np.zeros((n, 4, 4))
-        F[:, 0, 0] = F[:, 1, 1] = F[:, 2, 2] = 1.0
-        F[:, 0, 2] = -chord * s
-        F[:, 1, 2] = chord * c
-        G = np.zeros((n, 4, 2))
-        G[:, 0, 0], G[:, 0, 1] = c, -0.5 * chord * s
-        G[:, 1, 0], G[:, 1, 1] = s, 0.5 * chord * c
-        G[:, 2, 1] = 1.0
-        G[:, 3, 0] = 1.0 / self.dt
-        Q = np.einsum("nij,nj,nkj->nik", G, np.stack([var_d, var_turn], axis=1), G)
-        f = self.floors
-        Q[:, 0, 0] += f.position
-        Q[:, 1, 1] += f.position
-        Q[:, 2, 2] += f.heading
-        Q[:, 3, 3] += f.speed
-        P = F @ state.P @ np.swapaxes(F, 1, 2) + Q
-        return x_new, P, F, Q
+        A = np.empty((3, 4, n))  # A = F P, without its zero row 3
+        A[0] = P[0] + f0 * P[2]
+        A[1] = P[1] + f1 * P[2]
+        A[2] = P[2]
+        Q = np.empty((4, 4, n))
+        floors = (f.position, f.position, f.heading, f.speed)
+        for a in range(4):  # symmetric: fill the upper triangle and mirror it
+            for b in range(a, 4):
+                Q[a, b] = g[a][0] * g[b][0] * var_d + g[a][1] * g[b][1] * var_turn
+                if a == b:
+                    Q[a, a] += floors[a]
+                else:
+                    Q[b, a] = Q[a, b]
+        P_new = Q.copy()  # F P F^T + Q
+        for a in range(3):  # row and column 3 of F P F^T are zero: the speed is replaced
+            P_new[a, 0] += A[a, 0] + f0 * A[a, 2]
+            P_new[a, 1] += A[a, 1] + f1 * A[a, 2]
+            P_new[a, 2] += A[a, 2]
+        if not jacobians:
+            return x_new, P_new
+        F = np.zeros((4, 4, n))
+        F[0, 0] = F[1, 1] = F[2, 2] = 1.0
+        F[0, 2], F[1, 2] = f0, f1
+        return x_new, P_new, F, Q
 
     def step(self, state: OdometryFilterState, readings: Readings, curvature_cmd, ds=None):
-        x, P, _, _ = self.predict(state, readings.d_left, readings.d_right, curvature_cmd)
+        x, P = self.predict(state, readings.d_left, readings.d_right, curvature_cmd)
         m = self.model
         # GPS: a fix measured `latency` steps ago is moved by the motion estimated since then.
-        shift = x[:, :2] - state.history[:, 0] if self.latency_steps else 0.0
-        gps = np.stack([readings.gps_x, readings.gps_y], axis=1) + shift
-        x, P, bad_gps, out_gps = position_update(x, P, gps, readings.gps_valid, m.gps_sigma)
-        enc = np.stack([readings.encoder_x, readings.encoder_y], axis=1)
-        x, P, bad_enc, out_enc = position_update(x, P, enc, np.isfinite(m.encoder_sigma), m.encoder_sigma)
+        gps_x, gps_y = readings.gps_x, readings.gps_y
+        if self.latency_steps:
+            gps_x = gps_x + (x[:, 0] - state.history[:, 0, 0])
+            gps_y = gps_y + (x[:, 1] - state.history[:, 0, 1])
+        x, P, bad_gps, out_gps = position_update(x, P, gps_x, gps_y, readings.gps_valid, m.gps_sigma)
+        enc_valid = np.isfinite(m.encoder_sigma)
+        x, P, bad_enc, out_enc = position_update(
+            x, P, readings.encoder_x, readings.encoder_y, enc_valid, m.encoder_sigma
+        )
         x, P, bad_h, out_h = heading_update(
             x, P, readings.heading, np.isfinite(m.heading_sigma), m.heading_sigma
         )
-        history = np.concatenate([state.history[:, 1:], x[:, None, :2]], axis=1)
+        if self.latency_steps:
+            history = np.concatenate([state.history[:, 1:], x[:, None, :2]], axis=1)
+        else:
+            history = state.history
         return OdometryFilterState(
             x,
             P,
@@ -237,63 +263,52 @@ class OdometryFilter:
         )
 
 
-def position_update(x, P, z, valid, sigma, gate=GATE_2D):
-    """Gated Kalman update with a position fix ``z`` (N, 2), ``R = sigma^2*I``, Joseph form.
+def position_update(x, P, zx, zy, valid, sigma, gate=GATE_2D):
+    """Gated Kalman update with a position fix ``(zx, zy)``, ``R = sigma^2*I``.
 
-    Returns ``(x, P, invalid, outliers)``: the counts are 0/1 per agent for this update.
+    The covariance update ``P - K*H*P`` equals the Joseph form for the optimal gain
+    (filterpy's, which the tests compare against). Where a fix is missing, invalid
+    or gated out the gain is zero, so state and covariance stay bit for bit.
+    Returns ``(x, P, invalid, outliers)``; the counts are 0/1 per agent.
     """
-    finite = np.all(np.isfinite(z), axis=1)
+    if not np.any(valid):
+        zeros = np.zeros(x.shape[0], dtype=np.int64)
+        return x, P, zeros, zeros
+    finite = np.isfinite(zx) & np.isfinite(zy)
     invalid = valid & ~finite
-    z = np.where(finite[:, None], z, 0.0)
-    r = np.where(np.isfinite(sigma), np.maximum(sigma, 1e-9), 1.0) ** 2
-    innovation = z - x[:, :2]
-    S = P[:, :2, :2] + r[:, None, None] * np.eye(2)
-    det = S[:, 0, 0] * S[:, 1, 1] - S[:, 0, 1] * S[:, 1, 0]
-    S_inv = (
-        np.stack([S[:, 1, 1], -S[:, 0, 1], -S[:, 1, 0], S[:, 0, 0]], axis=1).reshape(-1, 2, 2)
-        / det[:, None, None]
-    )
-    d2 = np.einsum("ni,nij,nj->n", innovation, S_inv, innovation)
+    r = np.where(valid & np.isfinite(sigma), np.maximum(sigma, 1e-9), 1.0) ** 2
+    y0 = np.where(finite, zx, 0.0) - x[:, 0]
+    y1 = np.where(finite, zy, 0.0) - x[:, 1]
+    s00, s01, s11 = P[0, 0] + r, P[0, 1], P[1, 1] + r
+    det = s00 * s11 - s01 * s01
+    i00, i01, i11 = s11 / det, -s01 / det, s00 / det
+    d2 = y0 * (i00 * y0 + i01 * y1) + y1 * (i01 * y0 + i11 * y1)
     outlier = valid & finite & ~(d2 < gate)
-    use = valid & finite & ~outlier
-    K = P[:, :, :2] @ S_inv  # (N, 4, 2)
-    x_new = x + np.einsum("nij,nj->ni", K, innovation)
-    IKH = np.broadcast_to(np.eye(4), P.shape).copy()
-    IKH[:, :, :2] -= K
-    P_new = IKH @ P @ np.swapaxes(IKH, 1, 2) + r[:, None, None] * (K @ np.swapaxes(K, 1, 2))
-    return (
-        np.where(use[:, None], x_new, x),
-        np.where(use[:, None, None], P_new, P),
-        invalid.astype(np.int64),
-        outlier.astype(np.int64),
-    )
+    use = (valid & finite & ~outlier).astype(float)
+    y0, y1 = y0 * use, y1 * use
+    k0 = (P[:, 0] * i00 + P[:, 1] * i01) * use  # (4, N): gain column for the x fix
+    k1 = (P[:, 0] * i01 + P[:, 1] * i11) * use
+    x = x + (k0 * y0 + k1 * y1).T
+    P = P - k0[:, None] * P[0][None] - k1[:, None] * P[1][None]
+    return x, P, invalid.astype(np.int64), outlier.astype(np.int64)
 
 
 def heading_update(x, P, z, valid, sigma, gate=GATE_1D):
-    """Gated Kalman update with a heading reading ``z`` [rad], Joseph form."""
-    finite = np.isfinite(z)
-    available = valid & np.any(valid)
-    if not np.any(available):
+    """Gated Kalman update with a heading reading ``z`` [rad]."""
+    if not np.any(valid):
         zeros = np.zeros(x.shape[0], dtype=np.int64)
         return x, P, zeros, zeros
-    invalid = available & ~finite
-    r = np.where(np.isfinite(sigma), np.maximum(sigma, 1e-9), 1.0) ** 2
+    finite = np.isfinite(z)
+    invalid = valid & ~finite
+    r = np.where(valid & np.isfinite(sigma), np.maximum(sigma, 1e-9), 1.0) ** 2
     innovation = wrap_angle(np.where(finite, z, 0.0) - x[:, 2])
-    S = P[:, 2, 2] + r
-    d2 = innovation**2 / S
-    outlier = available & finite & ~(d2 < gate)
-    use = available & finite & ~outlier
-    K = P[:, :, 2] / S[:, None]
-    x_new = x + K * innovation[:, None]
-    IKH = np.broadcast_to(np.eye(4), P.shape).copy()
-    IKH[:, :, 2] -= K
-    P_new = IKH @ P @ np.swapaxes(IKH, 1, 2) + r[:, None, None] * np.einsum("ni,nj->nij", K, K)
-    return (
-        np.where(use[:, None], x_new, x),
-        np.where(use[:, None, None], P_new, P),
-        invalid.astype(np.int64),
-        outlier.astype(np.int64),
-    )
+    S = P[2, 2] + r
+    outlier = valid & finite & ~(innovation**2 / S < gate)
+    use = (valid & finite & ~outlier).astype(float)
+    k = P[:, 2] / S * use  # (4, N)
+    x = x + (k * (innovation * use)).T
+    P = P - k[:, None] * P[2][None]
+    return x, P, invalid.astype(np.int64), outlier.astype(np.int64)
 
 
 LOCALIZERS = {"thesis": ThesisFilter, "default": OdometryFilter}

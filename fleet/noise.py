@@ -1,10 +1,11 @@
 """Per-agent random streams, batched and reproducible.
 
-Every draw is a pure function of ``(seed, agent, step, channel)``: a counter-based
-generator (SplitMix64 finalizer over a packed counter). So each agent has its own
-stream, derived from one experiment seed; an agent draws the same numbers alone or
-in a fleet of 100,000, whatever its index there; and no Python loop over agents or
-per-agent generator objects are needed.
+Every draw is a pure function of ``(seed, agent id, step, channel)``: each agent's
+stream is SplitMix64 run from a key hashed from the seed and its id, indexed by a
+counter made of the step and the channel. So each agent has its own stream derived
+from one experiment seed; an agent draws the same numbers alone or in a fleet of
+100,000, wherever it sits there; and no per-agent generator objects or Python loops
+over agents are needed.
 """
 
 from __future__ import annotations
@@ -15,9 +16,9 @@ _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _M1 = np.uint64(0xBF58476D1CE4E5B9)
 _M2 = np.uint64(0x94D049BB133111EB)
 _AGENT = np.uint64(0xD6E8FEB86659FD93)
-_STEP = np.uint64(0xA0761D6478BD642F)
-_CHANNEL = np.uint64(0xE7037ED1A0B428DB)
 _TO_UNIT = 1.0 / 2.0**53
+#: Channels per step; a stream's counter is ``step*CHANNELS + channel``.
+CHANNELS = 64
 
 
 def _mix(z):
@@ -27,21 +28,28 @@ def _mix(z):
     return z ^ (z >> np.uint64(31))
 
 
-def _bits(seed, agent, step, channel):
-    with np.errstate(over="ignore"):
-        key = _mix(np.uint64(seed) * _GOLDEN + np.uint64(1))
-        z = key ^ (np.asarray(agent, dtype=np.uint64) * _AGENT)
-        z = _mix(z ^ (np.uint64(step) * _STEP) ^ (np.uint64(channel) * _CHANNEL))
-        return _mix(z + _GOLDEN)
+class Streams:
+    """The random streams of agents ``ids`` under ``seed``."""
 
+    def __init__(self, seed: int, ids):
+        with np.errstate(over="ignore"):
+            key = _mix(np.uint64(seed % 2**64) * _GOLDEN + _GOLDEN)
+            self.base = _mix(key ^ (np.asarray(ids, dtype=np.uint64) * _AGENT))
 
-def uniform(seed: int, agent, step: int, channel: int):
-    """Uniform draws in (0, 1), one per entry of ``agent``."""
-    return ((_bits(seed, agent, step, channel) >> np.uint64(11)).astype(np.float64) + 0.5) * _TO_UNIT
+    def _bits(self, step: int, channel: int, where=None):
+        if not 0 <= channel < CHANNELS:
+            raise ValueError(f"noise channel {channel} must lie in [0, {CHANNELS})")
+        base = self.base if where is None else self.base[where]
+        with np.errstate(over="ignore"):
+            return _mix(base + np.uint64(step * CHANNELS + channel) * _GOLDEN)
 
+    def uniform(self, step: int, channel: int, where=None):
+        """Uniform draws in (0, 1), one per agent (or per index in ``where``)."""
+        bits = self._bits(step, channel, where)
+        return ((bits >> np.uint64(11)).astype(np.float64) + 0.5) * _TO_UNIT
 
-def normal(seed: int, agent, step: int, channel: int):
-    """Standard normal draws (Box-Muller on two uniform channels)."""
-    u1 = uniform(seed, agent, step, 2 * channel)
-    u2 = uniform(seed, agent, step, 2 * channel + 1)
-    return np.sqrt(-2.0 * np.log(u1)) * np.cos(2.0 * np.pi * u2)
+    def normal_pair(self, step: int, channel: int, where=None):
+        """Two independent standard normals per agent (Box-Muller on channels ``channel``, ``channel+1``)."""
+        radius = np.sqrt(-2.0 * np.log(self.uniform(step, channel, where)))
+        angle = 2.0 * np.pi * self.uniform(step, channel + 1, where)
+        return radius * np.cos(angle), radius * np.sin(angle)

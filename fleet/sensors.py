@@ -29,9 +29,9 @@ import numpy as np
 from fleet import noise
 from fleet.vehicle import wheel_speeds_from_curvature
 
-# Noise channels (one stream each per agent and step).
-_GPS_X, _GPS_Y, _GPS_DROP, _GPS_OUT, _GPS_DIR, _GPS_BAD = 1, 2, 3, 4, 5, 6
-_ENC_X, _ENC_Y, _WHEEL_L, _WHEEL_R, _HEADING, _SLIP_L, _SLIP_R, _PHASE = 7, 8, 9, 10, 11, 12, 13, 14
+# Noise channels per agent and step; a normal pair takes two.
+_GPS_XY, _GPS_DROP, _GPS_OUT, _GPS_DIR, _GPS_BAD = 0, 2, 3, 4, 5
+_ENC_XY, _WHEELS, _HEADING, _SLIP, _PHASE = 6, 8, 10, 12, 14
 
 
 @dataclass(frozen=True)
@@ -142,54 +142,76 @@ class Sensors:
     def __init__(self, model: SensorModel, ids, dt: float):
         self.ids = np.asarray(ids, dtype=np.int64)
         self.model = model.broadcast(self.ids.size)
+        self.streams = noise.Streams(model.seed, self.ids)
         self.dt = dt
         self.latency_steps = int(round(model.gps_latency_s / dt))
+        m = self.model
+        # Channels whose setting is off everywhere draw nothing.
+        self._any = {
+            name: bool(np.any(getattr(m, name) > 0))
+            for name in ("gps_outlier", "gps_invalid", "gps_dropout", "wheel_travel_sigma")
+        }
+        self._encoder_fix = np.isfinite(m.encoder_sigma)
+        self._heading = np.isfinite(m.heading_sigma)
 
     def initial_state(self, x, y) -> SensorState:
         m, n = self.model, self.ids.size
-        phase = noise.uniform(m.seed, self.ids, 0, _PHASE) / m.gps_rate_hz
-        slip = np.stack(
-            [m.slip_sigma * noise.normal(m.seed, self.ids, 0, c) for c in (_SLIP_L, _SLIP_R)], axis=1
-        )
+        phase = self.streams.uniform(0, _PHASE) / m.gps_rate_hz
+        slip_l, slip_r = self.streams.normal_pair(0, _SLIP)
+        slip = m.slip_sigma[:, None] * np.stack([slip_l, slip_r], axis=1)
         history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps + 1, axis=1)
         return SensorState(0, np.zeros((n, 2)), np.zeros((n, 2)), phase, history, slip)
 
     def read(self, state: SensorState, t: float, x, y, heading, ds, curvature):
         """Readings after a step that drove ``ds`` at ``curvature`` to ``(x, y, heading)`` at ``t``."""
-        m, ids, k = self.model, self.ids, state.step + 1
-        seed = m.seed
+        m, k, rng = self.model, state.step + 1, self.streams
+        n = self.ids.size
         # Wheels: eqs. (15)-(16) per step, slip, then whole counts of the cumulative travel.
         d_l, d_r = wheel_speeds_from_curvature(ds, curvature, m.track)
         travel = state.travel + np.stack([d_l, d_r], axis=1) * (1.0 + state.slip)
-        jitter = np.stack([noise.normal(seed, ids, k, c) for c in (_WHEEL_L, _WHEEL_R)], axis=1)
-        reading = travel + m.wheel_travel_sigma[:, None] * jitter
+        reading = travel
+        if self._any["wheel_travel_sigma"]:
+            jitter_l, jitter_r = rng.normal_pair(k, _WHEELS)
+            reading = travel + m.wheel_travel_sigma[:, None] * np.stack([jitter_l, jitter_r], axis=1)
         counts = np.floor(reading / m.count_length[:, None])
         odometry = (counts - state.counts) * m.count_length[:, None]
 
-        # GPS: due fixes, from the position `latency` steps ago.
-        history = np.concatenate([state.history[:, 1:], np.stack([x, y], axis=1)[:, None, :]], axis=1)
+        # GPS: due fixes, from the position `latency` steps ago; noise drawn for those only.
+        xy = np.stack([x, y], axis=1)
+        if self.latency_steps:
+            history = np.concatenate([state.history[:, 1:], xy[:, None, :]], axis=1)
+        else:
+            history = xy[:, None, :]
         due = t + 1e-9 >= state.next_fix
         next_fix = np.where(due, state.next_fix + 1.0 / m.gps_rate_hz, state.next_fix)
-        arrives = due & (noise.uniform(seed, ids, k, _GPS_DROP) >= m.gps_dropout)
-        old = history[:, 0]
-        gx = old[:, 0] + m.gps_sigma * noise.normal(seed, ids, k, _GPS_X)
-        gy = old[:, 1] + m.gps_sigma * noise.normal(seed, ids, k, _GPS_Y)
-        jump = noise.uniform(seed, ids, k, _GPS_OUT) < m.gps_outlier
-        angle = 2 * np.pi * noise.uniform(seed, ids, k, _GPS_DIR)
-        gx = gx + np.where(jump, m.gps_outlier_m * np.cos(angle), 0.0)
-        gy = gy + np.where(jump, m.gps_outlier_m * np.sin(angle), 0.0)
-        corrupt = noise.uniform(seed, ids, k, _GPS_BAD) < m.gps_invalid
-        gx = np.where(arrives, np.where(corrupt, np.nan, gx), np.nan)
-        gy = np.where(arrives, gy, np.nan)
+        idx = np.flatnonzero(due)
+        if self._any["gps_dropout"] and idx.size:
+            idx = idx[rng.uniform(k, _GPS_DROP, idx) >= m.gps_dropout[idx]]
+        gps_valid = np.zeros(n, dtype=bool)
+        gps_valid[idx] = True
+        gx, gy = np.full(n, np.nan), np.full(n, np.nan)
+        if idx.size:
+            nx, ny = rng.normal_pair(k, _GPS_XY, idx)
+            fx = history[idx, 0, 0] + m.gps_sigma[idx] * nx
+            fy = history[idx, 0, 1] + m.gps_sigma[idx] * ny
+            if self._any["gps_outlier"]:
+                jump = np.where(rng.uniform(k, _GPS_OUT, idx) < m.gps_outlier[idx], m.gps_outlier_m[idx], 0.0)
+                angle = 2 * np.pi * rng.uniform(k, _GPS_DIR, idx)
+                fx, fy = fx + jump * np.cos(angle), fy + jump * np.sin(angle)
+            if self._any["gps_invalid"]:
+                fx = np.where(rng.uniform(k, _GPS_BAD, idx) < m.gps_invalid[idx], np.nan, fx)
+            gx[idx], gy[idx] = fx, fy
 
-        has_fix = np.isfinite(m.encoder_sigma)
-        spread = np.where(has_fix, m.encoder_sigma, 0.0)
-        ex = np.where(has_fix, x + spread * noise.normal(seed, ids, k, _ENC_X), np.nan)
-        ey = np.where(has_fix, y + spread * noise.normal(seed, ids, k, _ENC_Y), np.nan)
-        has_heading = np.isfinite(m.heading_sigma)
-        h_spread = np.where(has_heading, m.heading_sigma, 0.0)
-        h = np.where(has_heading, heading + h_spread * noise.normal(seed, ids, k, _HEADING), np.nan)
-        readings = Readings(arrives, gx, gy, odometry[:, 0], odometry[:, 1], ex, ey, h)
+        ex = ey = h = np.full(n, np.nan)
+        if self._encoder_fix.any():
+            nx, ny = rng.normal_pair(k, _ENC_XY)
+            spread = np.where(self._encoder_fix, m.encoder_sigma, 0.0)
+            ex = np.where(self._encoder_fix, x + spread * nx, np.nan)
+            ey = np.where(self._encoder_fix, y + spread * ny, np.nan)
+        if self._heading.any():
+            nh, _ = rng.normal_pair(k, _HEADING)
+            h = np.where(self._heading, heading + np.where(self._heading, m.heading_sigma, 0.0) * nh, np.nan)
+        readings = Readings(gps_valid, gx, gy, odometry[:, 0], odometry[:, 1], ex, ey, h)
         return replace(
             state, step=k, travel=travel, counts=counts, next_fix=next_fix, history=history
         ), readings

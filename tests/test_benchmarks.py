@@ -19,7 +19,8 @@ def test_agent_step_json_rows():
     assert {r["system"] for r in rows} == {"scalar-appendix-c", "pathfleet-default", "pathfleet-thesis"}
     for row in rows:
         assert {"system", "agents", "sensors", "agent_steps_per_s"} <= set(row)
-        assert row["agent_steps_per_s"] > 0 and row["sensors"] is False
+        assert row["agent_steps_per_s"] > 0 and isinstance(row["sensors"], bool)
+    assert any(r["sensors"] for r in rows)
 
 
 def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():
