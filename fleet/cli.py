@@ -62,6 +62,45 @@ def cmd_thesis(args) -> int:
     return 0
 
 
+NET_COLUMNS = [
+    ("routes_tried", "tried", ""),
+    ("routes_fitted", "fitted", ""),
+    ("routes_flagged", "flagged", ""),
+    ("max_lane_deviation_m", "max lane dev [m]", ".3f"),
+    ("max_junction_deviation_m", "max junction dev [m]", ".3f"),
+    ("max_curvature_per_m", "max curvature [1/m]", ".4f"),
+    ("segments_per_km", "segments/km", ".0f"),
+    ("seconds", "seconds", ".2f"),
+]
+
+
+def cmd_net(args) -> int:
+    from networks.inspect import inspect_network, plot_report, route_records
+
+    report = inspect_network(
+        args.net, routes=args.routes, seed=args.seed, vehicle=args.vehicle, min_radius=args.min_radius
+    )
+    summary = report.summary()
+    if args.action == "inspect":
+        if args.json:
+            print(json.dumps(summary, indent=2))
+        else:
+            print(
+                f"{summary['network']}: {summary['lanes']} lanes, min radius {summary['min_radius_m']:.2f} m"
+            )
+            print(_format_table([summary], NET_COLUMNS))
+            print(f"flagged by cause: {summary['flagged_by_cause'] or 'none'}")
+            print(f"failures by reason: {summary['failures'] or 'none'}")
+    elif args.action == "plot":
+        plot_report(report, args.net, args.out)
+        print(f"wrote {args.out}")
+    else:
+        with open(args.out, "w") as fh:
+            json.dump(route_records(report), fh)
+        print(f"wrote {len(report.results)} routes to {args.out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="pathfleet",
@@ -77,6 +116,28 @@ def build_parser() -> argparse.ArgumentParser:
         "--out", metavar="DIR", help="write Figures 17-19 (20-21 with --noise) as PNG and thesis.json"
     )
     p.set_defaults(func=cmd_thesis)
+
+    net = sub.add_parser("net", help="SUMO networks as drivable line/arc routes")
+    net_sub = net.add_subparsers(dest="action", required=True)
+    for action, helptext in (
+        ("inspect", "fit random routes and report how well they fit"),
+        ("plot", "draw the network and the fitted routes"),
+        ("routes", "write every route tried, with its polyline and segments, as JSON"),
+    ):
+        a = net_sub.add_parser(action, help=helptext)
+        a.add_argument("net", metavar="NET.xml", help="a SUMO .net.xml")
+        a.add_argument("--routes", type=int, default=100, help="random routes to try (default 100)")
+        a.add_argument("--seed", type=int, default=0)
+        radius = a.add_mutually_exclusive_group()
+        radius.add_argument(
+            "--vehicle", default="passenger", help="preset giving the min radius (default passenger)"
+        )
+        radius.add_argument("--min-radius", type=float, help="min turning radius [m] instead of a preset")
+        if action == "inspect":
+            a.add_argument("--json", action="store_true")
+        else:
+            a.add_argument("--out", required=True, metavar="FILE")
+        a.set_defaults(func=cmd_net)
     return parser
 
 
@@ -84,7 +145,7 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ValueError, OSError) as exc:
+    except (ValueError, OSError) as exc:  # NetworkError and PathError are ValueErrors
         print(f"pathfleet: error: {exc}", file=sys.stderr)
         return 2
 

@@ -13,6 +13,7 @@ own path, is served by array lookups with a global segment index per agent.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -108,9 +109,15 @@ class Segment:
         return self.heading + self.curvature * np.asarray(s, float)
 
     def end_pose(self) -> tuple[float, float, float]:
-        """Pose ``(x, y, heading)`` at the segment's end."""
-        x, y, h = advance_pose(self.x, self.y, self.heading, self.length, self.curvature)
-        return float(x), float(y), float(h)
+        """Pose ``(x, y, heading)`` at the segment's end (scalar math: paths are built often)."""
+        k, s = self.curvature, self.length
+        turn = k * s
+        if k != 0.0:
+            forward, left = math.sin(turn) / k, 2.0 * math.sin(0.5 * turn) ** 2 / k
+        else:
+            forward, left = s, 0.0
+        c, sn = math.cos(self.heading), math.sin(self.heading)
+        return self.x + forward * c - left * sn, self.y + forward * sn + left * c, self.heading + turn
 
 
 def chain(x: float, y: float, heading: float, pieces: Sequence[tuple[float, float]]) -> Path:
@@ -220,8 +227,8 @@ class Path:
             s_last = np.broadcast_to(np.asarray(s_last, float), x.shape)
             behind, ahead = window if window is not None else (np.inf, np.inf)
             lo, hi = s_last - behind, s_last + ahead
-        first = packed.locate(np.zeros(x.shape, dtype=np.int64), np.clip(lo, 0, self.length))
-        last = packed.locate(first, np.clip(hi, 0, self.length))
+        first = self.segment_index(np.clip(lo, 0, self.length)).astype(np.int64)
+        last = self.segment_index(np.clip(hi, 0, self.length)).astype(np.int64)
         s, e, _ = packed.project_span(x, y, first, last)
         return s, e
 

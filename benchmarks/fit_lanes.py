@@ -1,0 +1,104 @@
+"""Time to fit every lane and internal lane of a network, beside libsumo loading it.
+
+    python benchmarks/fit_lanes.py [NET.xml] [--json]
+
+Default network: SUMO's own DRT city network (``sumo/tools/game/DRT/osm.net.xml``
+in the eclipse-sumo wheel). Each lane's polyline is fitted on its own as a tangent
+line/arc chain at the passenger car's minimum radius (lane tolerance on normal
+lanes, junction tolerance on internal ones). The peer is libsumo starting a
+simulation on the same file (parsing and building it), timed in the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import numpy as np  # noqa: E402
+from _common import emit  # noqa: E402
+
+from fleet.vehicle import preset  # noqa: E402
+from networks.fit import fit_polyline  # noqa: E402
+from networks.sumo import load  # noqa: E402
+
+
+def drt_network() -> Path:
+    import sumo
+
+    return Path(sumo.SUMO_HOME) / "tools" / "game" / "DRT" / "osm.net.xml"
+
+
+def fit_all(net_path: Path) -> tuple[float, int, int, float]:
+    net = load(net_path)
+    shapes = [
+        (np.asarray(lane.getShape())[:, :2], edge.getFunction() == "internal")
+        for edge in net.getEdges(withInternal=True)
+        for lane in edge.getLanes()
+    ]
+    radius = preset("passenger").min_radius
+    start = time.perf_counter()
+    segments = 0
+    for points, internal in shapes:
+        if len(points) < 2 or np.hypot(*(points[-1] - points[0])) < 1e-6 and len(points) == 2:
+            continue
+        fit = fit_polyline(points, np.full(len(points), internal), radius, measure=False)
+        segments += len(fit.path)
+    return time.perf_counter() - start, len(shapes), segments, radius
+
+
+def libsumo_load(net_path: Path) -> float:
+    import libsumo
+
+    start = time.perf_counter()
+    libsumo.start(["sumo", "-n", str(net_path), "--no-step-log", "--no-warnings", "--end", "1"])
+    elapsed = time.perf_counter() - start
+    libsumo.close()
+    return elapsed
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("net", nargs="?", type=Path, default=None)
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    net_path = args.net or drt_network()
+    fit_s, lanes, segments, radius = fit_all(net_path)
+    load_s = libsumo_load(net_path)
+    rows = [
+        {
+            "system": "pathfleet-fit-all-lanes",
+            "network": net_path.name,
+            "lanes": lanes,
+            "segments": segments,
+            "seconds": fit_s,
+            "ratio_to_libsumo_load": fit_s / load_s,
+        },
+        {
+            "system": "libsumo-load",
+            "network": net_path.name,
+            "lanes": lanes,
+            "segments": 0,
+            "seconds": load_s,
+            "ratio_to_libsumo_load": 1.0,
+        },
+    ]
+    columns = [
+        ("system", "system", ""),
+        ("network", "network", ""),
+        ("lanes", "lanes", ","),
+        ("segments", "segments", ","),
+        ("seconds", "seconds", ".3f"),
+        ("ratio_to_libsumo_load", "x libsumo load", ".2f"),
+    ]
+    emit(rows, columns, args.json, [f"min radius {radius:.2f} m (passenger)"])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

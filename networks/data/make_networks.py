@@ -1,0 +1,141 @@
+"""Regenerate the bundled networks with SUMO's own netgenerate and netconvert.
+
+    python networks/data/make_networks.py
+
+Each network is small (a few hundred kB) and made by the commands printed here:
+``grid`` (a 4x4 grid, two lanes, 10 m junction radius, traffic lights), ``spider``
+(six arms, three rings, traffic lights) and ``curvy`` (a random network with no angle
+under 70 degrees between roads, whose edges are re-drawn as arcs and rebuilt with
+netconvert at a 10 m junction radius, so it has curved roads a car can drive).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+
+def tool(name: str) -> str:
+    import sumo
+
+    return str(Path(sumo.SUMO_HOME) / "bin" / name)
+
+
+def run(args: list[str]) -> None:
+    print("$", " ".join(Path(a).name if i == 0 else a for i, a in enumerate(args)))
+    subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def grid() -> None:
+    run(
+        [
+            tool("netgenerate"),
+            "--grid",
+            "--grid.number=4",
+            "--grid.length=120",
+            "--default.lanenumber=2",
+            "--default.junctions.radius=10",
+            "--tls.guess=true",
+            "--seed=1",
+            "-o",
+            str(HERE / "grid.net.xml"),
+        ]
+    )
+
+
+def spider() -> None:
+    run(
+        [
+            tool("netgenerate"),
+            "--spider",
+            "--spider.arm-number=6",
+            "--spider.circle-number=3",
+            "--spider.space-radius=80",
+            "--spider.omit-center=true",
+            "--default.lanenumber=1",
+            "--tls.guess=true",
+            "--seed=1",
+            "-o",
+            str(HERE / "spider.net.xml"),
+        ]
+    )
+
+
+def curvy() -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        base = Path(tmp) / "rand.net.xml"
+        run(
+            [
+                tool("netgenerate"),
+                "--rand",
+                "--rand.iterations=60",
+                "--rand.bidi-probability=1",
+                "--rand.min-distance=80",
+                "--rand.min-angle=70",
+                "--default.lanenumber=1",
+                "--seed=7",
+                "-o",
+                str(base),
+            ]
+        )
+        run([tool("netconvert"), "-s", str(base), "--plain-output-prefix", str(Path(tmp) / "plain")])
+        nodes = {
+            n.get("id"): (float(n.get("x")), float(n.get("y")))
+            for n in ET.parse(Path(tmp) / "plain.nod.xml").getroot().iter("node")
+        }
+        tree = ET.parse(Path(tmp) / "plain.edg.xml")
+        rng = random.Random(7)
+        bulge = {}
+        for edge in tree.getroot().iter("edge"):
+            a, b = edge.get("from"), edge.get("to")
+            key = tuple(sorted((a, b)))
+            if key not in bulge:
+                bulge[key] = rng.choice([-1, 1]) * rng.uniform(0.08, 0.2)  # sagitta / length
+            sign = bulge[key] if (a, b) == key else -bulge[key]
+            (x0, y0), (x1, y1) = nodes[a], nodes[b]
+            edge.set("shape", " ".join(f"{x:.2f},{y:.2f}" for x, y in _arc(x0, y0, x1, y1, sign)))
+        tree.write(Path(tmp) / "plain.edg.xml")
+        run(
+            [
+                tool("netconvert"),
+                "-n",
+                str(Path(tmp) / "plain.nod.xml"),
+                "-e",
+                str(Path(tmp) / "plain.edg.xml"),
+                "--default.junctions.radius=10",
+                "--tls.guess=true",
+                "-o",
+                str(HERE / "curvy.net.xml"),
+            ]
+        )
+
+
+def _arc(x0, y0, x1, y1, sagitta_ratio, points=12):
+    """Points on a circular arc from (x0, y0) to (x1, y1) bulging left by ``sagitta_ratio`` of the chord."""
+    dx, dy = x1 - x0, y1 - y0
+    chord = math.hypot(dx, dy)
+    h = sagitta_ratio * chord
+    radius = (chord**2 / 4 + h**2) / (2 * abs(h))
+    nx, ny = -dy / chord, dx / chord
+    mx, my = (x0 + x1) / 2, (y0 + y1) / 2
+    side = math.copysign(1.0, h)
+    cx, cy = mx - side * nx * (radius - abs(h)), my - side * ny * (radius - abs(h))
+    a0, a1 = math.atan2(y0 - cy, x0 - cx), math.atan2(y1 - cy, x1 - cx)
+    sweep = (a1 - a0 + math.pi) % (2 * math.pi) - math.pi
+    return [
+        (cx + radius * math.cos(a0 + sweep * k / points), cy + radius * math.sin(a0 + sweep * k / points))
+        for k in range(points + 1)
+    ]
+
+
+if __name__ == "__main__":
+    for make in (grid, spider, curvy):
+        make()
+    sys.exit(0)

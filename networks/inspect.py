@@ -1,0 +1,175 @@
+"""Fit many routes of a network and summarise how well they fit: ``pathfleet net``."""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from fleet.path import wrap_angle
+from fleet.vehicle import preset
+from networks.fit import (
+    DEFAULT_JUNCTION_TOLERANCE,
+    DEFAULT_LANE_TOLERANCE,
+    Fit,
+)
+from networks.routes import FittedRoute, build_route, random_routes
+from networks.sumo import DEFAULT_LANE_CHANGE_LENGTH, NetworkError, RoadNetwork, RoutePolyline
+
+
+@dataclass
+class RouteResult:
+    edges: list[str]
+    route: FittedRoute | None = None
+    failure: str = ""
+
+    @property
+    def fit(self) -> Fit | None:
+        return None if self.route is None else self.route.fit
+
+    @property
+    def polyline(self) -> RoutePolyline | None:
+        return None if self.route is None else self.route.polyline
+
+
+@dataclass
+class Report:
+    network: str
+    lanes: int
+    min_radius: float
+    results: list[RouteResult] = field(default_factory=list)
+    seconds: float = 0.0
+
+    @property
+    def fitted(self) -> list[RouteResult]:
+        return [r for r in self.results if r.fit is not None]
+
+    def summary(self) -> dict:
+        fits = [r.fit for r in self.fitted]
+        flagged = Counter(f.flags[0].cause for f in fits if f.flagged)
+        failures = Counter(r.failure for r in self.results if r.fit is None)
+        total_km = sum(f.path.length for f in fits) / 1000.0
+        return {
+            "network": self.network,
+            "lanes": self.lanes,
+            "min_radius_m": self.min_radius,
+            "routes_tried": len(self.results),
+            "routes_fitted": len(fits),
+            "routes_flagged": sum(flagged.values()),
+            "flagged_by_cause": dict(flagged),
+            "failures": dict(failures),
+            "max_lane_deviation_m": max((f.max_lane_deviation for f in fits if not f.flagged), default=0.0),
+            "max_junction_deviation_m": max(
+                (f.max_junction_deviation for f in fits if not f.flagged), default=0.0
+            ),
+            "max_heading_jump_rad": max((heading_jump(f) for f in fits), default=0.0),
+            "max_curvature_per_m": max((f.max_curvature for f in fits), default=0.0),
+            "shortest_segment_m": min((f.shortest_segment for f in fits), default=0.0),
+            "segments_per_km": sum(len(f.path) for f in fits) / total_km if total_km else 0.0,
+            "seconds": self.seconds,
+        }
+
+
+def heading_jump(fit: Fit) -> float:
+    """Largest heading change across a joint of the fitted chain [rad] (0 for a G1 chain)."""
+    segs = fit.path.segments
+    return max(
+        (abs(float(wrap_angle(b.heading - a.end_pose()[2]))) for a, b in zip(segs[:-1], segs[1:])),
+        default=0.0,
+    )
+
+
+def failure_reason(message: str) -> str:
+    """A short, countable reason from a routing error message."""
+    text = message.split(": ", 1)[-1]
+    for key, reason in (
+        ("needs a lane change", "lane change: no edge long enough"),
+        ("needs a change from lane", "lane change: no edge long enough"),
+        ("no route", "unconnected"),
+        ("no lane sequence", "no lane sequence"),
+        ("connection", "no connection"),
+    ):
+        if key in text:
+            return reason
+    return text[:60]
+
+
+def min_radius_for(vehicle: str | None, min_radius: float | None) -> float:
+    if min_radius is not None:
+        if not min_radius > 0:
+            raise ValueError(f"--min-radius {min_radius!r} must be positive")
+        return float(min_radius)
+    return float(preset(vehicle or "passenger").min_radius)
+
+
+def inspect_network(
+    path,
+    routes: int = 100,
+    seed: int = 0,
+    vehicle: str | None = "passenger",
+    min_radius: float | None = None,
+    lane_tol: float = DEFAULT_LANE_TOLERANCE,
+    junction_tol: float = DEFAULT_JUNCTION_TOLERANCE,
+    lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH,
+) -> Report:
+    """Draw ``routes`` seeded random routes, build and fit each, and report."""
+    start = time.perf_counter()
+    radius = min_radius_for(vehicle, min_radius)
+    net = RoadNetwork(path)
+    report = Report(str(path), net.lane_count, radius)
+    for edges in random_routes(net, routes, seed):
+        result = RouteResult(edges)
+        try:
+            result.route = build_route(net, edges, radius, lane_tol, junction_tol, lane_change_length)
+        except NetworkError as exc:
+            result.failure = failure_reason(str(exc))
+        report.results.append(result)
+    report.seconds = time.perf_counter() - start
+    return report
+
+
+def route_records(report: Report) -> list[dict]:
+    """Every route tried, for ``pathfleet net routes``: edges, polyline, and segments or the failure."""
+    out = []
+    for r in report.results:
+        rec = {"edges": list(r.edges)}
+        if r.polyline is not None:
+            rec["polyline"] = np.round(r.polyline.points, 4).tolist()
+            rec["junction"] = [bool(j) for j in r.polyline.junction]
+        if r.fit is None:
+            rec["failure"] = r.failure
+        else:
+            rec["segments"] = [
+                {"x": s.x, "y": s.y, "heading": s.heading, "length": s.length, "curvature": s.curvature}
+                for s in r.fit.path.segments
+            ]
+            rec["flags"] = [vars(f) for f in r.fit.flags]
+        out.append(rec)
+    return out
+
+
+def plot_report(report: Report, net_path, out_file) -> None:
+    """Draw the network's lanes in grey and each fitted route over them."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    net = RoadNetwork(net_path)
+    fig, ax = plt.subplots(figsize=(9, 9))
+    for edge in net.net.getEdges(withInternal=True):
+        for lane in edge.getLanes():
+            shape = np.asarray(lane.getShape())
+            ax.plot(shape[:, 0], shape[:, 1], color="0.8", lw=0.6)
+    for r in report.fitted:
+        s = np.linspace(0.0, r.fit.path.length, max(2, int(r.fit.path.length)))
+        x, y = r.fit.path.position(s)
+        ax.plot(x, y, lw=1.2, color="tab:red" if r.fit.flagged else None)
+    ax.set_aspect("equal")
+    ax.set_title(f"{Path(net_path).name}: {len(report.fitted)} fitted routes (red: flagged)")
+    fig.tight_layout()
+    fig.savefig(out_file, dpi=110)
+    plt.close(fig)

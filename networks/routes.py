@@ -1,0 +1,130 @@
+"""Routes: seeded random routes on the mutually reachable part of a network, SUMO route
+files, and :func:`build_route`, which turns an edge route into a fitted, annotated path."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path as FsPath
+
+import numpy as np
+
+from networks.fit import DEFAULT_JUNCTION_TOLERANCE, DEFAULT_LANE_TOLERANCE, Fit, fit_polyline
+from networks.sumo import DEFAULT_LANE_CHANGE_LENGTH, NetworkError, RoadNetwork, RoutePolyline
+
+
+def reachable_core(net: RoadNetwork) -> list[str]:
+    """The largest set of edges that can all reach each other (without turnarounds
+    unless the network allows them): the strongly connected component of the edge graph."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    ids = sorted(net.edges)
+    index = {e: i for i, e in enumerate(ids)}
+    rows, cols = [], []
+    for e, nxt in net.successors.items():
+        for n in nxt:
+            rows.append(index[e])
+            cols.append(index[n])
+    graph = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(ids), len(ids)))
+    _, labels = connected_components(graph, directed=True, connection="strong")
+    biggest = np.bincount(labels).argmax()
+    return [e for e, lab in zip(ids, labels) if lab == biggest]
+
+
+def random_routes(net: RoadNetwork, count: int, seed: int = 0) -> list[list[str]]:
+    """``count`` shortest routes between seeded random distinct edges of the reachable core."""
+    core = reachable_core(net)
+    if len(core) < 2:
+        raise NetworkError(f"{net.path}: fewer than two mutually reachable edges; no routes to draw")
+    rng = np.random.default_rng(seed)
+    routes = []
+    for _ in range(count):
+        o, d = rng.choice(len(core), 2, replace=False)
+        routes.append(net.shortest_route(core[o], core[d]))
+    return routes
+
+
+def read_route_file(net: RoadNetwork, path) -> list[list[str]]:
+    """Edge routes of a SUMO route file: ``<route edges=...>``, vehicles with routes, and
+    ``<trip from= to=>`` (routed here, avoiding turnarounds unless allowed)."""
+    import sumolib
+
+    file = FsPath(path)
+    if not file.is_file():
+        raise NetworkError(f"{file}: no such route file")
+    routes = []
+    try:
+        # sumolib yields a vehicle's nested <route> as a <route> of its own.
+        for elem in sumolib.xml.parse(str(file), ["route", "trip"]):
+            if elem.name == "route" and elem.hasAttribute("edges"):
+                routes.append(elem.edges.split())
+            elif elem.name == "trip":
+                routes.append(net.shortest_route(elem.getAttribute("attr_from"), elem.getAttribute("to")))
+    except NetworkError:
+        raise
+    except Exception as exc:
+        raise NetworkError(f"{file}: not a readable SUMO route file ({exc})") from None
+    if not routes:
+        raise NetworkError(f"{file}: no <route edges=...>, vehicle routes or <trip> elements")
+    return routes
+
+
+@dataclass
+class LaneStretch:
+    """Stations ``[start, end)`` [m] of a fitted path that follow one SUMO lane.
+
+    ``tl``/``link`` name the traffic light and link index of the connection an
+    internal lane belongs to (``""``/``-1`` if none).
+    """
+
+    start: float
+    end: float
+    lane: str
+    internal: bool
+    tl: str = ""
+    link: int = -1
+
+
+@dataclass
+class FittedRoute:
+    """A route fitted as a drivable chain, with the SUMO lane of each stretch."""
+
+    edges: list[str]
+    polyline: RoutePolyline
+    fit: Fit
+    stretches: list[LaneStretch]
+
+    @property
+    def path(self):
+        return self.fit.path
+
+
+def build_route(
+    net: RoadNetwork,
+    edges: list[str],
+    min_radius: float,
+    lane_tol: float = DEFAULT_LANE_TOLERANCE,
+    junction_tol: float = DEFAULT_JUNCTION_TOLERANCE,
+    lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH,
+) -> FittedRoute:
+    """Lanes, polyline and fit of one edge route; each lane's stretch mapped onto the fit.
+
+    A stretch starts where the first point of its lane projects onto the fitted
+    path (searched near the same share of the route's length).
+    """
+    poly = net.route_polyline(edges, lane_change_length)
+    fit = fit_polyline(poly.points, poly.junction, min_radius, lane_tol, junction_tol)
+    seg = np.hypot(*np.diff(poly.points, axis=0).T)
+    station = np.concatenate([[0.0], np.cumsum(seg)])
+    scale = fit.path.length / max(station[-1], 1e-9)
+    firsts = np.array([poly.points[s.start] for s in poly.stretches])
+    guess = np.array([station[s.start] for s in poly.stretches]) * scale
+    starts, _ = fit.path.project(firsts[:, 0], firsts[:, 1], s_last=guess, window=(20.0, 20.0))
+    starts[0] = 0.0
+    starts = np.maximum.accumulate(starts)
+    ends = np.append(starts[1:], fit.path.length)
+    stretches = [
+        LaneStretch(float(a), float(b), s.lane, s.internal, s.tl, s.link)
+        for a, b, s in zip(starts, ends, poly.stretches)
+    ]
+    return FittedRoute(list(edges), poly, fit, stretches)

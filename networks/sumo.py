@@ -1,0 +1,328 @@
+"""SUMO road networks: load a ``.net.xml`` and turn edge routes into driven lane polylines.
+
+A route is a list of edge ids, as in a SUMO ``.rou.xml``. The vehicle drives one lane
+per edge and the junction-internal lanes (ids starting ``:``) of the connections
+between them, following the network's real connections. Where the next connection
+leaves from another lane of the same edge, the polyline includes a lane change: a
+smooth S-curve over ``lane_change_length`` metres of the edge.
+
+What leaves this module is plain geometry (:class:`RoutePolyline`): points, which
+of them lie in junctions, and which SUMO lane and traffic-light link each stretch
+belongs to. sumolib objects stay inside.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import xml.sax
+from dataclasses import dataclass, field
+from pathlib import Path as FsPath
+
+import numpy as np
+
+
+class NetworkError(ValueError):
+    """Bad network input or an impossible route; the message names the item."""
+
+
+#: Default vehicle class for lane permissions.
+DEFAULT_VCLASS = "passenger"
+#: Lane changes use at least this much of an edge by default [m].
+DEFAULT_LANE_CHANGE_LENGTH = 10.0
+
+
+def load(path, with_internal: bool = True):
+    """Read a SUMO network with sumolib, internal lanes included.
+
+    Raises :class:`NetworkError` for a missing file, malformed XML or a network
+    without lanes.
+    """
+    import sumolib
+
+    file = FsPath(path)
+    if not file.is_file():
+        raise NetworkError(f"{file}: no such network file; give the path of a SUMO .net.xml")
+    try:
+        net = sumolib.net.readNet(str(file), withInternal=with_internal)
+    except xml.sax.SAXParseException as exc:
+        raise NetworkError(
+            f"{file}: malformed XML at line {exc.getLineNumber()}, column {exc.getColumnNumber()}: "
+            f"{exc.getMessage()}; regenerate it with netconvert"
+        ) from None
+    except Exception as exc:  # sumolib raises plain exceptions for broken content
+        raise NetworkError(f"{file}: not a readable SUMO network ({exc})") from None
+    if not net.getEdges(withInternal=False):
+        raise NetworkError(f"{file}: the network has no edges; is it a SUMO .net.xml?")
+    return net
+
+
+@dataclass
+class Stretch:
+    """A piece of a route polyline: points ``[start, stop)`` came from ``lane`` (``start`` may be
+    the joint point it shares with the previous stretch).
+
+    ``tl`` and ``link`` name the traffic light and its link index controlling the
+    connection an internal lane belongs to (``""`` and ``-1`` if none).
+    """
+
+    lane: str
+    start: int
+    stop: int
+    internal: bool
+    tl: str = ""
+    link: int = -1
+
+
+@dataclass
+class RoutePolyline:
+    """The polyline a vehicle drives along a route, with its provenance."""
+
+    edges: list[str]
+    points: np.ndarray  # (M, 2)
+    junction: np.ndarray  # (M,) bool: point lies on an internal lane
+    stretches: list[Stretch] = field(default_factory=list)
+    lane_changes: int = 0
+
+
+class RoadNetwork:
+    """A SUMO network seen by one vehicle class: its drivable lanes and connections.
+
+    Args:
+        path: the ``.net.xml``.
+        vclass: SUMO vehicle class whose permissions apply (``passenger`` for a car).
+        allow_turnarounds: whether routing may use turnaround (``t``) connections.
+    """
+
+    def __init__(self, path, vclass: str = DEFAULT_VCLASS, allow_turnarounds: bool = False):
+        self.path = FsPath(path)
+        self.net = load(path)
+        self.vclass = vclass
+        self.allow_turnarounds = allow_turnarounds
+        self.edges = {
+            e.getID(): e
+            for e in self.net.getEdges(withInternal=False)
+            if e.getFunction() == "" and any(lane.allows(vclass) for lane in e.getLanes())
+        }
+        if not self.edges:
+            raise NetworkError(f"{self.path}: no lanes allow vehicle class {vclass!r}; nothing to drive")
+        self._lengths: dict[str, float] = {}
+        # Edge graph: successor edges reachable through an allowed lane-to-lane connection.
+        self.successors: dict[str, list[str]] = {}
+        for eid, edge in self.edges.items():
+            nxt = []
+            for to, conns in edge.getOutgoing().items():
+                if to.getID() in self.edges and any(self._usable(c) for c in conns):
+                    nxt.append(to.getID())
+            self.successors[eid] = sorted(set(nxt))
+
+    def _usable(self, conn) -> bool:
+        if not (conn.getFromLane().allows(self.vclass) and conn.getToLane().allows(self.vclass)):
+            return False
+        return self.allow_turnarounds or conn.getDirection() != "t"
+
+    @property
+    def lane_count(self) -> int:
+        return sum(1 for e in self.edges.values() for lane in e.getLanes() if lane.allows(self.vclass))
+
+    def edge(self, eid: str):
+        try:
+            return self.edges[eid]
+        except KeyError:
+            known = self.net.hasEdge(eid)
+            why = f"does not allow {self.vclass!r}" if known else "is not in the network"
+            raise NetworkError(f"{self.path}: edge {eid!r} {why}; check the route's edge ids") from None
+
+    # -- routing ---------------------------------------------------------------------
+
+    def edge_length(self, eid: str) -> float:
+        """Drawn length of an edge's first allowed lane [m] (the length attribute is unreliable)."""
+        if eid not in self._lengths:
+            lane = next(lane for lane in self.edges[eid].getLanes() if lane.allows(self.vclass))
+            self._lengths[eid] = polyline_length(lane.getShape())
+        return self._lengths[eid]
+
+    def shortest_route(self, origin: str, destination: str) -> list[str]:
+        """Shortest edge route by drawn length, without turnarounds unless allowed."""
+        self.edge(origin), self.edge(destination)
+        dist, prev = {origin: 0.0}, {}
+        heap = [(0.0, origin)]
+        while heap:
+            d, eid = heapq.heappop(heap)
+            if eid == destination:
+                break
+            if d > dist.get(eid, math.inf):
+                continue
+            for nxt in self.successors[eid]:
+                nd = d + self.edge_length(nxt)
+                if nd < dist.get(nxt, math.inf):
+                    dist[nxt], prev[nxt] = nd, eid
+                    heapq.heappush(heap, (nd, nxt))
+        if destination not in dist:
+            raise NetworkError(
+                f"{self.path}: no route from edge {origin!r} to {destination!r} for {self.vclass!r}"
+                + ("" if self.allow_turnarounds else " without turnarounds")
+            )
+        route = [destination]
+        while route[-1] != origin:
+            route.append(prev[route[-1]])
+        return route[::-1]
+
+    # -- lanes -----------------------------------------------------------------------
+
+    def _connections(self, from_edge: str, to_edge: str):
+        edge = self.edge(from_edge)
+        target = self.edge(to_edge)
+        conns = [c for c in edge.getOutgoing().get(target, []) if self._usable(c)]
+        if not conns:
+            raise NetworkError(
+                f"{self.path}: edge {from_edge!r} has no {self.vclass!r} connection to {to_edge!r}"
+                + ("" if self.allow_turnarounds else " (turnarounds excluded)")
+            )
+        return conns
+
+    def plan_lanes(self, edges: list[str], lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH):
+        """Lane per edge and connection per junction with the fewest lane changes.
+
+        Returns ``(arrive, leave, conns)``: the lane index the vehicle arrives on and
+        leaves from on each edge, and the connection used after each edge but the last.
+        Dynamic programming over (edge, arrival lane), cost = lanes crossed; a change
+        needs ``lane_change_length`` metres of edge per lane crossed.
+        """
+        for eid in edges:
+            self.edge(eid)
+        n = len(edges)
+        allowed = [
+            [lane.getIndex() for lane in self.edges[e].getLanes() if lane.allows(self.vclass)] for e in edges
+        ]
+        conns = [self._connections(edges[i], edges[i + 1]) for i in range(n - 1)]
+        # best[i][lane] = (cost from arriving on `lane` of edge i to the end, choice)
+        best = [dict() for _ in range(n)]
+        for lane in allowed[-1]:
+            best[-1][lane] = (0, None)
+        room = [
+            polyline_length(self.edges[e].getLanes()[allowed[i][0]].getShape()) for i, e in enumerate(edges)
+        ]
+        for i in range(n - 2, -1, -1):
+            for arrive in allowed[i]:
+                options = []
+                for c in conns[i]:
+                    leave, nxt = c.getFromLane().getIndex(), c.getToLane().getIndex()
+                    change = abs(leave - arrive)
+                    # On the first edge the start lane is free; elsewhere a change needs room.
+                    if i > 0 and change * lane_change_length > room[i]:
+                        continue
+                    if leave in allowed[i] and nxt in best[i + 1]:
+                        options.append((change + best[i + 1][nxt][0], leave, c))
+                if options:
+                    cost, leave, c = min(options, key=lambda o: (o[0], o[1] != arrive))
+                    best[i][arrive] = (cost, (leave, c))
+        start = [lane for lane in allowed[0] if lane in best[0]]
+        if not start:
+            raise NetworkError(
+                f"{self.path}: route {edges[0]!r} .. {edges[-1]!r} needs a lane change but no edge on the "
+                f"way is {lane_change_length:.0f} m long per lane to change"
+            )
+        lane = min(start, key=lambda la: best[0][la][0])
+        # The start lane is chosen freely, so no change is needed on the first edge.
+        arrive, leave, used = [], [], []
+        for i in range(n):
+            arrive.append(lane)
+            choice = best[i][lane][1]
+            if choice is None:
+                leave.append(lane)
+                break
+            out, c = choice
+            leave.append(out)
+            used.append(c)
+            lane = c.getToLane().getIndex()
+        return arrive, leave, used
+
+    def route_polyline(self, edges: list[str], lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH):
+        """The polyline driven along ``edges``: lanes, lane changes and internal lanes."""
+        arrive, leave, conns = self.plan_lanes(edges, lane_change_length)
+        points, junction, stretches = [], [], []
+        changes = 0
+
+        def add(shape, lane_id, internal, tl="", link=-1):
+            shape = [tuple(p[:2]) for p in shape]
+            first = len(points)
+            if points and np.hypot(shape[0][0] - points[-1][0], shape[0][1] - points[-1][1]) < 1e-9:
+                shape = shape[1:]  # the joint point is shared with the previous stretch
+                first -= 1
+            if not shape:
+                return
+            stretches.append(Stretch(lane_id, first, len(points) + len(shape), internal, tl, link))
+            points.extend(shape)
+            junction.extend([internal] * len(shape))
+
+        for i, eid in enumerate(edges):
+            lanes = self.edges[eid].getLanes()
+            a, b = lanes[arrive[i]], lanes[leave[i]]
+            if a.getIndex() == b.getIndex():
+                add(a.getShape(), a.getID(), False)
+            else:
+                changes += abs(a.getIndex() - b.getIndex())
+                length = polyline_length(a.getShape())
+                need = lane_change_length * abs(a.getIndex() - b.getIndex())
+                if length < need:
+                    raise NetworkError(
+                        f"{self.path}: route needs a change from lane {a.getID()!r} to {b.getID()!r} "
+                        f"over {need:.0f} m, but edge {eid!r} is only {length:.1f} m long"
+                    )
+                first, middle, last = lane_change(a.getShape(), b.getShape(), need)
+                add(first, a.getID(), False)
+                add(middle, b.getID(), False)
+                add(last, b.getID(), False)
+            if i < len(conns):
+                c = conns[i]
+                via = c.getViaLaneID()
+                tl, link = c.getTLSID() or "", c.getTLLinkIndex()
+                while via:
+                    vlane = self.net.getLane(via)
+                    add(vlane.getShape(), via, True, tl, link)
+                    onward = [
+                        o for o in vlane.getOutgoing() if o.getToLane().getID() == c.getToLane().getID()
+                    ]
+                    via = onward[0].getViaLaneID() if onward else ""
+        pts = np.asarray(points, dtype=float)
+        return RoutePolyline(list(edges), pts, np.asarray(junction, dtype=bool), stretches, changes)
+
+
+def polyline_length(shape) -> float:
+    pts = np.asarray(shape, dtype=float)[:, :2]
+    return float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
+
+
+def _resample(shape, stations):
+    """Points at arc-length ``stations`` along a polyline (clamped to its ends)."""
+    pts = np.asarray(shape, dtype=float)[:, :2]
+    seg = np.hypot(*np.diff(pts, axis=0).T)
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    stations = np.clip(stations, 0.0, cum[-1])
+    return np.column_stack([np.interp(stations, cum, pts[:, 0]), np.interp(stations, cum, pts[:, 1])])
+
+
+def lane_change(shape_from, shape_to, length, samples_per_m: float = 1.0):
+    """Split a lane change over ``length`` metres centred on the edge into three polylines.
+
+    Before the change the vehicle follows ``shape_from``; over the change it blends
+    to ``shape_to`` with the smooth weight ``(1 - cos(pi*u))/2`` (tangent at both
+    ends); after, it follows ``shape_to``.
+    """
+    total = polyline_length(shape_from)
+    start = 0.5 * (total - length)
+    stations = np.linspace(start, start + length, max(8, int(length * samples_per_m) + 1))
+    u = (stations - start) / length
+    weight = 0.5 * (1.0 - np.cos(np.pi * u))
+    scale = polyline_length(shape_to) / max(total, 1e-9)
+    blend = (1 - weight)[:, None] * _resample(shape_from, stations) + weight[:, None] * _resample(
+        shape_to, stations * scale
+    )
+    pts_from = np.asarray(shape_from, dtype=float)[:, :2]
+    pts_to = np.asarray(shape_to, dtype=float)[:, :2]
+    cum_from = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts_from, axis=0).T))])
+    cum_to = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts_to, axis=0).T))]) / max(scale, 1e-9)
+    first = [*pts_from[cum_from < start - 1e-6]]
+    last = [*pts_to[cum_to > start + length + 1e-6]]
+    return first, [*blend], last

@@ -1,0 +1,288 @@
+"""SUMO networks as drivable line/arc routes (issue: networks), checked independently."""
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+from fleet.path import wrap_angle
+from fleet.vehicle import preset
+from networks.fit import allowances, fit_polyline, point_tolerance
+from networks.inspect import inspect_network
+from networks.routes import build_route, random_routes, read_route_file
+from networks.sumo import NetworkError, RoadNetwork
+
+DATA = Path(__file__).resolve().parents[1] / "networks" / "data"
+BUNDLED = {name: DATA / f"{name}.net.xml" for name in ("grid", "spider", "curvy")}
+R_CAR = preset("passenger").min_radius
+
+
+def sumo_net(name):
+    import sumo
+
+    return Path(sumo.SUMO_HOME) / "tools" / "game" / name / "osm.net.xml"
+
+
+def dense(points, spacing):
+    out = [points[0]]
+    for a, b in zip(points[:-1], points[1:]):
+        k = max(1, int(math.ceil(np.hypot(*(b - a)) / spacing)))
+        u = np.arange(1, k + 1) / k
+        out.extend(a + u[:, None] * (b - a))
+    return np.asarray(out)
+
+
+def check_route(points, junction, fit, min_radius, flagged):
+    """The issue's independent check: G1 joints, curvature bound, deviations both ways."""
+    segs = fit.path.segments
+    for a, b in zip(segs[:-1], segs[1:]):
+        x, y, h = a.end_pose()
+        assert math.hypot(b.x - x, b.y - y) < 1e-9
+        assert abs(float(wrap_angle(b.heading - h))) < 1e-9
+    assert np.all(np.abs(fit.path.curvatures) <= (1 + 1e-9) / min_radius)
+    if flagged:
+        return
+    spacing = 0.005
+    s = np.arange(0.0, fit.path.length, spacing)
+    chain = np.column_stack(fit.path.position(np.append(s, fit.path.length)))
+    poly = dense(points, spacing)
+    tol = point_tolerance(points, junction, 0.05, 2.0, 3.0)
+    allow, _ = allowances(points, tol, min_radius)
+    # allowance of every dense polyline point: the larger of its chord's two ends
+    chord_allow = np.maximum(allow[:-1], allow[1:])
+    per_point = [chord_allow[0]]
+    for i, (a, b) in enumerate(zip(points[:-1], points[1:])):
+        per_point.extend([chord_allow[i]] * max(1, int(math.ceil(np.hypot(*(b - a)) / spacing))))
+    per_point = np.asarray(per_point)
+    d_poly, _ = cKDTree(chain).query(poly)
+    assert np.all(d_poly <= per_point + spacing)
+    d_chain, nearest = cKDTree(poly).query(chain)
+    assert np.all(d_chain <= per_point[nearest] + spacing)
+
+
+@pytest.mark.parametrize("name", ["grid", "spider", "curvy", "DRT"])
+def test_every_fitted_route_passes_the_independent_check(name):
+    path = BUNDLED.get(name) or sumo_net(name)
+    net = RoadNetwork(path)
+    checked = 0
+    for edges in random_routes(net, 40, seed=3):
+        try:
+            route = build_route(net, edges, R_CAR)
+        except NetworkError:
+            continue
+        check_route(route.polyline.points, route.polyline.junction, route.fit, R_CAR, route.fit.flagged)
+        checked += 1
+    assert checked >= 39
+
+
+@pytest.mark.parametrize("name", ["grid", "spider", "curvy", "DRT"])
+def test_inspect_produces_99_percent_and_flags_at_most_10_percent(name):
+    path = BUNDLED.get(name) or sumo_net(name)
+    summary = inspect_network(path, routes=1000, seed=0, vehicle="passenger").summary()
+    assert summary["routes_tried"] == 1000
+    assert summary["routes_fitted"] >= 990
+    assert summary["routes_flagged"] <= 100
+    assert sum(summary["failures"].values()) == 1000 - summary["routes_fitted"]
+    assert sum(summary["flagged_by_cause"].values()) == summary["routes_flagged"]
+    assert summary["max_heading_jump_rad"] < 1e-9
+    assert summary["max_curvature_per_m"] <= 1 / R_CAR + 1e-9
+
+
+def test_a10kw_flags_are_counted_by_cause():
+    summary = inspect_network(sumo_net("A10KW"), routes=300, seed=0).summary()
+    assert summary["routes_fitted"] + sum(summary["failures"].values()) == 300
+    assert set(summary["flagged_by_cause"]) <= {"hairpin", "tight-junction", "s-bend"}
+    assert summary["routes_flagged"] > 0  # a hard network: tiny drivable parts, hairpins
+
+
+def test_fit_follows_a_sampled_circle_within_tolerance_and_radius():
+    theta = np.linspace(0, np.pi, 60)
+    points = np.column_stack([20 * np.cos(theta), 20 * np.sin(theta)])
+    fit = fit_polyline(points, min_radius=5.0)
+    assert not fit.flagged
+    check_route(points, np.zeros(len(points), bool), fit, 5.0, False)
+    # the chain's length matches the sampled arc's to within the sagitta effects
+    assert abs(fit.path.length - 20 * np.pi) < 0.05
+
+
+def test_a_sharp_lane_corner_gets_the_unavoidable_cut_and_no_more():
+    corner = np.array([[0.0, 0.0], [30.0, 0.0], [30.0, 30.0]])
+    fit = fit_polyline(corner, min_radius=5.0)
+    cut = 5.0 * (1 / math.cos(math.pi / 4) - 1)
+    assert not fit.flagged
+    assert cut < fit.max_lane_deviation <= cut + 0.05
+    # it turns about as tight as allowed: the 5 cm tolerance leaves a slightly wider arc
+    assert 0.95 / 5.0 < fit.max_curvature <= 1 / 5.0
+
+
+def test_an_undrivable_s_bend_is_still_produced_and_flagged():
+    s_bend = np.array([[0.0, 0.0], [20.0, 0.0], [21.0, 3.0], [41.0, 3.0]])
+    fit = fit_polyline(s_bend, min_radius=5.0)
+    assert fit.flagged and fit.flags[0].cause == "s-bend" and fit.flags[0].excess_m > 0
+    check_route(s_bend, np.zeros(4, bool), fit, 5.0, True)  # G1 and drivable all the same
+
+
+def test_routing_avoids_turnarounds_unless_asked():
+    net = RoadNetwork(BUNDLED["grid"])
+    back = {}
+    for allow in (False, True):
+        net = RoadNetwork(BUNDLED["grid"], allow_turnarounds=allow)
+        route = net.shortest_route("A0A1", "A1A0")
+        back[allow] = route
+        for a, b in zip(route[:-1], route[1:]):
+            dirs = {c.getDirection() for c in net._connections(a, b)}
+            assert allow or "t" not in dirs
+    assert back[True] == ["A0A1", "A1A0"]
+    assert len(back[False]) > 2
+
+
+def test_lane_changes_become_smooth_s_curves():
+    net = RoadNetwork(BUNDLED["grid"])
+    changed = None
+    for edges in random_routes(net, 200, seed=5):
+        poly = net.route_polyline(edges)
+        if poly.lane_changes:
+            changed = build_route(net, edges, R_CAR)
+            break
+    assert changed is not None
+    lanes = [s.lane for s in changed.stretches if not s.internal]
+    assert len(set(lane.rsplit("_", 1)[0] for lane in lanes)) < len(lanes)  # one edge, two lanes
+    check_route(changed.polyline.points, changed.polyline.junction, changed.fit, R_CAR, changed.fit.flagged)
+
+
+def test_stretches_map_lanes_and_signals_onto_the_fitted_path():
+    net = RoadNetwork(BUNDLED["grid"])
+    route = build_route(net, ["A0A1", "A1A2", "A2A3"], R_CAR)
+    assert route.polyline.lane_changes == 0  # a blend stretch lies between two lanes
+    starts = [s.start for s in route.stretches]
+    assert starts[0] == 0 and np.all(np.diff(starts) >= 0) and route.stretches[-1].end == route.path.length
+    signals = [s for s in route.stretches if s.tl]
+    assert signals and all(s.internal and s.link >= 0 for s in signals)
+    for s in route.stretches:  # each stretch's middle lies on its lane
+        if s.end - s.start > 1.0 and not s.internal:
+            x, y = route.path.position(0.5 * (s.start + s.end))
+            lane = net.net.getLane(s.lane)
+            _, dist = lane.getClosestLanePosAndDist((float(x), float(y)))
+            assert dist < 2.0
+
+
+def test_route_files_routes_vehicles_and_trips(tmp_path):
+    net = RoadNetwork(BUNDLED["grid"])
+    file = tmp_path / "r.rou.xml"
+    file.write_text(
+        '<routes><route id="r0" edges="A0A1 A1A2"/>'
+        '<vehicle id="v" depart="0"><route edges="B0B1 B1B2"/></vehicle>'
+        '<trip id="t" depart="0" from="A0A1" to="C3C2"/></routes>'
+    )
+    routes = read_route_file(net, file)
+    assert routes[0] == ["A0A1", "A1A2"] and routes[1] == ["B0B1", "B1B2"]
+    assert routes[2][0] == "A0A1" and routes[2][-1] == "C3C2"
+
+
+def pathfleet(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "fleet.cli", *args], capture_output=True, text=True, check=False
+    )
+
+
+def footpath_net(tmp_path):
+    """A real two-node network whose only lane is a footpath, built with netconvert."""
+    import sumo
+
+    (tmp_path / "n.nod.xml").write_text(
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="50" y="0"/></nodes>'
+    )
+    (tmp_path / "e.edg.xml").write_text('<edges><edge id="ab" from="a" to="b" allow="pedestrian"/></edges>')
+    out = tmp_path / "walk.net.xml"
+    subprocess.run(
+        [
+            str(Path(sumo.SUMO_HOME) / "bin" / "netconvert"),
+            "-n",
+            str(tmp_path / "n.nod.xml"),
+            "-e",
+            str(tmp_path / "e.edg.xml"),
+            "-o",
+            str(out),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    return out
+
+
+def test_bad_inputs_name_the_item_and_exit_2(tmp_path):
+    bad_xml = tmp_path / "bad.net.xml"
+    bad_xml.write_text('<net version="1.20"><edge id="a" function="normal"><lane id="a_0"')
+    cases = [
+        ([str(tmp_path / "missing.net.xml")], "no such network file"),
+        ([str(bad_xml)], "malformed XML"),
+    ]
+    for args, message in cases:
+        out = pathfleet("net", "inspect", *args, "--routes", "5")
+        assert out.returncode == 2 and message in out.stderr and "Traceback" not in out.stderr
+    walkway = footpath_net(tmp_path)
+    with pytest.raises(NetworkError, match="no lanes allow vehicle class 'passenger'"):
+        RoadNetwork(walkway)
+    net = RoadNetwork(BUNDLED["grid"])
+    with pytest.raises(NetworkError, match="edge 'nope' is not in the network"):
+        net.route_polyline(["A0A1", "nope"])
+    with pytest.raises(NetworkError, match="has no 'passenger' connection"):
+        net.route_polyline(["A0A1", "C3C2"])
+
+
+def test_net_routes_json_lets_anyone_check_a_fit(tmp_path):
+    out_file = tmp_path / "routes.json"
+    out = pathfleet(
+        "net", "routes", str(BUNDLED["spider"]), "--routes", "5", "--seed", "2", "--out", str(out_file)
+    )
+    assert out.returncode == 0, out.stderr
+    records = json.loads(out_file.read_text())
+    assert len(records) == 5
+    for rec in records:
+        assert rec["edges"] and len(rec["polyline"]) == len(rec["junction"])
+        seg = rec["segments"]
+        assert all({"x", "y", "heading", "length", "curvature"} <= set(s) for s in seg)
+        assert abs(seg[0]["x"] - rec["polyline"][0][0]) < 1.0
+
+
+def test_net_inspect_json_and_plot(tmp_path):
+    out = pathfleet("net", "inspect", str(BUNDLED["grid"]), "--routes", "20", "--json")
+    summary = json.loads(out.stdout)
+    keys = {
+        "routes_tried",
+        "routes_fitted",
+        "routes_flagged",
+        "failures",
+        "max_lane_deviation_m",
+        "max_junction_deviation_m",
+        "max_heading_jump_rad",
+        "max_curvature_per_m",
+        "segments_per_km",
+        "seconds",
+    }
+    assert keys <= set(summary) and summary["routes_tried"] == 20
+    png = tmp_path / "net.png"
+    out = pathfleet("net", "plot", str(BUNDLED["grid"]), "--routes", "5", "--out", str(png))
+    assert out.returncode == 0 and png.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_highway_racetrack_lanes_are_exact():
+    from networks.highway import lane_segments, loop_route, make_road, route_lanes, route_path
+
+    road = make_road("racetrack-v0")
+    route = loop_route(road)
+    lanes = route_lanes(road, route)
+    segments = [seg for lane in lanes for seg in lane_segments(lane)]
+    assert abs(sum(s.length for s in segments) - sum(lane.length for lane in lanes)) < 1e-12
+    for lane, seg in zip(lanes, segments):
+        for s in np.linspace(0.0, lane.length, 9):
+            x, y = seg.position(s)
+            assert np.hypot(*(lane.position(s, 0.0) - np.array([x, y]))) < 1e-9
+            assert abs(wrap_angle(lane.heading_at(s) - seg.heading_at(s))) < 1e-12
+    lap = route_path(road, route)
+    assert abs(lap.length - sum(lane.length for lane in lanes)) / lap.length < 0.01
