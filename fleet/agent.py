@@ -99,6 +99,7 @@ class AgentParams:
             curves, so that steering corrections have grip to work with.
         curvature_bias: a disturbance the plant adds to every command [1/m], such
             as a steering trim error; the controller does not know it.
+        error_bound: the allowed distance from the path [m]; steps beyond it count.
     """
 
     vmax: np.ndarray
@@ -116,6 +117,7 @@ class AgentParams:
     friction_circle: np.ndarray
     lateral_margin: np.ndarray
     curvature_bias: np.ndarray
+    error_bound: np.ndarray
 
     @classmethod
     def broadcast(
@@ -135,6 +137,7 @@ class AgentParams:
         friction_circle=False,
         lateral_margin=0.05,
         curvature_bias=0.0,
+        error_bound=np.inf,
         **overrides,
     ) -> AgentParams:
         """Parameters for ``n`` agents from scalars or ``(n,)`` arrays, with a vehicle preset."""
@@ -155,6 +158,7 @@ class AgentParams:
             friction_circle=friction_circle,
             lateral_margin=lateral_margin,
             curvature_bias=curvature_bias,
+            error_bound=error_bound,
         )
         values.update(overrides)
         out = {}
@@ -166,7 +170,7 @@ class AgentParams:
         for f in fields(cls):
             dtype = bool if f.name == "friction_circle" else float
             arr = np.broadcast_to(np.asarray(values[f.name], dtype=dtype), (n,)).copy()
-            if dtype is float and not np.all(np.isfinite(arr)):
+            if dtype is float and f.name != "error_bound" and not np.all(np.isfinite(arr)):
                 raise ValueError(f"agent parameter {f.name} has non-finite values; give finite numbers")
             out[f.name] = arr
         for name in ("vmax", "amaxlat", "amaxlon", "mass", "wheelbase", "max_steer", "max_steer_rate"):
@@ -325,10 +329,12 @@ class AgentBatch:
         )
         return bound.time_of_agent
 
-    def initial_state(self, lateral_offset=0.0, heading_offset=0.0, speed=None) -> AgentState:
-        """Agents at the start of their paths, optionally displaced left by ``lateral_offset`` [m]."""
-        first = self.packed.first[self.path_of_agent]
-        x0, y0, h0 = self.packed.pose(first, self.packed.s0[first])
+    def initial_state(self, lateral_offset=0.0, heading_offset=0.0, speed=None, station=0.0) -> AgentState:
+        """Agents at ``station`` [m] along their paths (default the start), optionally
+        displaced left by ``lateral_offset`` [m]."""
+        station = np.clip(np.broadcast_to(np.asarray(station, float), (self.n,)), 0.0, self.end_station)
+        first = self.packed.locate(self.packed.first[self.path_of_agent], station)
+        x0, y0, h0 = self.packed.pose(first, station)
         x = x0 - np.sin(h0) * lateral_offset
         y = y0 + np.cos(h0) * lateral_offset
         heading = h0 + heading_offset
@@ -427,13 +433,26 @@ class AgentBatch:
         e = nav.e + half * np.sin(nav.heading_error) + 0.5 * half * half * rel * np.cos(nav.heading_error)
         return e, nav.heading_error + half * rel
 
-    def step(self, state: AgentState) -> tuple[AgentState, StepInfo]:
-        """Advance every agent by one control period."""
+    def step(self, state: AgentState, active=None, speed_cap=None) -> tuple[AgentState, StepInfo]:
+        """Advance every agent by one control period.
+
+        ``active`` (optional mask) holds back agents that have not departed;
+        ``speed_cap`` [m/s] (optional) caps each agent's end-of-step speed, for gaps
+        and signals. A cap below what braking at ``amaxlon`` can reach is met as
+        closely as that allows.
+        """
         p, c = self.params, self.controller
         dt = c.dt
-        active = ~state.arrived
+        active = ~state.arrived if active is None else active & ~state.arrived
 
         v_new, ds, moving_time = self.speed_command(state)
+        if speed_cap is not None:
+            floor = np.maximum(state.v - p.amaxlon * dt, 0.0)
+            capped = np.maximum(np.minimum(v_new, speed_cap), floor)
+            limited = capped < v_new
+            v_new = np.where(limited, capped, v_new)
+            ds = np.where(limited, 0.5 * (state.v + v_new) * dt, ds)
+            moving_time = np.where(limited, dt, moving_time)
         accel = (v_new - state.v) / moving_time
         v_steer = v_new if c.planner == "thesis" else ds / moving_time
         rho = self.feedforward_curvature(state, ds)

@@ -83,6 +83,7 @@ class LaneStretch:
     internal: bool
     tl: str = ""
     link: int = -1
+    from_lane: str = ""
 
 
 @dataclass
@@ -124,7 +125,7 @@ def build_route(
     starts = np.maximum.accumulate(starts)
     ends = np.append(starts[1:], fit.path.length)
     stretches = [
-        LaneStretch(float(a), float(b), s.lane, s.internal, s.tl, s.link)
+        LaneStretch(float(a), float(b), s.lane, s.internal, s.tl, s.link, s.from_lane)
         for a, b, s in zip(starts, ends, poly.stretches)
     ]
     return FittedRoute(list(edges), poly, fit, stretches)

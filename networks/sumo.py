@@ -44,7 +44,7 @@ def load(path, with_internal: bool = True):
     if not file.is_file():
         raise NetworkError(f"{file}: no such network file; give the path of a SUMO .net.xml")
     try:
-        net = sumolib.net.readNet(str(file), withInternal=with_internal)
+        net = sumolib.net.readNet(str(file), withInternal=with_internal, withPrograms=True)
     except xml.sax.SAXParseException as exc:
         raise NetworkError(
             f"{file}: malformed XML at line {exc.getLineNumber()}, column {exc.getColumnNumber()}: "
@@ -72,6 +72,7 @@ class Stretch:
     internal: bool
     tl: str = ""
     link: int = -1
+    from_lane: str = ""  # on a lane change: the lane being left (the vehicle spans both)
 
 
 @dataclass
@@ -244,15 +245,15 @@ class RoadNetwork:
         points, junction, stretches = [], [], []
         changes = 0
 
-        def add(shape, lane_id, internal, tl="", link=-1):
+        def add(shape, lane_id, internal, tl="", link=-1, from_lane=""):
             shape = [tuple(p[:2]) for p in shape]
             first = len(points)
             if points and np.hypot(shape[0][0] - points[-1][0], shape[0][1] - points[-1][1]) < 1e-9:
                 shape = shape[1:]  # the joint point is shared with the previous stretch
                 first -= 1
-            if not shape:
+            if not shape and not points:
                 return
-            stretches.append(Stretch(lane_id, first, len(points) + len(shape), internal, tl, link))
+            stretches.append(Stretch(lane_id, first, len(points) + len(shape), internal, tl, link, from_lane))
             points.extend(shape)
             junction.extend([internal] * len(shape))
 
@@ -272,7 +273,7 @@ class RoadNetwork:
                     )
                 first, middle, last = lane_change(a.getShape(), b.getShape(), need)
                 add(first, a.getID(), False)
-                add(middle, b.getID(), False)
+                add(middle, b.getID(), False, from_lane=a.getID())
                 add(last, b.getID(), False)
             if i < len(conns):
                 c = conns[i]

@@ -1,0 +1,47 @@
+"""Traces in SUMO's floating car data (FCD) format, for sumo-gui and SUMO's tools.
+
+SUMO's FCD output is ``<fcd-export><timestep time=".."><vehicle id=".." x=".." y=".."
+angle=".." type=".." speed=".." pos=".." lane=".." slope="0"/>...``, with the angle in
+degrees clockwise from north (navigation convention).
+"""
+
+from __future__ import annotations
+
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+
+def sumo_angle(heading):
+    """SUMO's vehicle angle [deg]: clockwise from north, from a heading counter-clockwise from east."""
+    return np.mod(90.0 - np.degrees(heading), 360.0)
+
+
+def write_fcd(path, trace: dict, fleet, vehicle_type: str = "passenger") -> int:
+    """Write a fleet trace (from :meth:`Fleet.run` with ``trace_agents``) as FCD XML.
+
+    Agents are written only while on the road. Returns the number of vehicle rows.
+    """
+    agents = trace["agents"]
+    inv = {v: k for k, v in fleet.lane_ids.items()}
+    rows = 0
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write('<?xml version="1.0" encoding="UTF-8"?>\n<fcd-export>\n')
+        for i, t in enumerate(trace["t"]):
+            fh.write(f'    <timestep time="{t:.2f}">\n')
+            for j, agent in enumerate(agents):
+                if not trace["on_road"][i, j]:
+                    continue
+                k = trace["stretch"][i, j]
+                lane = inv[int(fleet.stretch_lane[k])]
+                pos = trace["s"][i, j] - fleet.stretch_start[k] + fleet.stretch_offset[k]
+                x, y = trace["x"][i, j], trace["y"][i, j]
+                fh.write(
+                    f'        <vehicle id="{int(agent)}" x="{x:.2f}" y="{y:.2f}" '
+                    f'angle="{sumo_angle(trace["heading"][i, j]):.2f}" type={quoteattr(vehicle_type)} '
+                    f'speed="{trace["v"][i, j]:.2f}" pos="{pos:.2f}" lane={quoteattr(lane)} slope="0.00"/>\n'
+                )
+                rows += 1
+            fh.write("    </timestep>\n")
+        fh.write("</fcd-export>\n")
+    return rows

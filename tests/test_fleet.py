@@ -1,0 +1,158 @@
+"""The fleet: many agents on a SUMO network, gaps, signals, collisions, metrics, FCD."""
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fleet.agent import AgentBatch, AgentParams, Controller, simulate
+from fleet.fcd import sumo_angle, write_fcd
+from fleet.fleet import Fleet, RouteGeometry, SignalPlan, gipps_speed
+from fleet.vehicle import preset
+from networks.routes import build_route, random_routes
+from networks.sumo import RoadNetwork
+
+GRID = Path(__file__).resolve().parents[1] / "networks" / "data" / "grid.net.xml"
+R_CAR = preset("passenger").min_radius
+
+
+@pytest.fixture(scope="module")
+def grid():
+    net = RoadNetwork(GRID)
+    routes = [
+        RouteGeometry.from_route(build_route(net, e, R_CAR), net) for e in random_routes(net, 12, seed=4)
+    ]
+    return net, routes
+
+
+def car_params(n, **kw):
+    base = dict(
+        vmax=13.9,
+        amaxlat=3.0,
+        amaxlon=3.0,
+        k_path=3000.0,
+        k_heading=4500.0,
+        mass=1500.0,
+        vehicle_preset="passenger",
+        error_bound=0.5,
+    )
+    base.update(kw)
+    return AgentParams.broadcast(n, **base)
+
+
+def test_a_fleet_of_one_drives_exactly_like_the_single_agent(grid):
+    _, routes = grid
+    route = routes[0]
+    fleet = Fleet([route], [0], car_params(1), Controller(dt=0.1))
+    result = fleet.run(200.0, trace_agents=[0])
+    batch = AgentBatch([route.path], [0], car_params(1), Controller(dt=0.1))
+    _, trace = simulate(batch, batch.initial_state(), 200.0, trace_agents=[0])
+    n = result.trace["x"].shape[0]
+    assert n == trace.x.shape[0] - 1  # the single-agent trace also holds the initial state
+    assert np.max(np.abs(result.trace["x"][:, 0] - trace.x[1:, 0])) <= 1e-12
+    assert np.max(np.abs(result.trace["y"][:, 0] - trace.y[1:, 0])) <= 1e-12
+    assert result.columns["completed"][0]
+
+
+def test_dense_traffic_with_signals_has_no_collisions(grid):
+    net, routes = grid
+    n = 160
+    fleet = Fleet(
+        routes,
+        np.arange(n) % len(routes),
+        car_params(n),
+        Controller(dt=0.1),
+        depart=np.arange(n) * 0.6,
+        signals=SignalPlan.from_network(net.net),
+    )
+    result = fleet.run(300.0, trace_agents=np.arange(n))
+    cols = result.columns
+    assert result.collision_events == 0 and cols["collisions"].sum() == 0
+    assert cols["completed"].sum() >= 60
+    # the agents did share lanes and did meet red lights: many stood still on the road
+    stood = (result.trace["v"] < 0.05) & result.trace["on_road"]
+    assert stood.any(axis=0).sum() >= 40
+    done = cols["completed"]
+    assert np.all(cols["time_ratio"][done] >= 1.0 - 1e-6)
+
+
+def test_leaders_match_an_all_pairs_search(grid):
+    net, routes = grid
+    n = 80
+    fleet = Fleet(
+        routes,
+        np.arange(n) % len(routes),
+        car_params(n),
+        Controller(dt=0.1),
+        depart=np.arange(n) * 0.8,
+        signals=SignalPlan.from_network(net.net),
+    )
+    state = fleet.initial_state()
+    for _ in range(400):
+        state = fleet.step(state)
+    on = state.departed & ~state.agents.arrived
+    _, gap = fleet.speed_caps(state, on)
+    k = state.stretch
+    lane = fleet.stretch_lane[k]
+    pos = state.agents.nav.s - fleet.stretch_start[k] + fleet.stretch_offset[k]
+    checked = 0
+    for i in np.flatnonzero(on & (fleet.stretch_second_lane[k] < 0)):
+        same = np.flatnonzero(on & (lane == lane[i]) & (pos > pos[i]) & (fleet.stretch_second_lane[k] < 0))
+        if same.size and not (on & (fleet.stretch_second_lane[k] == lane[i])).any():
+            j = same[np.argmin(pos[same])]
+            assert abs(gap[i] - (pos[j] - pos[i] - fleet.length[j])) < 1e-9
+            checked += 1
+    assert checked >= 10
+
+
+def test_signal_plan_follows_the_tllogic_cycle():
+    plan = SignalPlan({"J": [(30.0, "Gr"), (3.0, "yr"), (30.0, "rG"), (3.0, "ry")]})
+    assert plan.stop_table(10.0)[0].tolist() == [False, True]
+    assert plan.stop_table(31.0)[0].tolist() == [True, True]  # yellow: stop if you can
+    assert plan.stop_table(40.0)[0].tolist() == [True, False]
+    assert plan.stop_table(66.0 + 10.0)[0].tolist() == [False, True]  # the cycle repeats
+
+
+def test_gipps_speed_lets_the_follower_stop_behind_a_braking_leader():
+    a, dt = 3.0, 0.1
+    for gap, v_leader in ((20.0, 0.0), (5.0, 10.0), (50.0, 13.9)):
+        v = gipps_speed(np.array(gap), np.array(v_leader), np.array(a), np.array(a), dt)
+        # reaction step plus full braking fits in the gap plus the leader's braking distance
+        assert v * dt + v * v / (2 * a) <= gap + v_leader**2 / (2 * a) + 1e-9
+
+
+def test_per_agent_parameters_and_metrics(grid):
+    _, routes = grid
+    fleet = Fleet([routes[1], routes[2]], [0, 1], car_params(2, vmax=[6.0, 12.0]), Controller(dt=0.1))
+    cols = fleet.run(300.0).columns
+    assert cols["completed"].all()
+    assert np.all(cols["p95_cross_track_m"] <= cols["max_cross_track_m"] * 1.1 + 1e-3)
+    for key in (
+        "traversal_time_s",
+        "time_optimal_s",
+        "time_ratio",
+        "rms_cross_track_m",
+        "max_lateral_accel_mps2",
+        "bound_violations",
+        "max_estimate_error_m",
+        "reason",
+    ):
+        assert key in cols
+    assert cols["time_optimal_s"][0] > cols["time_optimal_s"][1] * (
+        routes[1].path.length / routes[2].path.length
+    )
+
+
+def test_fcd_export_replays_in_sumo_terms(grid, tmp_path):
+    _, routes = grid
+    fleet = Fleet(routes[:3], [0, 1, 2], car_params(3), Controller(dt=0.5), depart=[0.0, 2.0, 4.0])
+    result = fleet.run(60.0, trace_agents=[0, 1, 2])
+    file = tmp_path / "fcd.xml"
+    rows = write_fcd(file, result.trace, fleet)
+    root = ET.parse(file).getroot()
+    vehicles = root.findall("./timestep/vehicle")
+    assert root.tag == "fcd-export" and len(vehicles) == rows > 0
+    v = vehicles[len(vehicles) // 2]
+    assert {"id", "x", "y", "angle", "speed", "pos", "lane"} <= set(v.attrib)
+    assert abs(sumo_angle(0.0) - 90.0) < 1e-12 and abs(sumo_angle(np.pi / 2)) < 1e-12
