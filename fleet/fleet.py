@@ -258,14 +258,16 @@ class Fleet:
     def packed(self) -> PackedPaths:
         return self.batch.packed
 
-    def initial_state(self, station=0.0) -> FleetState:
+    def initial_state(self, station=0.0, on_road: bool = False) -> FleetState:
+        """Agents at ``station`` [m] of their routes; with ``on_road`` they are already
+        driving there at t = 0 (no departure wait), as in the fleet benchmark."""
         agents = self.batch.initial_state(station=station)
         stretch = self._locate_stretch(self.stretch_first[self.route_of_agent], agents.truth.s)
         signal = np.searchsorted(self.signal_stretch, stretch)
         n = self.n
-        return FleetState(
-            agents, np.zeros(n, bool), self.depart, stretch, signal, np.zeros(n, np.int64), np.zeros(n, bool)
-        )
+        departed = np.full(n, bool(on_road))
+        depart = np.zeros(n) if on_road else self.depart
+        return FleetState(agents, departed, depart, stretch, signal, np.zeros(n, np.int64), np.zeros(n, bool))
 
     def _locate_stretch(self, k, s):
         last = self.stretch_last[self.route_of_agent]
@@ -324,30 +326,37 @@ class Fleet:
             # Look ahead along the route: on each next lane, the first agent at or past
             # the point where this route enters it (a searchsorted on (lane, position)).
             key_road = lane_e * LANE_KEY + pos_e
-            need = on_road & ~np.isfinite(gap)
-            k = k_now.copy()
-            dist = self.stretch_end[k] - state.agents.nav.s
-            last = self.stretch_last[self.route_of_agent]
+            # Only agents with no leader on their own lane look ahead, and only they are touched.
+            idx = np.flatnonzero(on_road & ~np.isfinite(gap))
+            k = k_now[idx]
+            dist = self.stretch_end[k] - state.agents.nav.s[idx]
+            own, own2 = self.stretch_lane[k], self.stretch_second_lane[k]
+            last = self.stretch_last[self.route_of_agent[idx]]
             for _ in range(LOOKAHEAD_STRETCHES):
-                step = need & (k < last)
-                if not step.any():
+                more = k < last
+                idx, k, dist, own, own2, last = (
+                    idx[more],
+                    k[more] + 1,
+                    dist[more],
+                    own[more],
+                    own2[more],
+                    last[more],
+                )
+                if not idx.size:
                     break
-                k = np.where(step, k + 1, k)
                 lane_k = self.stretch_lane[k]
-                # A lane already searched (the one the agent is on) has no new leader.
-                new_lane = (lane_k != self.stretch_lane[k_now]) & (lane_k != self.stretch_second_lane[k_now])
                 at = np.searchsorted(key_road, lane_k * LANE_KEY + self.stretch_offset[k])
                 at_c = np.minimum(at, key_road.size - 1)
-                hit = (at < key_road.size) & (lane_e[at_c] == lane_k)
                 cand = agent[at_c]
-                found = step & new_lane & hit & (cand != np.arange(n))
-                g = dist + (pos_e[at_c] - self.stretch_offset[k]) - self.length[cand]
-                gap = np.where(found, g, gap)
-                leader_v = np.where(found, v[cand], leader_v)
-                leader_a = np.where(found, a[cand], leader_a)
-                self.leader = np.where(found, cand, self.leader)
-                need = need & ~found
-                dist = np.where(step & ~found, dist + self.stretch_end[k] - self.stretch_start[k], dist)
+                # A lane already searched (the one the agent is on) has no new leader.
+                found = (at < key_road.size) & (lane_e[at_c] == lane_k) & (lane_k != own) & (lane_k != own2)
+                found &= cand != idx
+                hit, c = idx[found], cand[found]
+                gap[hit] = dist[found] + (pos_e[at_c][found] - self.stretch_offset[k][found]) - self.length[c]
+                leader_v[hit], leader_a[hit], self.leader[hit] = v[c], a[c], c
+                keep = ~found
+                idx, k, own, own2, last = idx[keep], k[keep], own[keep], own2[keep], last[keep]
+                dist = dist[keep] + self.stretch_end[k] - self.stretch_start[k]
         cap = gipps_speed(gap - self.min_gap, leader_v, leader_a, a, dt)
         if agent.size:
             cap = np.minimum(cap, self._lane_change_caps(state, on_road, agent, key_road, a, dt))
