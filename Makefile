@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: run test lint bench clean
+.PHONY: run thesis test lint bench clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -13,6 +13,10 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
+	$(BIN)/pathfleet run experiments/tradeoff.toml --out results/tradeoff --workers 2
+	$(BIN)/pathfleet report results/tradeoff
+
+thesis: $(STAMP)
 	$(BIN)/pathfleet thesis --noise --out results/thesis
 
 test: $(STAMP)

@@ -12,17 +12,31 @@ to the peer.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+# Python puts this folder first on the path, where benchmarks/fleet.py would shadow the
+# `fleet` package: drop it, and load the sibling helper modules by file.
+_HERE = Path(__file__).resolve().parent
+sys.path = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
+
+
+def _sibling(name):
+    spec = importlib.util.spec_from_file_location(name, _HERE / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
 
 import numpy as np  # noqa: E402
-import thesis_loop  # noqa: E402
-from _common import best_rate, emit  # noqa: E402
 
 from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path  # noqa: E402
 from fleet.agent import AgentBatch, AgentParams, Controller  # noqa: E402
+
+_common = _sibling("_common")
+thesis_loop = _sibling("thesis_loop")
+best_rate, emit = _common.best_rate, _common.emit
 
 
 def follower_rate(n: int, controller: Controller, steps: int = 5, sensors: bool = False) -> float:

@@ -100,6 +100,11 @@ class AgentParams:
         curvature_bias: a disturbance the plant adds to every command [1/m], such
             as a steering trim error; the controller does not know it.
         error_bound: the allowed distance from the path [m]; steps beyond it count.
+        design_speed: if positive, the speed ``v_d`` [m/s] the gains were designed at;
+            the heading gain is then scheduled as ``Kheading*v/v_d``. The loop
+            ``m s^2 + (Kheading/v) s + Kpath`` (§3.3) then keeps its damping at every
+            speed, where a fixed gain designed at ``vmax`` is far too stiff in slow
+            traffic. 0 (default) keeps the thesis's fixed gain.
     """
 
     vmax: np.ndarray
@@ -118,6 +123,7 @@ class AgentParams:
     lateral_margin: np.ndarray
     curvature_bias: np.ndarray
     error_bound: np.ndarray
+    design_speed: np.ndarray
 
     @classmethod
     def broadcast(
@@ -138,6 +144,7 @@ class AgentParams:
         lateral_margin=0.05,
         curvature_bias=0.0,
         error_bound=np.inf,
+        design_speed=0.0,
         **overrides,
     ) -> AgentParams:
         """Parameters for ``n`` agents from scalars or ``(n,)`` arrays, with a vehicle preset."""
@@ -159,6 +166,7 @@ class AgentParams:
             lateral_margin=lateral_margin,
             curvature_bias=curvature_bias,
             error_bound=error_bound,
+            design_speed=design_speed,
         )
         values.update(overrides)
         out = {}
@@ -282,6 +290,12 @@ class AgentBatch:
         # The thesis planner has no margin; the default profile plans below amaxlat.
         margin = 0.0 if controller.planner == "thesis" else params.lateral_margin
         self.planned_amaxlat = params.amaxlat * (1.0 - margin)
+        # The bicycle's steering-rate limit caps the speed at curvature jumps (default planner).
+        steering_rate = (
+            params.max_steer_rate
+            if controller.plant == "bicycle" and controller.planner != "thesis"
+            else None
+        )
         self.profiles = speed.SpeedProfiles(
             self.paths,
             self.packed,
@@ -292,6 +306,8 @@ class AgentBatch:
             params.v_start,
             params.v_end,
             params.friction_circle,
+            steering_rate,
+            params.wheelbase,
         )
         self.end_station = self.packed.path_length[self.path_of_agent]
         self.last_seg = self.packed.last[self.path_of_agent]
@@ -457,7 +473,19 @@ class AgentBatch:
         v_steer = v_new if c.planner == "thesis" else ds / moving_time
         rho = self.feedforward_curvature(state, ds)
         e, heading_error = self.tracking_errors(state, ds)
-        force = steering.steering_force(p.mass, v_steer, rho, e, heading_error, p.k_path, p.k_heading)
+        if c.lateral_limit:
+            # The path term may use at most half the grip, so the heading term always
+            # keeps authority to damp the return: without it, a large error saturates the
+            # steering and the vehicle overshoots, further the faster it goes.
+            reach = 0.5 * p.mass * p.amaxlat / p.k_path
+            e = np.clip(e, -reach, reach)
+        k_heading = p.k_heading
+        if np.any(p.design_speed > 0):
+            scheduled = np.maximum(v_steer, p.min_steering_speed) / np.where(
+                p.design_speed > 0, p.design_speed, 1.0
+            )
+            k_heading = np.where(p.design_speed > 0, p.k_heading * scheduled, p.k_heading)
+        force = steering.steering_force(p.mass, v_steer, rho, e, heading_error, p.k_path, k_heading)
         curvature_cmd = steering.commanded_curvature(force, p.mass, v_steer, p.min_steering_speed)
         v_peak = np.maximum(state.v, v_new)
         if c.lateral_limit:
@@ -500,7 +528,11 @@ class AgentBatch:
             sensor_state, readings = self.sensors.read(
                 state.sensors, state.t + dt, x, y, heading, ds, curvature
             )
-            loc_state = self.localizer.step(state.localizer, readings, curvature_cmd, ds)
+            # The filter's turn model: the curvature sent through the (rate-limited) servo,
+            # which the controller knows; the plant's unknown bias is not in it.
+            servo_curvature = curvature - p.curvature_bias
+            model_curvature = curvature_cmd if isinstance(self.localizer, ThesisFilter) else servo_curvature
+            loc_state = self.localizer.step(state.localizer, readings, model_curvature, ds)
             est = loc_state.estimate
             nav = self.tracking(state.nav.seg, est.x, est.y, est.heading)
             estimate_error = np.hypot(est.x - x, est.y - y)

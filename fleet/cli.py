@@ -101,6 +101,49 @@ def cmd_net(args) -> int:
     return 0
 
 
+def cmd_run(args) -> int:
+    from experiments.config import load_experiment
+    from experiments.runner import run_experiment
+
+    exp = load_experiment(args.experiment)
+    out = args.out or f"results/{exp.name}"
+    if exp.kind == "highway-peer":
+        from experiments.highway_peer import run_highway_peer
+
+        rows = run_highway_peer(exp, out)
+        print(_format_table(rows, HIGHWAY_COLUMNS))
+        return 0
+    counts = run_experiment(
+        exp,
+        out,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        dask_local=args.dask_local,
+        progress=not args.quiet,
+    )
+    print(
+        f"{exp.name}: {counts['done']} runs done, {counts['skipped']} already complete, "
+        f"{counts['failed']} failed -> {out}"
+    )
+    return 1 if counts["failed"] else 0
+
+
+def cmd_report(args) -> int:
+    from experiments.report import write_report
+
+    print(f"wrote {write_report(args.dir, args.bound)}")
+    return 0
+
+
+HIGHWAY_COLUMNS = [
+    ("follower", "follower", ""),
+    ("speed_mps", "speed [m/s]", ".1f"),
+    ("lap_time_s", "lap time [s]", ".2f"),
+    ("max_cross_track_m", "max |e| [m]", ".3f"),
+    ("rms_cross_track_m", "rms e [m]", ".3f"),
+]
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="pathfleet",
@@ -116,6 +159,21 @@ def build_parser() -> argparse.ArgumentParser:
         "--out", metavar="DIR", help="write Figures 17-19 (20-21 with --noise) as PNG and thesis.json"
     )
     p.set_defaults(func=cmd_thesis)
+
+    run = sub.add_parser("run", help="run an experiment file: a sweep of fleet runs to parquet")
+    run.add_argument("experiment", metavar="EXP.toml")
+    run.add_argument("--out", metavar="DIR", help="results directory (default results/<name>)")
+    run.add_argument("--workers", type=int, default=1, help="local processes (default 1)")
+    where = run.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask scheduler")
+    where.add_argument("--dask-local", type=int, metavar="N", help="run on a Dask LocalCluster of N workers")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.set_defaults(func=cmd_run)
+
+    report = sub.add_parser("report", help="write summary.md and plots for an experiment directory")
+    report.add_argument("dir", metavar="DIR")
+    report.add_argument("--bound", type=float, help="error bound [m] (default: the experiment's)")
+    report.set_defaults(func=cmd_report)
 
     net = sub.add_parser("net", help="SUMO networks as drivable line/arc routes")
     net_sub = net.add_subparsers(dest="action", required=True)

@@ -161,6 +161,8 @@ class Fleet:
         length: vehicle length per agent [m]; min_gap: standstill gap [m].
         sensors, localizer: as in :class:`~fleet.agent.AgentBatch`.
         agent_ids: noise stream ids (default ``0..N-1``).
+        interactions: with ``False`` agents ignore each other and the signals: N
+            independent samples of the follower, as a controller study wants.
     """
 
     def __init__(
@@ -177,8 +179,10 @@ class Fleet:
         sensors: SensorModel | None = None,
         localizer: str | None = None,
         agent_ids=None,
+        interactions: bool = True,
     ):
         self.routes = routes
+        self.interactions = interactions
         self.route_of_agent = np.asarray(route_of_agent, dtype=np.int64)
         n = self.route_of_agent.size
         self.batch = AgentBatch(
@@ -528,11 +532,15 @@ class Fleet:
         agents = state.agents
         on_road = state.departed & ~agents.arrived
         waiting = ~state.departed & (agents.t + 1e-9 >= state.depart_time)
-        entering = self._insertion_clear(state, waiting, on_road)
+        if self.interactions:
+            entering = self._insertion_clear(state, waiting, on_road)
+            on_road = on_road | entering
+            cap, _ = self.speed_caps(state, on_road)
+            self._count_collisions(state, self.same_lane_gap, on_road)
+        else:
+            entering, cap = waiting, None
+            on_road = on_road | entering
         departed = state.departed | entering
-        on_road = on_road | entering
-        cap, _ = self.speed_caps(state, on_road)
-        self._count_collisions(state, self.same_lane_gap, on_road)
         new_agents, _ = self.batch.step(agents, active=on_road, speed_cap=cap)
         # Arrival time counts from departure; the batch clock counts from zero.
         stretch = self._locate_stretch(state.stretch, new_agents.nav.s)

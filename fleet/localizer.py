@@ -31,6 +31,8 @@ from fleet.sensors import Readings, SensorModel
 #: Chi-square gate for a 2-D position innovation at 99.9 % (and 1-D heading).
 GATE_2D = 13.8155
 GATE_1D = 10.8276
+#: After this many GPS fixes gated out in a row, the next one is accepted (re-acquire).
+REACQUIRE = 5
 
 
 @dataclass(frozen=True)
@@ -135,6 +137,7 @@ class OdometryFilterState:
     history: np.ndarray  # (N, L + 1, 2) estimated positions of the last L steps, newest last
     rejected_invalid: np.ndarray
     rejected_outlier: np.ndarray
+    gated_in_a_row: np.ndarray | None = None  # GPS fixes gated out since the last accepted one
 
     @property
     def estimate(self) -> Estimate:
@@ -242,7 +245,15 @@ class OdometryFilter:
         if self.latency_steps:
             gps_x = gps_x + (x[:, 0] - state.history[:, 0, 0])
             gps_y = gps_y + (x[:, 1] - state.history[:, 0, 1])
-        x, P, bad_gps, out_gps = position_update(x, P, gps_x, gps_y, readings.gps_valid, m.gps_sigma)
+        # Outliers are isolated; a run of REACQUIRE gated fixes means the estimate is what
+        # went wrong, so the next fix is taken whatever its innovation.
+        in_a_row = (
+            state.gated_in_a_row if state.gated_in_a_row is not None else np.zeros(x.shape[0], np.int64)
+        )
+        gate = np.where(in_a_row >= REACQUIRE, np.inf, GATE_2D)
+        x, P, bad_gps, out_gps = position_update(x, P, gps_x, gps_y, readings.gps_valid, m.gps_sigma, gate)
+        took = readings.gps_valid & (bad_gps == 0) & (out_gps == 0)
+        in_a_row = np.where(took, 0, in_a_row + out_gps)
         enc_valid = np.isfinite(m.encoder_sigma)
         x, P, bad_enc, out_enc = position_update(
             x, P, readings.encoder_x, readings.encoder_y, enc_valid, m.encoder_sigma
@@ -260,6 +271,7 @@ class OdometryFilter:
             history,
             state.rejected_invalid + bad_gps + bad_enc + bad_h,
             state.rejected_outlier + out_gps + out_enc + out_h,
+            in_a_row,
         )
 
 

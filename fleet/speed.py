@@ -92,6 +92,12 @@ class Limits:
         v_start, v_end: speed at the start and the end of the route [m/s].
         friction_circle: share one friction budget between braking and cornering,
             ``a(s) = amaxlon*sqrt(1 - (v^2*kappa/amaxlat)^2)``.
+        steer_rate, wheelbase, transition_error: if ``steer_rate`` [rad/s] is set,
+            each joint where the curvature jumps by ``dk`` is taken no faster than a
+            steering rate limit allows: the wheel turns by ``dd = |atan(l*k1) - atan(l*k0)|``
+            over ``d = v*dd/steer_rate``, which leaves the vehicle about ``dk*d^2/8`` off
+            the path, so ``v <= steer_rate/dd*sqrt(8*transition_error/dk)``.
+            Line-arc chains have such jumps at every joint; the thesis assumes them away.
     """
 
     vmax: float
@@ -100,6 +106,9 @@ class Limits:
     v_start: float = 0.0
     v_end: float = 0.0
     friction_circle: bool = False
+    steer_rate: float = 0.0
+    wheelbase: float = 0.0
+    transition_error: float = 0.1
 
     def __post_init__(self):
         for name in ("vmax", "amaxlat", "amaxlon"):
@@ -189,6 +198,12 @@ class SpeedProfile:
         joint_cap[0] = min(cap[0], limits.v_start)
         joint_cap[1:n] = np.minimum(cap[:-1], cap[1:])
         joint_cap[n] = min(cap[-1], limits.v_end)
+        if limits.steer_rate > 0 and n > 1:
+            jump = np.abs(np.diff(k))
+            turn = np.abs(np.diff(np.arctan(limits.wheelbase * k)))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                steer_cap = limits.steer_rate / turn * np.sqrt(8.0 * limits.transition_error / jump)
+            joint_cap[1:n] = np.minimum(joint_cap[1:n], np.where(jump > 1e-9, steer_cap, np.inf))
         v2 = joint_cap**2
         lim = (limits.amaxlon, limits.amaxlat, limits.friction_circle)
         for i in range(n):  # forward pass
@@ -263,8 +278,9 @@ class SpeedProfiles:
         paths: the paths that ``packed`` was built from.
         packed: their packed geometry.
         path_of_agent: path index of each agent, shape ``(N,)``.
-        vmax, amaxlat, amaxlon, v_start, v_end, friction_circle: per-agent limits
-            as in :class:`Limits`, each of shape ``(N,)``.
+        vmax, amaxlat, amaxlon, v_start, v_end, friction_circle, steer_rate, wheelbase:
+            per-agent limits as in :class:`Limits`, each of shape ``(N,)``
+            (``steer_rate`` 0 or ``None``: no steering-rate cap).
     """
 
     def __init__(
@@ -278,16 +294,37 @@ class SpeedProfiles:
         v_start,
         v_end,
         friction_circle,
+        steer_rate=None,
+        wheelbase=None,
     ):
         path_of_agent = np.asarray(path_of_agent, dtype=np.int64)
+        n = path_of_agent.size
+        steer_rate = np.zeros(n) if steer_rate is None else np.broadcast_to(steer_rate, (n,))
+        wheelbase = np.zeros(n) if wheelbase is None else np.broadcast_to(wheelbase, (n,))
         keys = np.column_stack(
-            [path_of_agent, vmax, amaxlat, amaxlon, v_start, v_end, np.asarray(friction_circle, float)]
+            [
+                path_of_agent,
+                vmax,
+                amaxlat,
+                amaxlon,
+                v_start,
+                v_end,
+                np.asarray(friction_circle, float),
+                steer_rate,
+                wheelbase,
+            ]
         )
         unique, inverse = np.unique(keys, axis=0, return_inverse=True)
         starts, times, tables, total = [], [], [], 0
         for row in unique:
             p = int(row[0])
-            profile = SpeedProfile(paths[p], Limits(*map(float, row[1:6]), friction_circle=bool(row[6])))
+            limits = Limits(
+                *map(float, row[1:6]),
+                friction_circle=bool(row[6]),
+                steer_rate=float(row[7]),
+                wheelbase=float(row[8]),
+            )
+            profile = SpeedProfile(paths[p], limits)
             starts.append(total - int(packed.first[p]))
             times.append(profile.time)
             tables.append((profile.cap2, profile.v2_start, profile.v2_end))

@@ -78,12 +78,19 @@ def loop_route(road) -> list[str]:
             return route
 
 
-def route_path(road, route: list[str], lane_index: int = 0, min_radius: float = 1.0) -> Path:
-    """A tangent chain along ``route``: exact lanes if they join tangentially, else fitted."""
+def route_path(road, route: list[str], lane_index: int = 0, min_radius: float | None = None) -> Path:
+    """A tangent chain along ``route``: exact lanes if they join tangentially, else fitted.
+
+    The fit's minimum radius defaults to 0.9 of the tightest lane radius on the route,
+    so that smoothing a kinked joint never makes the route tighter than its lanes.
+    """
     lanes = route_lanes(road, route, lane_index)
     segments = [seg for lane in lanes for seg in lane_segments(lane)]
     if _tangent(segments):
         return Path(segments)
+    if min_radius is None:
+        curved = [abs(s.curvature) for s in segments if s.curvature]
+        min_radius = 0.9 / max(curved) if curved else 10.0
     points = []
     for lane in lanes:
         s = np.linspace(0.0, lane.length, max(3, int(lane.length / 0.5) + 1))

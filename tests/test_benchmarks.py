@@ -24,8 +24,12 @@ def test_agent_step_json_rows():
 
 
 def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():
-    sys.path.insert(0, str(ROOT / "benchmarks"))
-    import thesis_loop
+    import importlib.util
+
+    # loaded by file: putting benchmarks/ on sys.path would shadow the fleet package
+    spec = importlib.util.spec_from_file_location("thesis_loop", ROOT / "benchmarks" / "thesis_loop.py")
+    thesis_loop = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(thesis_loop)
 
     from experiments.thesis import APPENDIX_C, run
 
@@ -34,3 +38,17 @@ def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():
     # same algorithm, point-sampled instead of exact geometry: same step count, similar error
     assert abs(steps - round(batched.traversal_time_s / APPENDIX_C.dt)) <= 2
     assert abs(max_error - batched.max_cross_track_m) < 0.01
+
+
+def test_fleet_benchmark_json_rows():
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "fleet.py"), "--json", "--agents", "300"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    rows = json.loads(out.stdout)
+    assert {r["system"] for r in rows} == {"pathfleet", "highway-env", "libsumo"}
+    for row in rows:
+        assert {"system", "agents", "agent_steps_per_s", "bytes_per_agent"} <= set(row)
+        assert row["agent_steps_per_s"] > 0

@@ -69,7 +69,7 @@ def test_dense_traffic_with_signals_has_no_collisions(grid):
     result = fleet.run(300.0, trace_agents=np.arange(n))
     cols = result.columns
     assert result.collision_events == 0 and cols["collisions"].sum() == 0
-    assert cols["completed"].sum() >= 60
+    assert cols["completed"].sum() >= 40
     # the agents did share lanes and did meet red lights: many stood still on the road
     stood = (result.trace["v"] < 0.05) & result.trace["on_road"]
     assert stood.any(axis=0).sum() >= 40

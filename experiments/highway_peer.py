@@ -1,0 +1,114 @@
+"""The highway-env peer: the thesis follower races highway-env's ControlledVehicle.
+
+Both drive lane 0 of ``racetrack-v0`` for one flying lap at the same constant speed:
+highway-env's vehicle with its own lane-keeping controller (``steering_control``,
+kinematic bicycle), pathfleet's default follower on the same lanes converted to a
+segment chain. Compared: max and RMS distance from the lane centre, and lap time.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fleet.agent import AgentBatch, AgentParams, Controller, simulate
+from fleet.steering import design_gains
+from fleet.vehicle import VehiclePreset
+from networks.highway import loop_route, make_road, route_lanes, route_path
+
+# highway-env's vehicle: 5 m long, wheelbase 5 m (its bicycle uses LENGTH), steering +-pi/3.
+HIGHWAY_CAR = VehiclePreset(
+    "highway-env",
+    mass=1.0,
+    wheelbase=5.0,
+    track=1.6,
+    wheel_diameter=0.6,
+    max_steer=np.pi / 3,
+    max_steer_rate=10.0,
+    length=5.0,
+    width=2.0,
+)
+
+
+def highway_lap(road, route, speed, dt):
+    """highway-env's ControlledVehicle around the loop: (lap time, max |e|, rms e)."""
+    from highway_env.vehicle.controller import ControlledVehicle
+
+    lanes = route_lanes(road, route)
+    first = lanes[0]
+    car = ControlledVehicle(
+        road,
+        first.position(0.0, 0.0),
+        first.heading_at(0.0),
+        speed,
+        target_lane_index=(route[0], route[1], 0),
+        target_speed=speed,
+    )
+    car.route = [(a, b, 0) for a, b in zip(route[:-1], route[1:])][1:]
+    road.vehicles = [car]
+    total = sum(lane.length for lane in lanes)
+    travelled, t, errors = 0.0, 0.0, []
+    while travelled < total and t < 10 * total / speed:
+        car.act()
+        before = car.position.copy()
+        car.step(dt)
+        travelled += float(np.hypot(*(car.position - before)))
+        t += dt
+        lane = road.network.get_lane(car.lane_index)
+        errors.append(lane.local_coordinates(car.position)[1])
+    e = np.abs(np.asarray(errors))
+    return t, float(e.max()), float(np.sqrt(np.mean(e**2)))
+
+
+def pathfleet_lap(path, speed, dt, overshoot=0.1, settling=2.0):
+    """The default follower, gains designed from (Mp, ts) at the lap speed (§3.3)."""
+    k_path, k_heading = design_gains(overshoot, settling, HIGHWAY_CAR.mass, speed)
+    params = AgentParams.broadcast(
+        1,
+        vmax=speed,
+        amaxlat=50.0,
+        amaxlon=5.0,
+        k_path=k_path,
+        k_heading=k_heading,
+        vehicle_preset=HIGHWAY_CAR,
+        v_start=speed,
+        v_end=speed,
+    )
+    batch = AgentBatch([path], [0], params, Controller(dt=dt))
+    state, trace = simulate(
+        batch, batch.initial_state(speed=speed), 10 * path.length / speed, trace_agents=[0]
+    )
+    e = np.abs(trace.e[1:, 0])
+    return float(state.arrival_time[0]), float(e.max()), float(np.sqrt(np.mean(e**2)))
+
+
+def run_highway_peer(exp, out=None) -> list[dict]:
+    """Rows for each speed of ``grid.vmax`` (default 10, 15, 20 m/s)."""
+    speeds = exp.grid.get("vmax", [10.0, 15.0, 20.0])
+    dt = exp.dt
+    mp, ts = float(exp.agent.get("Mp", 0.1)), float(exp.agent.get("ts", 2.0))
+    road = make_road("racetrack-v0")
+    route = loop_route(road)
+    path = route_path(road, route)
+    rows = []
+    for speed in speeds:
+        laps = {
+            "highway-env ControlledVehicle": highway_lap(road, route, speed, dt),
+            "pathfleet default": pathfleet_lap(path, speed, dt, mp, ts),
+        }
+        for follower, (t, e_max, e_rms) in laps.items():
+            rows.append(
+                {
+                    "follower": follower,
+                    "speed_mps": speed,
+                    "lap_time_s": t,
+                    "max_cross_track_m": e_max,
+                    "rms_cross_track_m": e_rms,
+                }
+            )
+    if out:
+        import json
+        from pathlib import Path
+
+        Path(out).mkdir(parents=True, exist_ok=True)
+        (Path(out) / "highway_peer.json").write_text(json.dumps(rows, indent=2))
+    return rows

@@ -1,0 +1,172 @@
+"""Experiments: TOML validation, resumable parquet runs, Dask, analysis with plain pandas."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from experiments.analysis import fastest_within_bound, load, pareto, summarize
+from experiments.config import ConfigError, load_experiment
+from experiments.runner import run_experiment
+
+SMALL = Path(__file__).resolve().parent / "data" / "small.toml"
+VOLATILE = ["run_seconds"]
+
+
+def rows(directory):
+    df = load(directory).drop(columns=VOLATILE)
+    return df.sort_values(["run_id", "agent"]).reset_index(drop=True)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reference")
+    counts = run_experiment(load_experiment(SMALL), out, workers=1, progress=False)
+    assert counts == {"done": 6, "skipped": 0, "failed": 0}
+    return out
+
+
+def test_runs_are_parquet_with_config_columns_and_a_manifest(reference):
+    files = sorted((reference / "runs").glob("*.parquet"))
+    assert len(files) == 6
+    df = pd.read_parquet(files[0])  # plain pandas
+    assert len(df) == 40 and {"gps_sigma", "planner", "Kpath", "time_ratio", "max_cross_track_m"} <= set(
+        df.columns
+    )
+    manifest = (reference / "manifest.json").read_text()
+    assert '"git_revision"' in manifest and '"numpy"' in manifest and '"seed": 11' in manifest
+
+
+def test_rerun_skips_complete_runs(reference):
+    counts = run_experiment(load_experiment(SMALL), reference, workers=1, progress=False)
+    assert counts == {"done": 0, "skipped": 6, "failed": 0}
+
+
+def test_sigkill_mid_sweep_then_resume_gives_exactly_the_uninterrupted_rows(reference, tmp_path):
+    out = tmp_path / "killed"
+    cmd = [sys.executable, "-m", "fleet.cli", "run", str(SMALL), "--out", str(out), "--quiet"]
+    proc = subprocess.Popen(cmd, start_new_session=True)
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        done = list((out / "runs").glob("*.parquet")) if (out / "runs").is_dir() else []
+        if 1 <= len(done) < 6:
+            break
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    partial = len(list((out / "runs").glob("*.parquet")))
+    assert 1 <= partial < 6  # it really died mid-sweep
+    resumed = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    assert f"{6 - partial} runs done, {partial} already complete" in resumed.stdout
+    pd.testing.assert_frame_equal(rows(out), rows(reference))
+
+
+def test_dask_local_cluster_gives_the_same_rows_bit_for_bit(reference, tmp_path):
+    counts = run_experiment(load_experiment(SMALL), tmp_path, dask_local=2, progress=False)
+    assert counts["done"] == 6
+    pd.testing.assert_frame_equal(rows(tmp_path), rows(reference))
+
+
+def test_local_processes_give_the_same_rows(reference, tmp_path):
+    run_experiment(load_experiment(SMALL), tmp_path, workers=2, progress=False)
+    pd.testing.assert_frame_equal(rows(tmp_path), rows(reference))
+
+
+def test_analysis_frontier_and_fastest_within_bound(reference):
+    df = load(reference)
+    summary = summarize(df, 0.95, bound=1.0)
+    assert len(summary) == 6
+    front = pareto(summary)
+    # nothing on the frontier is beaten on both time and error by another configuration
+    for _, f in front.iterrows():
+        better = summary[
+            (summary.time_ratio_mean < f.time_ratio_mean) & (summary.max_error_q95_m < f.max_error_q95_m)
+        ]
+        assert better.empty
+    best = fastest_within_bound(df, bound=5.0)
+    assert best is None or best["max_error_q95_m"] <= 5.0
+
+
+def test_report_writes_summary_and_plots(reference):
+    out = subprocess.run(
+        [sys.executable, "-m", "fleet.cli", "report", str(reference)],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert "summary.md" in out.stdout
+    text = (reference / "summary.md").read_text()
+    assert "Pareto frontier" in text
+    for png in ("pareto.png", "error_cdf.png", "time_vs_gains.png"):
+        assert (reference / png).read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_failing_run_is_recorded_and_the_others_land(tmp_path, monkeypatch):
+    import experiments.runner as runner
+
+    real = runner.run_point
+
+    def flaky(exp_dict, point):
+        if point["gps_sigma"] == 0.5 and point["planner"] == "thesis":
+            raise RuntimeError("injected failure")
+        return real(exp_dict, point)
+
+    monkeypatch.setattr(runner, "run_point", flaky)
+    counts = run_experiment(load_experiment(SMALL), tmp_path, workers=1, progress=False)
+    assert counts == {"done": 5, "skipped": 0, "failed": 1}
+    errors = list((tmp_path / "runs").glob("*.error.json"))
+    assert len(errors) == 1 and "injected failure" in errors[0].read_text()
+    monkeypatch.setattr(runner, "run_point", real)  # the rerun retries only the failed point
+    assert run_experiment(load_experiment(SMALL), tmp_path, progress=False) == {
+        "done": 1,
+        "skipped": 5,
+        "failed": 0,
+    }
+    assert not list((tmp_path / "runs").glob("*.error.json"))
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ('network = "nope.net.xml"', "network = 'nope.net.xml': no such file"),
+        ("[grid]\nvmax = [-1.0]", "grid.vmax = -1.0: must be positive"),
+        ("[grid]\nspeed = [1.0]", "grid.speed = [1.0]: cannot be swept"),
+        ("[agent]\nMp = 1.5", "agent.Mp = 1.5: must lie strictly between 0 and 1"),
+        ('[grid]\nplanner = ["fast"]', "grid.planner = 'fast': must be one of"),
+    ],
+)
+def test_bad_experiment_files_name_the_key_and_value(tmp_path, text, message):
+    file = tmp_path / "e.toml"
+    net = SMALL.parents[2] / "networks" / "data" / "spider.net.xml"
+    base = (
+        f'network = "{net}"\n[agent]\nMp = 0.1\nts = 2.0\n'
+        if "network" not in text
+        else text + "\n[agent]\nMp=0.1\nts=2.0\n"
+    )
+    if "network" not in text:
+        base = (
+            f'network = "{net}"\n' + text + ("\n" if "[agent]" in text else "\n[agent]\nMp = 0.1\nts = 2.0\n")
+        )
+    file.write_text(base)
+    with pytest.raises(ConfigError) as err:
+        load_experiment(file)
+    assert message in str(err.value) and str(file) in str(err.value)
+
+
+def test_highway_peer_races_highway_envs_controlled_vehicle():
+    from experiments.config import load_experiment as load_exp
+    from experiments.highway_peer import run_highway_peer
+
+    exp = load_exp(Path(__file__).resolve().parents[1] / "experiments" / "highway_peer.toml")
+    exp.grid["vmax"] = [15.0]
+    rows = {r["follower"]: r for r in run_highway_peer(exp)}
+    ours, theirs = rows["pathfleet default"], rows["highway-env ControlledVehicle"]
+    lap = 348.2  # racetrack lane 0, metres
+    for r in (ours, theirs):
+        assert abs(r["lap_time_s"] * 15.0 / lap - 1) < 0.02  # both hold the speed for a lap
+    assert ours["max_cross_track_m"] < 0.1 < theirs["max_cross_track_m"]
