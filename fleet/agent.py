@@ -246,6 +246,22 @@ class AgentState:
 
 
 @dataclass(frozen=True)
+class Command:
+    """What the control law asks of each agent for one period.
+
+    Attributes:
+        v: speed at the end of the period [m/s]; ds: distance to drive [m];
+        moving_time: the part of the period spent moving [s]; curvature: the
+        commanded curvature ``F/(m*v^2)`` [1/m].
+    """
+
+    v: np.ndarray
+    ds: np.ndarray
+    moving_time: np.ndarray
+    curvature: np.ndarray
+
+
+@dataclass(frozen=True)
 class StepInfo:
     """What the step decided, for traces: acceleration, commanded and driven curvature."""
 
@@ -449,18 +465,16 @@ class AgentBatch:
         e = nav.e + half * np.sin(nav.heading_error) + 0.5 * half * half * rel * np.cos(nav.heading_error)
         return e, nav.heading_error + half * rel
 
-    def step(self, state: AgentState, active=None, speed_cap=None) -> tuple[AgentState, StepInfo]:
-        """Advance every agent by one control period.
+    def control(self, state: AgentState, speed_cap=None) -> Command:
+        """The control law alone (Appendix B steps 4-15): speed and steering commands.
 
-        ``active`` (optional mask) holds back agents that have not departed;
+        This is what the truck runs (``fleet.hardware``); :meth:`step` adds the plant.
         ``speed_cap`` [m/s] (optional) caps each agent's end-of-step speed, for gaps
-        and signals. A cap below what braking at ``amaxlon`` can reach is met as
+        and signals; a cap below what braking at ``amaxlon`` can reach is met as
         closely as that allows.
         """
         p, c = self.params, self.controller
         dt = c.dt
-        active = ~state.arrived if active is None else active & ~state.arrived
-
         v_new, ds, moving_time = self.speed_command(state)
         if speed_cap is not None:
             floor = np.maximum(state.v - p.amaxlon * dt, 0.0)
@@ -469,7 +483,6 @@ class AgentBatch:
             v_new = np.where(limited, capped, v_new)
             ds = np.where(limited, 0.5 * (state.v + v_new) * dt, ds)
             moving_time = np.where(limited, dt, moving_time)
-        accel = (v_new - state.v) / moving_time
         v_steer = v_new if c.planner == "thesis" else ds / moving_time
         rho = self.feedforward_curvature(state, ds)
         e, heading_error = self.tracking_errors(state, ds)
@@ -487,10 +500,23 @@ class AgentBatch:
             k_heading = np.where(p.design_speed > 0, p.k_heading * scheduled, p.k_heading)
         force = steering.steering_force(p.mass, v_steer, rho, e, heading_error, p.k_path, k_heading)
         curvature_cmd = steering.commanded_curvature(force, p.mass, v_steer, p.min_steering_speed)
-        v_peak = np.maximum(state.v, v_new)
         if c.lateral_limit:
-            grip = p.amaxlat / np.maximum(v_peak, p.min_steering_speed) ** 2
+            grip = p.amaxlat / np.maximum(np.maximum(state.v, v_new), p.min_steering_speed) ** 2
             curvature_cmd = np.clip(curvature_cmd, -grip, grip)
+        return Command(v_new, ds, moving_time, curvature_cmd)
+
+    def step(self, state: AgentState, active=None, speed_cap=None) -> tuple[AgentState, StepInfo]:
+        """Advance every agent by one control period: :meth:`control`, then the plant.
+
+        ``active`` (optional mask) holds back agents that have not departed.
+        """
+        p, c = self.params, self.controller
+        dt = c.dt
+        active = ~state.arrived if active is None else active & ~state.arrived
+        cmd = self.control(state, speed_cap)
+        v_new, ds, moving_time, curvature_cmd = cmd.v, cmd.ds, cmd.moving_time, cmd.curvature
+        accel = (v_new - state.v) / moving_time
+        v_peak = np.maximum(state.v, v_new)
 
         driven_cmd = curvature_cmd + p.curvature_bias
         if c.plant == "point-mass":

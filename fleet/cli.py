@@ -144,6 +144,32 @@ HIGHWAY_COLUMNS = [
 ]
 
 
+def cmd_drive(args) -> int:
+    import logging
+
+    from fleet.hardware.drive import drive_hardware, example_config, load_config
+
+    logging.basicConfig(level=logging.WARNING, format="%(asctime)s %(name)s %(message)s", stream=sys.stderr)
+    if args.config is None and not args.hil:
+        raise ValueError("give a drive CONFIG.toml, or --hil for the built-in simulated example")
+    config = example_config() if args.config is None else load_config(args.config)
+    if args.log:
+        from dataclasses import replace
+
+        config = replace(config, log_file=args.log)
+    if args.hil:
+        from fleet.hardware.hil import run_hil
+
+        summary, _ = run_hil(config, time_scale=args.time_scale, max_time=args.max_time)
+    else:
+        summary = drive_hardware(config, args.max_time)
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(", ".join(f"{k}: {v}" for k, v in summary.items()))
+    return 0 if summary["completed"] else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="pathfleet",
@@ -169,6 +195,17 @@ def build_parser() -> argparse.ArgumentParser:
     where.add_argument("--dask-local", type=int, metavar="N", help="run on a Dask LocalCluster of N workers")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.set_defaults(func=cmd_run)
+
+    drive = sub.add_parser("drive", help="drive the RC truck (or a simulated one with --hil)")
+    drive.add_argument("config", nargs="?", metavar="CONFIG.toml")
+    drive.add_argument("--hil", action="store_true", help="a simulated truck behind pseudo-terminals")
+    drive.add_argument("--json", action="store_true", help="print the summary as JSON")
+    drive.add_argument(
+        "--time-scale", type=float, default=1.0, help="HIL clock speed-up (default 1: real time)"
+    )
+    drive.add_argument("--max-time", type=float, default=120.0, help="stop after this many seconds")
+    drive.add_argument("--log", metavar="FILE.parquet", help="write every cycle here")
+    drive.set_defaults(func=cmd_drive)
 
     report = sub.add_parser("report", help="write summary.md and plots for an experiment directory")
     report.add_argument("dir", metavar="DIR")

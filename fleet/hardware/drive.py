@@ -1,0 +1,375 @@
+"""``pathfleet drive``: the fleet's agent code, N = 1, in a fixed-rate real-time loop.
+
+Each cycle (dt = 0.05 s by default, thesis Appendix D): read the GPS port (NMEA) and
+the encoder port, run the default localizer (:class:`~fleet.localizer.OdometryFilter`),
+run :meth:`AgentBatch.control <fleet.agent.AgentBatch.control>` on the estimate (the
+same control law the fleet runs), and write steering and throttle pulses. A wheel-speed
+loop on the encoders turns the planned speed into throttle.
+
+Safety: any of these gives neutral throttle and centred steering in the same cycle,
+and writes a log line: GPS staler than ``gps_stale_s``; the GPS port gone; no encoder
+ticks for ``no_tick_s`` while throttling; an estimate whose position sigma exceeds the
+error bound; a loop overrun; any exception; SIGINT or SIGTERM. Steering and throttle
+are rate-limited and the speed is capped at ``max_speed``.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import signal
+import time
+import tomllib
+from dataclasses import dataclass, field, replace
+from pathlib import Path as FsPath
+
+import numpy as np
+
+from fleet.agent import AgentBatch, AgentParams, Controller
+from fleet.hardware.encoders import EncoderReader
+from fleet.hardware.nmea import NmeaReader
+from fleet.hardware.servos import EscCalibration, SteeringCalibration, rate_limit
+from fleet.localizer import OdometryFilter
+from fleet.path import Path, chain
+from fleet.sensors import Readings, SensorModel
+from fleet.steering import design_gains
+from fleet.vehicle import VehiclePreset, preset
+
+log = logging.getLogger("pathfleet.drive")
+
+FAULTS = ("gps-stale", "gps-lost", "no-encoder-ticks", "estimate-uncertain", "overrun", "exception", "signal")
+
+
+@dataclass
+class DriveConfig:
+    path: Path
+    vehicle: VehiclePreset
+    vmax: float = 3.0
+    amaxlat: float = 3.0
+    amaxlon: float = 2.0
+    overshoot: float = 0.1
+    settling_s: float = 1.0
+    dt: float = 0.05
+    gps_sigma: float = 0.02
+    gps_rate_hz: float = 10.0
+    error_bound_m: float = 0.25
+    gps_stale_s: float = 0.35
+    no_tick_s: float = 0.5
+    max_speed: float = 3.0
+    datum: tuple[float, float, float] = (42.3601, -71.0942, 10.0)  # MIT, Cambridge MA
+    steering: SteeringCalibration = field(default_factory=SteeringCalibration)
+    esc: EscCalibration = field(default_factory=EscCalibration)
+    wheel_kp_us: float = 40.0  # us per m/s of speed error
+    wheel_ki_us: float = 10.0  # us per m of integrated speed error
+    log_file: str | None = None
+    gps_port: str = ""
+    gps_baud: int = 115200
+    encoder_port: str = ""
+    servo_port: str = ""
+    servo_backend: str = "maestro"
+
+
+def example_config() -> DriveConfig:
+    """The built-in HIL example: the RC10T3 on the Appendix C path, 0.02 m / 10 Hz receiver, 0.25 m bound."""
+    from experiments.thesis import appendix_c_path
+
+    return DriveConfig(path=appendix_c_path(), vehicle=preset("rc10t3"))
+
+
+def load_config(file) -> DriveConfig:
+    """A drive config (TOML): ``[path] pieces = [[length, curvature], ...]``, ``vehicle``, limits, ports."""
+    file = FsPath(file)
+    try:
+        raw = tomllib.loads(file.read_text())
+    except FileNotFoundError:
+        raise ValueError(f"{file}: no such drive config") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ValueError(f"{file}: not valid TOML ({exc})") from None
+    base = example_config()
+    path = base.path
+    if "path" in raw:
+        pieces = raw["path"].get("pieces")
+        if not pieces:
+            raise ValueError(f"{file}: path.pieces must list [length, curvature] pairs")
+        path = chain(*raw["path"].get("start", [0.0, 0.0, 0.0]), [tuple(p) for p in pieces])
+    known = {f for f in DriveConfig.__dataclass_fields__}
+    values = {}
+    for key, value in raw.items():
+        if key in ("path", "steering", "esc"):
+            continue
+        if key == "vehicle":
+            values["vehicle"] = preset(value)
+            continue
+        if key not in known:
+            raise ValueError(f"{file}: {key} = {value!r} is not a drive setting; use one of {sorted(known)}")
+        values[key] = tuple(value) if key == "datum" else value
+    steering = SteeringCalibration(**raw.get("steering", {}))
+    esc = EscCalibration(**raw.get("esc", {}))
+    return replace(base, path=path, steering=steering, esc=esc, **values)
+
+
+class Stop(Exception):
+    """Ends the drive loop (after neutral output)."""
+
+
+class Drive:
+    """The truck's loop: ports in, pulses out, the agent's control law in between."""
+
+    def __init__(self, config: DriveConfig, gps_port, encoder_port, servos, time_scale: float = 1.0):
+        self.config, self.gps_port, self.encoder_port, self.servos = config, gps_port, encoder_port, servos
+        self.time_scale = time_scale
+        car = config.vehicle
+        k_path, k_heading = design_gains(config.overshoot, config.settling_s, car.mass, config.vmax)
+        params = AgentParams.broadcast(
+            1,
+            vmax=min(config.vmax, config.max_speed),
+            amaxlat=config.amaxlat,
+            amaxlon=config.amaxlon,
+            k_path=k_path,
+            k_heading=k_heading,
+            vehicle_preset=car,
+            design_speed=config.vmax,
+        )
+        self.batch = AgentBatch([config.path], [0], params, Controller(dt=config.dt))
+        self.sensor_model = SensorModel(
+            gps_sigma=config.gps_sigma,
+            gps_rate_hz=config.gps_rate_hz,
+            encoder_sigma=np.inf,
+            encoder_slots=car.encoder_slots,
+            wheel_diameter=car.wheel_diameter,
+            track=car.track,
+            slip_sigma=0.01,
+        ).broadcast(1)
+        self.filter = OdometryFilter(self.sensor_model, config.dt)
+        self.state = self.batch.initial_state()
+        self.loc = self.filter.initial_state(self.state.x, self.state.y, self.state.heading)
+        self.loc.P[0, 0] = self.loc.P[1, 1] = (0.5 * config.error_bound_m) ** 2  # started on a surveyed mark
+        self.loc.P[2, 2] = 0.01
+        self.nmea = NmeaReader(config.datum, default_sigma=config.gps_sigma)
+        self.encoders = EncoderReader()
+        self.faults = {k: 0 for k in FAULTS}
+        self.t = 0.0
+        self.last_fix_t = 0.0
+        self.last_counts = None
+        self.last_tick_t = 0.0
+        self.steer_us = config.steering.neutral
+        self.throttle_us = config.esc.neutral_us
+        self.integral = 0.0
+        self.curvature = 0.0
+        self.speed = 0.0
+        self.v_plan = 0.0
+        self.max_abs_e = 0.0
+        self.completed = False
+        self.arrival_t = math.nan
+        self.rows = []
+        self.compute_s = []
+        self._signal = None
+        self.inject = None  # tests: a callable run each cycle that may raise
+
+    # -- safety ------------------------------------------------------------------------
+
+    def _fault(self, kind: str, detail: str = "") -> None:
+        self.faults[kind] += 1
+        log.warning("fault %s at t=%.2f s%s", kind, self.t, f": {detail}" if detail else "")
+
+    def neutral(self) -> None:
+        self.steer_us = self.config.steering.neutral
+        self.throttle_us = self.config.esc.neutral_us
+        self.integral = 0.0
+        self.servos.write(self.steer_us, self.throttle_us)
+
+    # -- one cycle -----------------------------------------------------------------------
+
+    def _read(self, port) -> bytes:
+        # Always ask for a byte: on a port that is gone the read fails at once, where
+        # in_waiting alone would report an empty buffer until the staleness timeout.
+        return port.read(max(port.in_waiting, 1))
+
+    def cycle(self) -> None:
+        cfg, car = self.config, self.config.vehicle
+        dt = cfg.dt
+        self.t += dt
+        if self.inject is not None:
+            self.inject(self)
+        try:
+            fixes = self.nmea.feed(self._read(self.gps_port))
+        except OSError as exc:  # pyserial's SerialException is an OSError: the port is gone
+            self._fault("gps-lost", str(exc))
+            raise Stop from None
+        counts = self.encoders.feed(self._read(self.encoder_port))
+        d_left = d_right = 0.0
+        if counts is not None:
+            if self.last_counts is not None:
+                count_length = math.pi * car.wheel_diameter / car.encoder_slots
+                d_left = (counts[0] - self.last_counts[0]) * count_length
+                d_right = (counts[1] - self.last_counts[1]) * count_length
+                if counts != self.last_counts:
+                    self.last_tick_t = self.t
+            self.last_counts = counts
+        fix = fixes[-1] if fixes else None
+        if fix is not None:
+            self.last_fix_t = self.t
+        readings = Readings(
+            np.array([fix is not None]),
+            np.array([fix.east if fix else np.nan]),
+            np.array([fix.north if fix else np.nan]),
+            np.array([d_left]),
+            np.array([d_right]),
+            np.array([np.nan]),
+            np.array([np.nan]),
+            np.array([np.nan]),
+        )
+        self.loc = self.filter.step(self.loc, readings, np.array([self.curvature]))
+        self.speed = 0.7 * self.speed + 0.3 * 0.5 * (d_left + d_right) / dt  # smoothed wheel speed
+        est = self.loc.estimate
+        nav = self.batch.tracking(self.state.nav.seg, est.x, est.y, est.heading)
+        # The planner runs on its own reference speed (a cascade: the wheel-speed loop
+        # below makes the truck follow it), not on the quantized 4-slot wheel speed.
+        self.state = replace(
+            self.state,
+            x=est.x,
+            y=est.y,
+            heading=est.heading,
+            v=np.array([self.v_plan]),
+            curvature=np.array([self.curvature]),
+            nav=nav,
+            truth=nav,
+        )
+        cmd = self.batch.control(self.state)
+        self.v_plan = float(cmd.v[0])
+        self.max_abs_e = max(self.max_abs_e, abs(float(nav.e[0])))
+
+        faults = []
+        if self.t - self.last_fix_t > cfg.gps_stale_s:
+            faults.append("gps-stale")
+        if math.sqrt(float(self.loc.position_variance[0])) > cfg.error_bound_m:
+            faults.append("estimate-uncertain")
+        throttling = self.throttle_us > cfg.esc.neutral_us + 30.0
+        if throttling and self.t - self.last_tick_t > cfg.no_tick_s:
+            faults.append("no-encoder-ticks")
+
+        end = self.batch.end_station[0]
+        if nav.s[0] >= end - 0.05 and not self.completed:
+            self.completed, self.arrival_t = True, self.t
+        if faults or self.completed:
+            for kind in faults:
+                self._fault(kind)
+            self.curvature = 0.0
+            self.v_plan = self.speed
+            self.neutral()
+        else:
+            delta = math.atan(car.wheelbase * float(cmd.curvature[0]))
+            delta = max(-car.max_steer, min(car.max_steer, delta))
+            steer = cfg.steering.pulse(delta)
+            self.steer_us = rate_limit(self.steer_us, steer, cfg.steering.max_rate_us_per_s, dt)
+            self.curvature = math.tan(cfg.steering.angle(self.steer_us)) / car.wheelbase
+            v_target = min(float(cmd.v[0]), cfg.max_speed)
+            error = v_target - self.speed
+            self.integral = max(-2.0, min(2.0, self.integral + error * dt))
+            throttle = cfg.esc.neutral_us + cfg.esc.us_per_mps * v_target + cfg.wheel_kp_us * error
+            throttle += cfg.wheel_ki_us * self.integral
+            if self.t < cfg.esc.arm_s:
+                throttle = cfg.esc.neutral_us  # ESC arming: neutral first
+            throttle = max(cfg.esc.neutral_us, min(cfg.esc.max_us, throttle))
+            self.throttle_us = rate_limit(self.throttle_us, throttle, cfg.esc.max_rate_us_per_s, dt)
+            self.servos.write(self.steer_us, self.throttle_us)
+        self.rows.append(
+            (
+                self.t,
+                float(est.x[0]),
+                float(est.y[0]),
+                float(est.heading[0]),
+                self.speed,
+                float(nav.s[0]),
+                float(nav.e[0]),
+                self.steer_us,
+                self.throttle_us,
+                ",".join(faults),
+            )
+        )
+        if self.completed:
+            raise Stop
+
+    # -- the loop ----------------------------------------------------------------------------
+
+    def _on_signal(self, signum, _frame):
+        self._signal = signum
+
+    def run(self, max_time: float = 120.0) -> dict:
+        """Run cycles at a fixed rate until arrival, a stopping fault, or ``max_time`` [s]."""
+        period = self.config.dt / self.time_scale
+        old = {}
+        try:
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                old[sig] = signal.signal(sig, self._on_signal)
+        except ValueError:  # not the main thread: signals are the caller's business
+            old = {}
+        self.neutral()
+        next_tick = time.monotonic()
+        try:
+            while self.t < max_time:
+                start = time.perf_counter()
+                if self._signal is not None:
+                    self._fault("signal", signal.Signals(self._signal).name)
+                    self.neutral()
+                    break
+                try:
+                    self.cycle()
+                except Stop:
+                    self.neutral()
+                    break
+                except Exception as exc:  # any exception: neutral now, then stop
+                    self.neutral()
+                    self._fault("exception", repr(exc))
+                    break
+                elapsed = time.perf_counter() - start
+                self.compute_s.append(elapsed)
+                if elapsed > period:
+                    self._fault("overrun", f"{elapsed * 1e3:.1f} ms > {period * 1e3:.1f} ms")
+                    self.neutral()
+                next_tick += period
+                time.sleep(max(0.0, next_tick - time.monotonic()))
+        finally:
+            self.neutral()
+            for sig, handler in old.items():
+                signal.signal(sig, handler)
+            if self.config.log_file:
+                self.write_log(self.config.log_file)
+        return self.summary()
+
+    def summary(self) -> dict:
+        return {
+            "completed": self.completed,
+            "max_cross_track_m": self.max_abs_e,  # of the estimate: all the truck knows
+            "traversal_time_s": self.arrival_t,
+            "faults": {k: v for k, v in self.faults.items() if v},
+        }
+
+    def write_log(self, file) -> None:
+        """Every cycle as parquet, with the fleet traces' column names."""
+        import pandas as pd
+
+        cols = ("t", "x", "y", "heading", "v", "s", "e", "steering_us", "throttle_us", "faults")
+        pd.DataFrame(self.rows, columns=cols).to_parquet(file, index=False)
+
+
+def drive_hardware(config: DriveConfig, max_time: float = 600.0) -> dict:
+    """Drive the real truck on the ports the config names."""
+    import serial
+
+    from fleet.hardware.servos import backend
+
+    for name in ("gps_port", "encoder_port", "servo_port"):
+        if not getattr(config, name):
+            raise ValueError(
+                f"drive config: {name} is not set; name the serial device (e.g. /dev/ttyUSB0), "
+                "or use --hil for the simulated truck"
+            )
+    try:
+        gps = serial.Serial(config.gps_port, config.gps_baud, timeout=0)
+        enc = serial.Serial(config.encoder_port, 115200, timeout=0)
+        servo_port = serial.Serial(config.servo_port, 115200, timeout=0, write_timeout=1)
+    except serial.SerialException as exc:
+        raise ValueError(f"drive config: cannot open a serial port ({exc})") from None
+    drive = Drive(config, gps, enc, backend(config.servo_backend, servo_port))
+    return drive.run(max_time)
