@@ -2,11 +2,13 @@
 
     python benchmarks/drive_loop.py [--json]
 
-Runs the built-in HIL example (RC10T3, Appendix C path, 0.02 m / 10 Hz receiver) over
-pseudo-terminals at twice real time and times every cycle of the drive loop: port
-reads, NMEA parsing, the default EKF, the agent's control law and the servo writes.
-The target is 1 ms or less at the 20 Hz control rate. The peer, timed in the same
-run, is one step of the scalar Appendix C loop (benchmarks/thesis_loop.py).
+Two rows. ``in HIL``: every cycle of the built-in HIL example (RC10T3, Appendix C path,
+0.02 m / 10 Hz receiver) over pseudo-terminals at twice real time: port reads, NMEA
+parsing, the default EKF, the control law, servo writes; the simulated truck shares
+the Python process (and its lock), as no real truck would. ``replayed``: the same
+cycles again, fed the bytes the HIL run read from its ports, with no truck beside
+them: the control step's own compute. Target: 1 ms or less per 50 ms cycle. The peer,
+timed in the same run, is one step of the scalar Appendix C loop.
 """
 
 from __future__ import annotations
@@ -37,6 +39,45 @@ _common = _sibling("_common")
 thesis_loop = _sibling("thesis_loop")
 
 
+class _Replay:
+    """A port that hands back, one cycle at a time, the bytes a real port delivered."""
+
+    def __init__(self, chunks):
+        self.chunks = list(chunks)
+
+    @property
+    def in_waiting(self):
+        return len(self.chunks[0]) if self.chunks else 0
+
+    def read(self, _n):
+        return self.chunks.pop(0) if self.chunks else b""
+
+
+class _Sink:
+    def write(self, *_):
+        pass
+
+
+def replay_cycles(gps_chunks, encoder_chunks, repeats=5) -> np.ndarray:
+    """Seconds per cycle of fresh drives fed the recorded bytes (best of ``repeats`` per cycle)."""
+    best = None
+    for _ in range(repeats):
+        drive = drive_module.Drive(
+            drive_module.example_config(), _Replay(gps_chunks), _Replay(encoder_chunks), _Sink()
+        )
+        times = []
+        for _ in range(len(gps_chunks)):
+            start = time.perf_counter()
+            try:
+                drive.cycle()
+            except drive_module.Stop:
+                break
+            times.append(time.perf_counter() - start)
+        t = np.array(times)
+        best = t if best is None else np.minimum(best[: t.size], t[: best.size])
+    return best
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -45,19 +86,28 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     captured = {}
 
-    class Timed(drive_module.Drive):
+    class Recorded(drive_module.Drive):
+        """Keeps what each cycle read from each port, for the replay."""
+
+        def _read(self, port):
+            data = super()._read(port)
+            captured.setdefault(id(port), []).append(data)
+            return data
+
         def run(self, max_time=120.0):
+            captured["ports"] = (id(self.gps_port), id(self.encoder_port))
             out = super().run(max_time)
             captured["compute"] = np.array(self.compute_s)
             return out
 
     original = drive_module.Drive
-    drive_module.Drive = Timed
+    drive_module.Drive = Recorded
     try:
         summary, _ = run_hil(drive_module.example_config(), time_scale=2.0, max_time=40.0)
     finally:
         drive_module.Drive = original
     compute = captured["compute"] * 1e3
+    replay = replay_cycles(captured[captured["ports"][0]], captured[captured["ports"][1]]) * 1e3
     steps, _ = thesis_loop.run(thesis_loop.APPENDIX_C)
     start = time.perf_counter()
     for _ in range(20):
@@ -65,11 +115,19 @@ def main(argv=None) -> int:
     peer_ms = (time.perf_counter() - start) / (20 * steps) * 1e3
     rows = [
         {
-            "system": "pathfleet drive loop",
+            "system": "pathfleet drive loop, in HIL",
             "cycles": int(compute.size),
             "p50_ms": float(np.percentile(compute, 50)),
             "p99_ms": float(np.percentile(compute, 99)),
             "max_ms": float(compute.max()),
+            "completed": summary["completed"],
+        },
+        {
+            "system": "pathfleet drive loop, replayed",
+            "cycles": int(replay.size),
+            "p50_ms": float(np.percentile(replay, 50)),
+            "p99_ms": float(np.percentile(replay, 99)),
+            "max_ms": float(replay.max()),
             "completed": summary["completed"],
         },
         {

@@ -52,3 +52,15 @@ def test_fleet_benchmark_json_rows():
     for row in rows:
         assert {"system", "agents", "agent_steps_per_s", "bytes_per_agent"} <= set(row)
         assert row["agent_steps_per_s"] > 0
+
+
+def test_drive_loop_benchmark_reports_p50_and_p99():
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "drive_loop.py"), "--json"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    rows = json.loads(out.stdout)
+    replay = next(r for r in rows if r["system"].endswith("replayed"))
+    assert replay["cycles"] > 100 and 0 < replay["p50_ms"] <= replay["p99_ms"] and replay["completed"]

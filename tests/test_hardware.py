@@ -99,3 +99,88 @@ def test_encoder_lines_and_bad_lines():
     reader = EncoderReader()
     assert reader.feed(encoder_line(3, 4) + b"ENC x 2\n" + b"garbage\n") == (3, 4)
     assert reader.stats["bad"] == 2
+
+
+class FakeServoKit:
+    """A thin fake of adafruit_servokit.ServoKit: records duty cycles (no I2C bus here)."""
+
+    class _Channel:
+        duty_cycle = 0
+
+    class _Pca:
+        frequency = 0
+
+        def __init__(self):
+            self.channels = [FakeServoKit._Channel() for _ in range(16)]
+
+    def __init__(self):
+        self._pca = FakeServoKit._Pca()
+
+
+class FakePigpio:
+    """A thin fake of pigpio.pi: records pulse widths and lets a test fire edges (no GPIO here)."""
+
+    def __init__(self):
+        self.pulses, self.callbacks = {}, {}
+
+    def set_servo_pulsewidth(self, gpio, us):
+        self.pulses[gpio] = us
+
+    def callback(self, gpio, edge, func):
+        self.callbacks[gpio] = func
+        return func
+
+
+def test_pca9685_and_pigpio_backends_write_the_pulses():
+    from fleet.hardware.servos import Pca9685Servos, PigpioServos
+
+    kit = FakeServoKit()
+    Pca9685Servos(kit).write(1500.0, 2000.0)
+    assert kit._pca.frequency == 50
+    assert kit._pca.channels[0].duty_cycle == round(1500 / 20000 * 0xFFFF)
+    assert kit._pca.channels[1].duty_cycle == round(2000 / 20000 * 0xFFFF)
+    pi = FakePigpio()
+    PigpioServos(pi, 18, 19).write(1234.4, 1600.0)
+    assert pi.pulses == {18: 1234, 19: 1600}
+
+
+def test_pigpio_encoder_edges_become_the_line_protocol():
+    from fleet.hardware.encoders import PigpioEncoders
+
+    pi = FakePigpio()
+    enc = PigpioEncoders(pi, 23, 24)
+    for _ in range(5):
+        pi.callbacks[23](23, 1, 0)
+    pi.callbacks[24](24, 1, 0)
+    assert EncoderReader().feed(enc.read(1)) == (5, 1)
+
+
+def test_no_encoder_ticks_while_throttling_gives_neutral():
+    def cut(drive, truck):
+        if drive.t >= 2.0 and not truck.encoders_frozen:
+            truck.encoders_frozen = True
+            truck.watch_for_neutral()
+
+    summary, truck = run_hil(example_config(), time_scale=2.0, max_time=6.0, during=cut)
+    assert summary["faults"].get("no-encoder-ticks", 0) >= 1 and not summary["completed"]
+    assert truck.neutral_at is not None
+
+
+def test_sigterm_stops_the_drive_in_neutral():
+    import json
+    import signal
+    import subprocess
+    import sys
+
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "fleet.cli", "drive", "--hil", "--json"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(3.0)
+    proc.send_signal(signal.SIGTERM)
+    out, err = proc.communicate(timeout=20)
+    summary = json.loads(out)
+    assert summary["faults"] == {"signal": 1} and not summary["completed"]
+    assert "fault signal" in err  # every fault writes a log line

@@ -67,6 +67,7 @@ class DriveConfig:
     encoder_port: str = ""
     servo_port: str = ""
     servo_backend: str = "maestro"
+    encoder_backend: str = "serial"  # or "pigpio": GPIO edges on the truck's computer
 
 
 def example_config() -> DriveConfig:
@@ -359,7 +360,9 @@ def drive_hardware(config: DriveConfig, max_time: float = 600.0) -> dict:
 
     from fleet.hardware.servos import backend
 
-    for name in ("gps_port", "encoder_port", "servo_port"):
+    needed = ["gps_port"] + (["encoder_port"] if config.encoder_backend == "serial" else [])
+    needed += ["servo_port"] if config.servo_backend == "maestro" else []
+    for name in needed:
         if not getattr(config, name):
             raise ValueError(
                 f"drive config: {name} is not set; name the serial device (e.g. /dev/ttyUSB0), "
@@ -367,8 +370,17 @@ def drive_hardware(config: DriveConfig, max_time: float = 600.0) -> dict:
             )
     try:
         gps = serial.Serial(config.gps_port, config.gps_baud, timeout=0)
-        enc = serial.Serial(config.encoder_port, 115200, timeout=0)
-        servo_port = serial.Serial(config.servo_port, 115200, timeout=0, write_timeout=1)
+        if config.encoder_backend == "pigpio":
+            from fleet.hardware.encoders import PigpioEncoders
+
+            enc = PigpioEncoders()
+        else:
+            enc = serial.Serial(config.encoder_port, 115200, timeout=0)
+        servo_port = (
+            serial.Serial(config.servo_port, 115200, timeout=0, write_timeout=1)
+            if config.servo_backend == "maestro"
+            else None
+        )
     except serial.SerialException as exc:
         raise ValueError(f"drive config: cannot open a serial port ({exc})") from None
     drive = Drive(config, gps, enc, backend(config.servo_backend, servo_port))

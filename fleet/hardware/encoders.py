@@ -1,9 +1,10 @@
 """Wheel encoder counts streamed by a microcontroller over serial.
 
-Line format, one per sample, ASCII: ``ENC <left> <right>\\n`` with cumulative counts of
-the rear wheels' slotted encoders (Appendix D: 4 slots per revolution). Malformed lines
-are counted and dropped. (Counting GPIO edges directly through pigpio needs GPIO pins
-this machine does not have; it is not implemented yet.)
+Two backends. A microcontroller streams, one line per sample, ASCII:
+``ENC <left> <right>\\n`` with cumulative counts of the rear wheels' slotted encoders
+(Appendix D: 4 slots per revolution); malformed lines are counted and dropped. Or
+:class:`PigpioEncoders` counts the photomicrosensors' edges on GPIO pins itself
+through pigpio callbacks (the tests drive it through a thin fake of pigpio).
 """
 
 from __future__ import annotations
@@ -37,3 +38,33 @@ class EncoderReader:
             except ValueError:
                 self.stats["bad"] += 1
         return self.counts
+
+
+class PigpioEncoders:
+    """Rear-wheel edge counts from GPIO pins through pigpio callbacks (rising edges)."""
+
+    RISING_EDGE = 0
+
+    def __init__(self, pi=None, left_gpio=23, right_gpio=24):
+        if pi is None:
+            try:
+                import pigpio
+            except ImportError:
+                raise ValueError("encoder backend 'pigpio' needs the pigpio package and its daemon") from None
+            pi = pigpio.pi()
+        self.counts = [0, 0]
+        self._callbacks = [
+            pi.callback(left_gpio, self.RISING_EDGE, lambda *_: self._tick(0)),
+            pi.callback(right_gpio, self.RISING_EDGE, lambda *_: self._tick(1)),
+        ]
+
+    def _tick(self, wheel: int) -> None:
+        self.counts[wheel] += 1
+
+    @property
+    def in_waiting(self) -> int:
+        return 1
+
+    def read(self, _n: int) -> bytes:
+        """The counts as one protocol line, so the drive loop reads either backend alike."""
+        return encoder_line(*self.counts)

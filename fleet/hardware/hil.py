@@ -55,6 +55,7 @@ class SimulatedTruck(threading.Thread):
         self.gps_pulled_at = None  # wall time
         self.neutral_at = None  # wall time of the first neutral command after a pull or a fault
         self.watch_from = None
+        self.encoders_frozen = False  # tests: a broken encoder wire
         self._halt = threading.Event()
         self.car = car
 
@@ -143,7 +144,7 @@ class SimulatedTruck(threading.Thread):
                     os.write(self.gps[0], msg)
                 except OSError:
                     pass
-            if self.t >= next_enc:
+            if self.t >= next_enc and not self.encoders_frozen:
                 next_enc += 0.02
                 try:
                     os.write(

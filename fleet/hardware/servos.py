@@ -1,10 +1,11 @@
 """Servo outputs: pulse widths in microseconds, 1500 us neutral (thesis §6.4).
 
-The Pololu Maestro's compact protocol: Set Target is ``0x84, channel, low 7 bits,
-high 7 bits`` of the target in quarter-microseconds. :class:`MaestroDecoder` reads the
-same bytes back (the simulated truck uses it). PCA9685 (adafruit-circuitpython-servokit)
-and pigpio need an I2C bus or GPIO pins, which this machine does not have; they are
-not implemented yet and say so.
+Backends: the Pololu Maestro's compact serial protocol (Set Target is ``0x84, channel,
+low 7 bits, high 7 bits`` of the target in quarter-microseconds; :class:`MaestroDecoder`
+reads the same bytes back for the simulated truck); a PCA9685 board through
+adafruit-circuitpython-servokit; and pigpio's ``set_servo_pulsewidth`` on GPIO pins.
+The last two need an I2C bus or GPIO pins: their libraries are imported only when
+chosen, and the tests drive them through thin fakes of those two libraries.
 """
 
 from __future__ import annotations
@@ -87,14 +88,59 @@ class MaestroServos:
         self.port.write(set_target(STEERING, steering_us) + set_target(THROTTLE, throttle_us))
 
 
+class Pca9685Servos:
+    """Servo output on a PCA9685 board (adafruit-circuitpython-servokit), 50 Hz frames.
+
+    The pulse is set as a 16-bit duty cycle of the 20 ms frame.
+    """
+
+    FRAME_US = 20_000.0
+
+    def __init__(self, kit=None, steering_channel=STEERING, throttle_channel=THROTTLE):
+        if kit is None:
+            try:
+                from adafruit_servokit import ServoKit
+            except ImportError:
+                raise ValueError(
+                    "servo backend 'pca9685' needs adafruit-circuitpython-servokit "
+                    "(pip install adafruit-circuitpython-servokit) and an I2C bus"
+                ) from None
+            kit = ServoKit(channels=16)
+        self.kit, self.channels = kit, (steering_channel, throttle_channel)
+        kit._pca.frequency = 50
+
+    def write(self, steering_us: float, throttle_us: float) -> None:
+        for channel, us in zip(self.channels, (steering_us, throttle_us)):
+            self.kit._pca.channels[channel].duty_cycle = int(round(us / self.FRAME_US * 0xFFFF))
+
+
+class PigpioServos:
+    """Servo output on GPIO pins through the pigpio daemon (``set_servo_pulsewidth``)."""
+
+    def __init__(self, pi=None, steering_gpio=18, throttle_gpio=19):
+        if pi is None:
+            try:
+                import pigpio
+            except ImportError:
+                raise ValueError(
+                    "servo backend 'pigpio' needs the pigpio package and its daemon on the truck's computer"
+                ) from None
+            pi = pigpio.pi()
+        self.pi, self.gpios = pi, (steering_gpio, throttle_gpio)
+
+    def write(self, steering_us: float, throttle_us: float) -> None:
+        for gpio, us in zip(self.gpios, (steering_us, throttle_us)):
+            self.pi.set_servo_pulsewidth(gpio, int(round(us)))
+
+
 def backend(name: str, port=None):
+    """The servo backend a drive config names: ``maestro`` (on ``port``), ``pca9685`` or ``pigpio``."""
     if name == "maestro":
         return MaestroServos(port)
-    if name in ("pca9685", "pigpio"):
-        raise NotImplementedError(
-            f"servo backend {name!r} needs an I2C bus or GPIO pins this machine does not have and is not "
-            "implemented yet; use 'maestro'"
-        )
+    if name == "pca9685":
+        return Pca9685Servos()
+    if name == "pigpio":
+        return PigpioServos()
     raise ValueError(f"servo backend {name!r} is unknown; use 'maestro', 'pca9685' or 'pigpio'")
 
 
