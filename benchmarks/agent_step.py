@@ -12,31 +12,20 @@ to the peer.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import sys
 from pathlib import Path
 
-# Python puts this folder first on the path, where benchmarks/fleet.py would shadow the
-# `fleet` package: drop it, and load the sibling helper modules by file.
-_HERE = Path(__file__).resolve().parent
-sys.path = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
-
-
-def _sibling(name):
-    spec = importlib.util.spec_from_file_location(name, _HERE / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
+# benchmarks/fleet.py would shadow the fleet package: keep this folder off the path.
+sys.path = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 
 import numpy as np  # noqa: E402
 
+from experiments.tables import best_rate, emit, load_script, single_core  # noqa: E402
 from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path  # noqa: E402
 from fleet.agent import AgentBatch, AgentParams, Controller  # noqa: E402
 
-_common = _sibling("_common")
-thesis_loop = _sibling("thesis_loop")
-best_rate, emit = _common.best_rate, _common.emit
+single_core()
+thesis_loop = load_script(Path(__file__).resolve().parent / "thesis_loop.py")
 
 
 def follower_rate(n: int, controller: Controller, steps: int = 5, sensors: bool = False) -> float:

@@ -14,29 +14,20 @@ timed in the same run, is one step of the scalar Appendix C loop.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import sys
 import time
 from pathlib import Path
 
-_HERE = Path(__file__).resolve().parent
-sys.path = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
-
-
-def _sibling(name):
-    spec = importlib.util.spec_from_file_location(name, _HERE / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
+# benchmarks/fleet.py would shadow the fleet package: keep this folder off the path.
+sys.path = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 
 import numpy as np  # noqa: E402
 
 import fleet.hardware.drive as drive_module  # noqa: E402
+from experiments.tables import emit, load_script  # noqa: E402
 from fleet.hardware.hil import run_hil  # noqa: E402
 
-_common = _sibling("_common")
-thesis_loop = _sibling("thesis_loop")
+thesis_loop = load_script(Path(__file__).resolve().parent / "thesis_loop.py")
 
 
 class _Replay:
@@ -146,7 +137,7 @@ def main(argv=None) -> int:
         ("p99_ms", "p99 [ms]", ".3f"),
         ("max_ms", "max [ms]", ".3f"),
     ]
-    _common.emit(rows, columns, args.json, ["target: p99 <= 1 ms per 50 ms cycle"])
+    emit(rows, columns, args.json, ["target: p99 <= 1 ms per 50 ms cycle"])
     return 0
 
 

@@ -12,31 +12,21 @@ simulation on the same file (parsing and building it), timed in the same run.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import sys
 import time
 from pathlib import Path
 
-# Python puts this folder first on the path, where benchmarks/fleet.py would shadow the
-# `fleet` package: drop it, and load the sibling helper modules by file.
-_HERE = Path(__file__).resolve().parent
-sys.path = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
-
-
-def _sibling(name):
-    spec = importlib.util.spec_from_file_location(name, _HERE / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
+# benchmarks/fleet.py would shadow the fleet package: keep this folder off the path.
+sys.path = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 
 import numpy as np  # noqa: E402
 
+from experiments.tables import emit, single_core  # noqa: E402
 from fleet.vehicle import preset  # noqa: E402
 from networks.fit import fit_polyline  # noqa: E402
 from networks.sumo import load  # noqa: E402
 
-emit = _sibling("_common").emit
+single_core()
 
 
 def drt_network() -> Path:

@@ -18,30 +18,26 @@ state and one step, per agent, beyond the shared geometry.
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import sys
 import tempfile
 import time
 import tracemalloc
 from pathlib import Path
 
-# Python puts this script's folder first on the path, where this file would shadow the
-# `fleet` package: drop the folder, and load the shared helpers by file.
-_HERE = Path(__file__).resolve().parent
-sys.path = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
-_spec = importlib.util.spec_from_file_location("_common", _HERE / "_common.py")
-_common = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(_common)
-emit = _common.emit
+# benchmarks/fleet.py would shadow the fleet package: keep this folder off the path.
+sys.path = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
 
 import numpy as np  # noqa: E402
 
+from experiments.tables import emit, single_core  # noqa: E402
 from experiments.thesis import NOISE_CASES  # noqa: E402
 from fleet.agent import AgentParams, Controller  # noqa: E402
 from fleet.fleet import Fleet, RouteGeometry, SignalPlan  # noqa: E402
 from fleet.vehicle import preset  # noqa: E402
 from networks.routes import build_route, random_routes  # noqa: E402
 from networks.sumo import RoadNetwork  # noqa: E402
+
+single_core()
 
 GRID = Path(__file__).resolve().parents[1] / "networks" / "data" / "grid.net.xml"
 

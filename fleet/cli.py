@@ -6,17 +6,7 @@ import argparse
 import json
 import sys
 
-
-def _format_table(rows: list[dict], columns: list[tuple[str, str, str]]) -> str:
-    """Rows as an aligned text table; ``columns`` are ``(key, header, format)``."""
-    cells = [[h for _, h, _ in columns]]
-    for row in rows:
-        cells.append([format(row[k], f) if f else str(row[k]) for k, _, f in columns])
-    widths = [max(len(r[i]) for r in cells) for i in range(len(columns))]
-    lines = ["  ".join(c.rjust(w) for c, w in zip(r, widths)) for r in cells]
-    lines.insert(1, "  ".join("-" * w for w in widths))
-    return "\n".join(lines)
-
+from experiments.tables import format_table
 
 THESIS_COLUMNS = [
     ("name", "run", ""),
@@ -46,7 +36,7 @@ def cmd_thesis(args) -> int:
         print(json.dumps(rows, indent=2))
     else:
         columns = THESIS_COLUMNS + (NOISE_COLUMNS if args.noise else [])
-        print(_format_table(rows, columns))
+        print(format_table(rows, columns))
     if args.out:
         from experiments.plots import thesis_figures
 
@@ -88,7 +78,7 @@ def cmd_net(args) -> int:
             print(
                 f"{summary['network']}: {summary['lanes']} lanes, min radius {summary['min_radius_m']:.2f} m"
             )
-            print(_format_table([summary], NET_COLUMNS))
+            print(format_table([summary], NET_COLUMNS))
             print(f"flagged by cause: {summary['flagged_by_cause'] or 'none'}")
             print(f"failures by reason: {summary['failures'] or 'none'}")
     elif args.action == "plot":
@@ -111,7 +101,7 @@ def cmd_run(args) -> int:
         from experiments.highway_peer import run_highway_peer
 
         rows = run_highway_peer(exp, out)
-        print(_format_table(rows, HIGHWAY_COLUMNS))
+        print(format_table(rows, HIGHWAY_COLUMNS))
         return 0
     counts = run_experiment(
         exp,
