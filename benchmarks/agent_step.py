@@ -22,23 +22,14 @@ import numpy as np  # noqa: E402
 
 from experiments.tables import best_rate, emit, load_script, single_core  # noqa: E402
 from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path  # noqa: E402
-from fleet.agent import AgentBatch, AgentParams, Controller  # noqa: E402
+from fleet.agent import AgentBatch, Controller  # noqa: E402
 
 single_core()
 thesis_loop = load_script(Path(__file__).resolve().parent / "thesis_loop.py")
 
 
 def follower_rate(n: int, controller: Controller, steps: int = 5, sensors: bool = False) -> float:
-    s = APPENDIX_C
-    params = AgentParams.broadcast(
-        n,
-        vmax=s.vmax,
-        amaxlat=s.amaxlat,
-        amaxlon=s.amaxlon,
-        k_path=s.k_path,
-        k_heading=s.k_heading,
-        mass=s.mass,
-    )
+    params = APPENDIX_C.params(n)
     noisy = dict(sensors=NOISE_CASES["gps4hz"], localizer="default") if sensors else {}
     batch = AgentBatch([appendix_c_path()], np.zeros(n, dtype=np.int64), params, controller, **noisy)
     rng = np.random.default_rng(0)

@@ -39,6 +39,19 @@ class Settings:
     k_path: float
     k_heading: float
 
+    def params(self, n: int = 1, **overrides) -> AgentParams:
+        """Agent parameters for ``n`` agents with these settings, on the RC10T3's geometry."""
+        values = dict(
+            vmax=self.vmax,
+            amaxlat=self.amaxlat,
+            amaxlon=self.amaxlon,
+            k_path=self.k_path,
+            k_heading=self.k_heading,
+            mass=self.mass,
+            vehicle_preset="rc10t3",
+        )
+        return AgentParams.broadcast(n, **{**values, **overrides})
+
 
 #: Appendix C: dt 0.1 s, vmax 8 m/s, 3/4 g, Kpath 100, Kheading 10, m 1.75 kg.
 APPENDIX_C = Settings("appc", 0.1, 8.0, 7.35, 7.35, 1.75, 100.0, 10.0)
@@ -108,17 +121,7 @@ def run(
         controller = Controller(dt=settings.dt)
     else:
         raise ValueError(f"follower {follower!r} is unknown; use 'thesis' or 'default'")
-    params = AgentParams.broadcast(
-        1,
-        vmax=settings.vmax,
-        amaxlat=settings.amaxlat,
-        amaxlon=settings.amaxlon,
-        k_path=settings.k_path,
-        k_heading=settings.k_heading,
-        mass=settings.mass,
-        vehicle_preset="rc10t3",
-    )
-    batch = AgentBatch([path], [0], params, controller, sensors=sensors, localizer=localizer)
+    batch = AgentBatch([path], [0], settings.params(), controller, sensors=sensors, localizer=localizer)
     state, trace = simulate(batch, batch.initial_state(), max_time, trace_agents=[0])
     m = state.metrics
     bound = time_optimal_time(path, Limits(settings.vmax, settings.amaxlat, settings.amaxlon))

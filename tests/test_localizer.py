@@ -150,18 +150,8 @@ def test_gps_rate_and_encoder_quantization():
 
 
 def follower(sensors, localizer, path=None, max_time=60.0, **overrides):
-    s = APPENDIX_C
-    params = AgentParams.broadcast(
-        1,
-        vmax=s.vmax,
-        amaxlat=s.amaxlat,
-        amaxlon=s.amaxlon,
-        k_path=s.k_path,
-        k_heading=s.k_heading,
-        mass=s.mass,
-        **overrides,
-    )
-    controller = Controller(dt=s.dt)
+    params = APPENDIX_C.params(1, **overrides)
+    controller = Controller(dt=APPENDIX_C.dt)
     batch = AgentBatch(
         [path or appendix_c_path()], [0], params, controller, sensors=sensors, localizer=localizer
     )
