@@ -294,11 +294,15 @@ class Fleet:
         pos = s - self.stretch_start[k] + self.stretch_offset[k]
         idx = np.flatnonzero(on_road)
         second = self.stretch_second_lane[k[idx]]
-        both = idx[second >= 0]
-        agent = np.concatenate([idx, both])
-        lanes = np.concatenate([lane[idx], second[second >= 0]])
-        where = np.concatenate([pos[idx], pos[both]])
-        order = np.lexsort((where, lanes))
+        changing = second >= 0
+        if changing.any():
+            both = idx[changing]
+            agent = np.concatenate([idx, both])
+            lanes = np.concatenate([lane[idx], second[changing]])
+            where = np.concatenate([pos[idx], pos[both]])
+        else:
+            agent, lanes, where = idx, lane[idx], pos[idx]
+        order = np.argsort(lanes * LANE_KEY + where, kind="stable")  # one float key: (lane, position)
         return agent[order], lanes[order], where[order]
 
     def speed_caps(self, state: FleetState, on_road):
@@ -318,11 +322,12 @@ class Fleet:
             same = (lane_e[1:] == lane_e[:-1]) & (agent[1:] != agent[:-1])
             f, ldr = agent[:-1][same], agent[1:][same]
             g = pos_e[1:][same] - pos_e[:-1][same] - self.length[ldr]
-            # An agent on two lanes keeps the nearer leader: sort by gap, first one wins.
-            pick = np.lexsort((g, f))
-            f, ldr, g = f[pick], ldr[pick], g[pick]
-            first = np.r_[True, f[1:] != f[:-1]][: f.size]
-            f, ldr, g = f[first], ldr[first], g[first]
+            if agent.size > np.count_nonzero(on_road):  # lane changers stand on two lanes
+                # An agent on two lanes keeps the nearer leader: sort by gap, first one wins.
+                pick = np.lexsort((g, f))
+                f, ldr, g = f[pick], ldr[pick], g[pick]
+                first = np.r_[True, f[1:] != f[:-1]][: f.size]
+                f, ldr, g = f[first], ldr[first], g[first]
             gap[f] = g
             leader_v[f], leader_a[f] = v[ldr], a[ldr]
             self.leader[f] = ldr
