@@ -554,10 +554,10 @@ class AgentBatch:
             sensor_state, readings = self.sensors.read(
                 state.sensors, state.t + dt, x, y, heading, ds, curvature
             )
-            # The filter's turn model: the curvature sent through the (rate-limited) servo,
-            # which the controller knows; the plant's unknown bias is not in it.
+            # The curvature sent through the (rate-limited) servo is known to the
+            # controller; the plant's unknown bias is not in it.
             servo_curvature = curvature - p.curvature_bias
-            model_curvature = curvature_cmd if isinstance(self.localizer, ThesisFilter) else servo_curvature
+            model_curvature = servo_curvature if self.localizer.uses_servo_curvature else curvature_cmd
             loc_state = self.localizer.step(state.localizer, readings, model_curvature, ds)
             est = loc_state.estimate
             nav = self.tracking(state.nav.seg, est.x, est.y, est.heading)

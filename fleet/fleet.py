@@ -18,7 +18,7 @@ every agent) with what traffic adds, all as array code over the agent axis:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -130,6 +130,25 @@ class FleetState:
     steps: int = 0
     last_collision_check: float = -np.inf
     near: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
+class Caps:
+    """What the interactions decide for one step, per agent.
+
+    Attributes:
+        speed: the highest end-of-step speed allowed by leaders, lane changes,
+            junctions and signals [m/s].
+        gap: bumper gap to the leader, on the agent's lane or looked up ahead [m].
+        same_lane_gap: the gap to a leader on the agent's own lane only (a negative
+            one is an overlap: a collision) [m].
+        leader: the leader's index, or -1.
+    """
+
+    speed: np.ndarray
+    gap: np.ndarray
+    same_lane_gap: np.ndarray
+    leader: np.ndarray
 
 
 @dataclass
@@ -252,7 +271,6 @@ class Fleet:
         self.stretch_approach = np.asarray(approach, dtype=np.int64)
         signalled = self.stretch_tl >= 0
         self.signal_stretch = np.flatnonzero(signalled)  # global signal index -> stretch
-        self.signal_of_route_first = np.searchsorted(self.signal_stretch, self.stretch_first)
 
     @property
     def n(self) -> int:
@@ -305,7 +323,7 @@ class Fleet:
         order = np.argsort(lanes * LANE_KEY + where, kind="stable")  # one float key: (lane, position)
         return agent[order], lanes[order], where[order]
 
-    def speed_caps(self, state: FleetState, on_road):
+    def speed_caps(self, state: FleetState, on_road) -> Caps:
         """Each agent's safe speed behind its leader and before red stop lines [m/s]."""
         p, dt = self.params, self.controller.dt
         a = p.amaxlon
@@ -315,8 +333,8 @@ class Fleet:
         gap = np.full(n, np.inf)
         leader_v = np.zeros(n)
         leader_a = np.ones(n)
-        self.leader = np.full(n, -1)
-        self.same_lane_gap = gap
+        leader = np.full(n, -1)
+        same_lane_gap = gap
         v = state.agents.v
         if agent.size:
             same = (lane_e[1:] == lane_e[:-1]) & (agent[1:] != agent[:-1])
@@ -330,8 +348,8 @@ class Fleet:
                 f, ldr, g = f[first], ldr[first], g[first]
             gap[f] = g
             leader_v[f], leader_a[f] = v[ldr], a[ldr]
-            self.leader[f] = ldr
-            self.same_lane_gap = gap.copy()  # overlaps here are collisions; look-ahead gaps are not
+            leader[f] = ldr
+            same_lane_gap = gap.copy()  # overlaps here are collisions; look-ahead gaps are not
             # Look ahead along the route: on each next lane, the first agent at or past
             # the point where this route enters it (a searchsorted on (lane, position)).
             key_road = lane_e * LANE_KEY + pos_e
@@ -362,7 +380,7 @@ class Fleet:
                 found &= cand != idx
                 hit, c = idx[found], cand[found]
                 gap[hit] = dist[found] + (pos_e[at_c][found] - self.stretch_offset[k][found]) - self.length[c]
-                leader_v[hit], leader_a[hit], self.leader[hit] = v[c], a[c], c
+                leader_v[hit], leader_a[hit], leader[hit] = v[c], a[c], c
                 keep = ~found
                 idx, k, own, own2, last = idx[keep], k[keep], own[keep], own2[keep], last[keep]
                 dist = dist[keep] + self.stretch_end[k] - self.stretch_start[k]
@@ -392,7 +410,7 @@ class Fleet:
             starts = np.flatnonzero(np.r_[True, lane_e[1:] != lane_e[:-1]])
             tail_room[lane_e[starts]] = pos_e[starts] - self.length[agent[starts]]
         cap = np.minimum(cap, self._junction_caps(state, on_road, a, dt, tail_room))
-        return cap, gap
+        return Caps(cap, gap, same_lane_gap, leader)
 
     def _lane_change_caps(self, state: FleetState, on_road, agent, key_road, a, dt):
         """Gap acceptance: wait at the start of a lane change until the target lane is clear
@@ -512,11 +530,13 @@ class Fleet:
             clear[idx[order[first]]] = True
         return clear
 
-    def _count_collisions(self, state: FleetState, gap, on_road):
-        """Count new overlaps per agent: with the leader each step, and with anyone
-        closer than a vehicle width at each KD-tree check (which holds until the next)."""
+    def _collisions(self, state: FleetState, same_lane_gap, on_road) -> dict:
+        """New overlaps per agent: with the leader each step, and with anyone closer than
+        a vehicle width at each KD-tree check (which holds until the next). Returns the
+        collision fields of the next :class:`FleetState`."""
         t = state.agents.t
-        if t - state.last_collision_check >= COLLISION_CHECK_PERIOD - 1e-9:
+        near, last_check = state.near, state.last_collision_check
+        if t - last_check >= COLLISION_CHECK_PERIOD - 1e-9:
             near = np.zeros(self.n, bool)
             idx = np.flatnonzero(on_road)
             if idx.size > 1:
@@ -525,11 +545,16 @@ class Fleet:
                 pts = np.column_stack([state.agents.x[idx], state.agents.y[idx]])
                 pairs = cKDTree(pts).query_pairs(self.width, output_type="ndarray")
                 near[idx[pairs.ravel()]] = True
-            state.near = near
-            state.last_collision_check = t
-        overlap = on_road & ((gap < 0) | state.near)  # gap: the same-lane gap to the leader
-        state.collisions = state.collisions + (overlap & ~state.colliding)
-        state.colliding = overlap
+            last_check = t
+        overlap = on_road & (same_lane_gap < 0)
+        if near is not None:
+            overlap |= on_road & near
+        return {
+            "collisions": state.collisions + (overlap & ~state.colliding),
+            "colliding": overlap,
+            "near": near,
+            "last_collision_check": last_check,
+        }
 
     # -- the step ------------------------------------------------------------------------
 
@@ -540,11 +565,13 @@ class Fleet:
         if self.interactions:
             entering = self._insertion_clear(state, waiting, on_road)
             on_road = on_road | entering
-            cap, _ = self.speed_caps(state, on_road)
-            self._count_collisions(state, self.same_lane_gap, on_road)
+            caps = self.speed_caps(state, on_road)
+            cap = caps.speed
+            collision_fields = self._collisions(state, caps.same_lane_gap, on_road)
         else:
             entering, cap = waiting, None
             on_road = on_road | entering
+            collision_fields = {}
         departed = state.departed | entering
         new_agents, _ = self.batch.step(agents, active=on_road, speed_cap=cap)
         # Arrival time counts from departure; the batch clock counts from zero.
@@ -557,17 +584,15 @@ class Fleet:
             )
             signal = signal + passed
         depart_time = np.where(entering, agents.t, state.depart_time)
-        return FleetState(
-            new_agents,
-            departed,
-            depart_time,
-            stretch,
-            signal,
-            state.collisions,
-            state.colliding,
-            state.steps + 1,
-            state.last_collision_check,
-            state.near,
+        return replace(
+            state,
+            agents=new_agents,
+            departed=departed,
+            depart_time=depart_time,
+            stretch=stretch,
+            signal=signal,
+            steps=state.steps + 1,
+            **collision_fields,
         )
 
     def run(self, max_time: float, trace_agents=None, state: FleetState | None = None) -> FleetResult:
@@ -602,7 +627,6 @@ class Fleet:
                 for name, c in zip(("t", "x", "y", "heading", "v", "s", "e", "on_road", "stretch"), cols)
             }
             trace["agents"] = idx
-        self.final_state = state
         return FleetResult(self.results(state), int(state.collisions.sum()), state.steps, trace)
 
     def results(self, state: FleetState) -> dict:

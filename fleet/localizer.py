@@ -71,6 +71,8 @@ class ThesisFilter:
     """The §4.3 error-state Kalman filter, batched."""
 
     name = "thesis"
+    #: Its vehicle model turns by the commanded force (Appendix B step 16).
+    uses_servo_curvature = False
 
     def __init__(self, model: SensorModel, dt: float):
         self.model, self.dt = model, dt
@@ -163,6 +165,8 @@ class OdometryFilter:
     """Extended Kalman filter over ``[x, y, heading, v]`` predicted from wheel odometry."""
 
     name = "default"
+    #: Its turn model is the curvature sent through the rate-limited servo.
+    uses_servo_curvature = True
 
     def __init__(
         self, model: SensorModel, dt: float, latency_steps: int = 0, floors: OdometryNoise | None = None

@@ -92,7 +92,7 @@ def test_leaders_match_an_all_pairs_search(grid):
     for _ in range(400):
         state = fleet.step(state)
     on = state.departed & ~state.agents.arrived
-    _, gap = fleet.speed_caps(state, on)
+    gap = fleet.speed_caps(state, on).gap
     k = state.stretch
     lane = fleet.stretch_lane[k]
     pos = state.agents.nav.s - fleet.stretch_start[k] + fleet.stretch_offset[k]
