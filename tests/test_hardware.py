@@ -23,6 +23,9 @@ def test_hil_drives_the_appendix_c_path_within_the_error_bound(tmp_path):
     assert 5.0 < summary["traversal_time_s"] < 20.0
     log = pd.read_parquet(config.log_file)
     assert {"t", "x", "y", "heading", "v", "s", "e"} <= set(log.columns)  # the fleet traces' names
+    from experiments.analysis import load
+
+    assert len(load(tmp_path)) == len(log)  # the analysis loads a drive like a run
     assert log["s"].iloc[-1] > 23.0
 
 
