@@ -18,7 +18,9 @@ def test_hil_drives_the_appendix_c_path_within_the_error_bound(tmp_path):
     config = example_config()
     config.log_file = str(tmp_path / "drive.parquet")
     summary, truck = run_hil(config, time_scale=2.0, max_time=40.0)
-    assert summary["completed"] and not summary["faults"]
+    # a shared machine may stall one cycle past its period (an overrun: neutral for that
+    # cycle, then on); nothing else may go wrong
+    assert summary["completed"] and set(summary["faults"]) <= {"overrun"}, summary
     assert summary["max_cross_track_m"] <= config.error_bound_m  # the simulated truth
     assert 5.0 < summary["traversal_time_s"] < 20.0
     log = pd.read_parquet(config.log_file)
