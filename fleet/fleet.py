@@ -13,7 +13,7 @@ every agent) with what traffic adds, all as array code over the agent axis:
 * **Signals.** The network's static ``tlLogic`` programs; an agent stops at the stop
   line of a red or yellow link it can still stop for.
 * **Collisions** are counted: overlaps with the leader on a lane every step, and any
-  two agents closer than a vehicle width (a KD-tree query) every second.
+  two agents closer than a vehicle width (a sorted cell grid, :mod:`fleet.proximity`) every second.
 """
 
 from __future__ import annotations
@@ -24,6 +24,7 @@ import numpy as np
 
 from fleet.agent import AgentBatch, AgentParams, AgentState, Controller
 from fleet.path import PackedPaths
+from fleet.proximity import has_neighbour
 from fleet.sensors import SensorModel
 
 #: Lanes ahead of the current one searched for a leader.
@@ -320,7 +321,9 @@ class Fleet:
             where = np.concatenate([pos[idx], pos[both]])
         else:
             agent, lanes, where = idx, lane[idx], pos[idx]
-        order = np.argsort(lanes * LANE_KEY + where, kind="stable")  # one float key: (lane, position)
+        # One float key, (lane, position). Not a stable sort: 6x faster, and equal keys
+        # are two agents in one place, a collision whatever their order.
+        order = np.argsort(lanes * LANE_KEY + where)
         return agent[order], lanes[order], where[order]
 
     def speed_caps(self, state: FleetState, on_road) -> Caps:
@@ -341,11 +344,10 @@ class Fleet:
             f, ldr = agent[:-1][same], agent[1:][same]
             g = pos_e[1:][same] - pos_e[:-1][same] - self.length[ldr]
             if agent.size > np.count_nonzero(on_road):  # lane changers stand on two lanes
-                # An agent on two lanes keeps the nearer leader: sort by gap, first one wins.
-                pick = np.lexsort((g, f))
-                f, ldr, g = f[pick], ldr[pick], g[pick]
-                first = np.r_[True, f[1:] != f[:-1]][: f.size]
-                f, ldr, g = f[first], ldr[first], g[first]
+                # An agent on two lanes keeps the nearer leader.
+                np.minimum.at(gap, f, g)
+                nearer = g <= gap[f]
+                f, ldr, g = f[nearer], ldr[nearer], g[nearer]
             gap[f] = g
             leader_v[f], leader_a[f] = v[ldr], a[ldr]
             leader[f] = ldr
@@ -540,11 +542,7 @@ class Fleet:
             near = np.zeros(self.n, bool)
             idx = np.flatnonzero(on_road)
             if idx.size > 1:
-                from scipy.spatial import cKDTree
-
-                pts = np.column_stack([state.agents.x[idx], state.agents.y[idx]])
-                pairs = cKDTree(pts).query_pairs(self.width, output_type="ndarray")
-                near[idx[pairs.ravel()]] = True
+                near[idx] = has_neighbour(state.agents.x[idx], state.agents.y[idx], self.width)
             last_check = t
         overlap = on_road & (same_lane_gap < 0)
         if near is not None:

@@ -21,11 +21,12 @@ are counted by the default. Neither ever lets them reach the state.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
+import numba
 import numpy as np
 
-from fleet.path import wrap_angle
 from fleet.sensors import Readings, SensorModel
 
 #: Chi-square gate for a 2-D position innovation at 99.9 % (and 1-D heading).
@@ -136,7 +137,7 @@ class OdometryFilterState:
 
     x: np.ndarray
     P: np.ndarray
-    history: np.ndarray  # (N, L + 1, 2) estimated positions of the last L steps, newest last
+    history: np.ndarray  # (N, L, 2) estimated positions after the last L steps, newest last
     rejected_invalid: np.ndarray
     rejected_outlier: np.ndarray
     gated_in_a_row: np.ndarray | None = None  # GPS fixes gated out since the last accepted one
@@ -182,7 +183,7 @@ class OdometryFilter:
         P[0, 0] = P[1, 1] = 0.1  # as the thesis's P0
         P[2, 2] = 0.01
         P[3, 3] = 0.1
-        history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps + 1, axis=1)
+        history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps, axis=1)
         zeros = np.zeros(n, dtype=np.int64)
         return OdometryFilterState(np.stack([x, y, heading, v], axis=1), P, history, zeros, zeros)
 
@@ -242,89 +243,165 @@ class OdometryFilter:
         return x_new, P_new, F, Q
 
     def step(self, state: OdometryFilterState, readings: Readings, curvature_cmd, ds=None):
-        x, P = self.predict(state, readings.d_left, readings.d_right, curvature_cmd)
-        m = self.model
-        # GPS: a fix measured `latency` steps ago is moved by the motion estimated since then.
+        """Predict (:meth:`predict`), then the gated GPS, encoder-position and heading
+        updates, in one compiled pass over the batch (:func:`_odometry_step`)."""
+        n = state.x.shape[0]
         gps_x, gps_y = readings.gps_x, readings.gps_y
         if self.latency_steps:
-            gps_x = gps_x + (x[:, 0] - state.history[:, 0, 0])
-            gps_y = gps_y + (x[:, 1] - state.history[:, 0, 1])
-        # Outliers are isolated; a run of REACQUIRE gated fixes means the estimate is what
-        # went wrong, so the next fix is taken whatever its innovation.
-        in_a_row = (
-            state.gated_in_a_row if state.gated_in_a_row is not None else np.zeros(x.shape[0], np.int64)
-        )
-        gate = np.where(in_a_row >= REACQUIRE, np.inf, GATE_2D)
-        x, P, bad_gps, out_gps = position_update(x, P, gps_x, gps_y, readings.gps_valid, m.gps_sigma, gate)
-        took = readings.gps_valid & (bad_gps == 0) & (out_gps == 0)
-        in_a_row = np.where(took, 0, in_a_row + out_gps)
-        enc_valid = np.isfinite(m.encoder_sigma)
-        x, P, bad_enc, out_enc = position_update(
-            x, P, readings.encoder_x, readings.encoder_y, enc_valid, m.encoder_sigma
-        )
-        x, P, bad_h, out_h = heading_update(
-            x, P, readings.heading, np.isfinite(m.heading_sigma), m.heading_sigma
+            # A fix measured `latency` steps ago (L) is moved by the motion estimated since
+            # then: from the estimate after step k-L (the oldest kept) to the prediction
+            # of step k, which the kernel adds.
+            gps_x = gps_x - state.history[:, 0, 0]
+            gps_y = gps_y - state.history[:, 0, 1]
+        in_a_row = state.gated_in_a_row if state.gated_in_a_row is not None else np.zeros(n, np.int64)
+        x, P = np.empty_like(state.x), np.empty_like(state.P)
+        counts = np.empty((3, n), np.int64)
+        f = self.floors
+        _odometry_step(
+            state.x, state.P, *_floats(
+                readings.d_left, readings.d_right, curvature_cmd, gps_x, gps_y,
+                readings.encoder_x, readings.encoder_y, readings.heading, n=n,
+            ),
+            np.broadcast_to(readings.gps_valid, n).astype(bool),
+            self._constants(n), np.array([f.position, f.position, f.heading, f.speed, f.steering]),
+            self.dt, bool(self.latency_steps), in_a_row.astype(np.int64), x, P, counts,
         )
         if self.latency_steps:
             history = np.concatenate([state.history[:, 1:], x[:, None, :2]], axis=1)
         else:
             history = state.history
         return OdometryFilterState(
-            x,
-            P,
-            history,
-            state.rejected_invalid + bad_gps + bad_enc + bad_h,
-            state.rejected_outlier + out_gps + out_enc + out_h,
-            in_a_row,
+            x, P, history, state.rejected_invalid + counts[0], state.rejected_outlier + counts[1], counts[2]
         )
 
+    def _constants(self, n):
+        """Per-agent sensor constants as one ``(7, N)`` array, in :func:`_odometry_step`'s order."""
+        if getattr(self, "_cached", (None,))[0] != n:
+            m = self.model
+            rows = (m.count_length, m.wheel_travel_sigma, m.slip_sigma, m.track, m.gps_sigma)
+            rows += (m.encoder_sigma, m.heading_sigma)
+            self._cached = (n, np.stack(_floats(*rows, n=n)))
+        return self._cached[1]
 
-def position_update(x, P, zx, zy, valid, sigma, gate=GATE_2D):
-    """Gated Kalman update with a position fix ``(zx, zy)``, ``R = sigma^2*I``.
 
-    The covariance update ``P - K*H*P`` equals the Joseph form for the optimal gain
-    (filterpy's, which the tests compare against). Where a fix is missing, invalid
-    or gated out the gain is zero, so state and covariance stay bit for bit.
-    Returns ``(x, P, invalid, outliers)``; the counts are 0/1 per agent.
-    """
-    if not np.any(valid):
-        zeros = np.zeros(x.shape[0], dtype=np.int64)
-        return x, P, zeros, zeros
-    finite = np.isfinite(zx) & np.isfinite(zy)
-    invalid = valid & ~finite
-    r = np.where(valid & np.isfinite(sigma), np.maximum(sigma, 1e-9), 1.0) ** 2
-    y0 = np.where(finite, zx, 0.0) - x[:, 0]
-    y1 = np.where(finite, zy, 0.0) - x[:, 1]
+def _floats(*arrays, n):
+    return [np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), n)) for a in arrays]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _odometry_step(
+    x, P, d_left, d_right, kappa, gps_x, gps_y, enc_x, enc_y, heading, gps_valid,
+    constants, floors, dt, latency, in_a_row, x_out, P_out, counts,
+):
+    """The default filter's step for each agent: the prediction of
+    :meth:`OdometryFilter.predict` (the same expressions, per agent) and the updates of
+    :func:`_position_fix` and :func:`_heading_fix`. ``counts`` gets the invalid and
+    outlier readings of the step and the GPS fixes gated out in a row."""
+    # One agent's state, covariance and scratch rows, reused: nothing is allocated per agent.
+    xi, Pi, work = np.empty(4), np.empty((4, 4)), np.empty((4, 4))
+    A, G = np.empty((3, 4)), np.empty((2, 4))
+    for i in range(x.shape[0]):
+        count_length, travel_sigma = constants[0, i], constants[1, i]
+        slip_sigma, track = constants[2, i], constants[3, i]
+        d = 0.5 * (d_left[i] + d_right[i])
+        q_wheel = 2.0 * count_length**2 / 12.0 + 2.0 * travel_sigma**2 + (slip_sigma * d) ** 2
+        var_d, var_wheel_turn = 0.5 * q_wheel, 2.0 * q_wheel / track**2
+        var_command_turn = (floors[4] * d) ** 2 + 1e-12
+        w = var_command_turn / (var_command_turn + var_wheel_turn)
+        turn = w * (d_right[i] - d_left[i]) / track + (1.0 - w) * kappa[i] * d
+        var_turn = var_wheel_turn * w
+        mid = x[i, 2] + 0.5 * turn
+        c, s = math.cos(mid), math.sin(mid)
+        half = 0.5 * turn
+        chord = d * (math.sin(half) / half if half != 0.0 else 1.0)
+        xi[0], xi[1], xi[2], xi[3] = x[i, 0] + chord * c, x[i, 1] + chord * s, x[i, 2] + turn, d / dt
+        f0, f1 = -chord * s, chord * c
+        # Q = G diag(var_d, var_turn) G^T with G = d(x, y, heading, v)/d(d, turn).
+        G[0, 0], G[0, 1], G[0, 2], G[0, 3] = c, s, 0.0, 1.0 / dt
+        G[1, 0], G[1, 1], G[1, 2], G[1, 3] = 0.5 * f0, 0.5 * f1, 1.0, 0.0
+        for b in range(4):
+            A[0, b] = P[0, b, i] + f0 * P[2, b, i]
+            A[1, b] = P[1, b, i] + f1 * P[2, b, i]
+            A[2, b] = P[2, b, i]
+        for a in range(4):
+            for b in range(4):
+                Pi[a, b] = G[0, a] * G[0, b] * var_d + G[1, a] * G[1, b] * var_turn
+            Pi[a, a] += floors[a]
+        for a in range(3):  # row and column 3 of F P F^T are zero: the speed is replaced
+            Pi[a, 0] += A[a, 0] + f0 * A[a, 2]
+            Pi[a, 1] += A[a, 1] + f1 * A[a, 2]
+            Pi[a, 2] += A[a, 2]
+        zx, zy = gps_x[i], gps_y[i]
+        if latency:
+            zx, zy = zx + xi[0], zy + xi[1]
+        gate = np.inf if in_a_row[i] >= REACQUIRE else GATE_2D
+        bad_gps, out_gps = _position_fix(xi, Pi, work, zx, zy, gps_valid[i], constants[4, i], gate)
+        sigma = constants[5, i]
+        enc_valid = math.isfinite(sigma)
+        bad_enc, out_enc = _position_fix(xi, Pi, work, enc_x[i], enc_y[i], enc_valid, sigma, GATE_2D)
+        bad_h, out_h = _heading_fix(xi, Pi, work, heading[i], constants[6, i])
+        took = gps_valid[i] and bad_gps == 0 and out_gps == 0
+        counts[0, i] = bad_gps + bad_enc + bad_h
+        counts[1, i] = out_gps + out_enc + out_h
+        counts[2, i] = 0 if took else in_a_row[i] + out_gps
+        for a in range(4):
+            x_out[i, a] = xi[a]
+            for b in range(4):
+                P_out[a, b, i] = Pi[a, b]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _position_fix(x, P, work, zx, zy, valid, sigma, gate):
+    """Gated Kalman update of one agent's ``(x, P)`` with a position fix ``(zx, zy)``,
+    ``R = sigma^2 I``, in place. ``P - K H P`` equals the Joseph form for the optimal
+    gain (filterpy's, which the tests compare against). A missing, invalid or gated
+    fix changes nothing. ``work`` is ``(4, 4)`` scratch. Returns ``(invalid, outlier)`` as 0/1."""
+    if not valid:
+        return 0, 0
+    if not (math.isfinite(zx) and math.isfinite(zy)):
+        return 1, 0
+    r = max(sigma, 1e-9) ** 2 if math.isfinite(sigma) else 1.0
+    y0, y1 = zx - x[0], zy - x[1]
     s00, s01, s11 = P[0, 0] + r, P[0, 1], P[1, 1] + r
     det = s00 * s11 - s01 * s01
     i00, i01, i11 = s11 / det, -s01 / det, s00 / det
     d2 = y0 * (i00 * y0 + i01 * y1) + y1 * (i01 * y0 + i11 * y1)
-    outlier = valid & finite & ~(d2 < gate)
-    use = (valid & finite & ~outlier).astype(float)
-    y0, y1 = y0 * use, y1 * use
-    k0 = (P[:, 0] * i00 + P[:, 1] * i01) * use  # (4, N): gain column for the x fix
-    k1 = (P[:, 0] * i01 + P[:, 1] * i11) * use
-    x = x + (k0 * y0 + k1 * y1).T
-    P = P - k0[:, None] * P[0][None] - k1[:, None] * P[1][None]
-    return x, P, invalid.astype(np.int64), outlier.astype(np.int64)
+    if not d2 < gate:
+        return 0, 1
+    k0, k1, p0, p1 = work[0], work[1], work[2], work[3]
+    for a in range(4):
+        k0[a] = P[a, 0] * i00 + P[a, 1] * i01
+        k1[a] = P[a, 0] * i01 + P[a, 1] * i11
+        p0[a], p1[a] = P[0, a], P[1, a]
+    for a in range(4):
+        x[a] += k0[a] * y0 + k1[a] * y1
+        for b in range(4):
+            P[a, b] = P[a, b] - k0[a] * p0[b] - k1[a] * p1[b]
+    return 0, 0
 
 
-def heading_update(x, P, z, valid, sigma, gate=GATE_1D):
-    """Gated Kalman update with a heading reading ``z`` [rad]."""
-    if not np.any(valid):
-        zeros = np.zeros(x.shape[0], dtype=np.int64)
-        return x, P, zeros, zeros
-    finite = np.isfinite(z)
-    invalid = valid & ~finite
-    r = np.where(valid & np.isfinite(sigma), np.maximum(sigma, 1e-9), 1.0) ** 2
-    innovation = wrap_angle(np.where(finite, z, 0.0) - x[:, 2])
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _heading_fix(x, P, work, z, sigma):
+    """Gated Kalman update of one agent's ``(x, P)`` with a heading reading ``z`` [rad]."""
+    if not math.isfinite(sigma):
+        return 0, 0
+    if not math.isfinite(z):
+        return 1, 0
+    r = max(sigma, 1e-9) ** 2
+    innovation = z - x[2]
+    innovation -= 2.0 * math.pi * np.rint(innovation / (2.0 * math.pi))
     S = P[2, 2] + r
-    outlier = valid & finite & ~(innovation**2 / S < gate)
-    use = (valid & finite & ~outlier).astype(float)
-    k = P[:, 2] / S * use  # (4, N)
-    x = x + (k * (innovation * use)).T
-    P = P - k[:, None] * P[2][None]
-    return x, P, invalid.astype(np.int64), outlier.astype(np.int64)
+    if not innovation**2 / S < GATE_1D:
+        return 0, 1
+    k, p2 = work[0], work[1]
+    for a in range(4):
+        k[a] = P[a, 2] / S
+        p2[a] = P[2, a]
+    for a in range(4):
+        x[a] += k[a] * innovation
+        for b in range(4):
+            P[a, b] = P[a, b] - k[a] * p2[b]
+    return 0, 0
 
 
 LOCALIZERS = {"thesis": ThesisFilter, "default": OdometryFilter}

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
+import math
+from dataclasses import dataclass, fields
 
+import numba
 import numpy as np
 
 #: A limit counts as exceeded beyond this relative margin (float round-off).
@@ -13,6 +15,22 @@ LIMIT_MARGIN = 1e-6
 #: 10 m in the last (the maximum itself is kept exactly).
 HIST_EDGES = np.geomspace(1e-3, 10.0, 101)
 _LOG_LO, _LOG_STEP = np.log(HIST_EDGES[0]), np.log(HIST_EDGES[1] / HIST_EDGES[0])
+_FLOAT_FIELDS = (
+    "max_abs_cross_track",
+    "sum_sq_cross_track",
+    "peak_speed",
+    "peak_lateral_accel",
+    "peak_longitudinal_accel",
+    "max_estimate_error",
+    "sum_sq_estimate_error",
+)
+_COUNT_FIELDS = (
+    "steps",
+    "speed_violations",
+    "lateral_violations",
+    "longitudinal_violations",
+    "bound_violations",
+)
 
 
 @dataclass(frozen=True)
@@ -70,34 +88,24 @@ class Metrics:
         estimate_error,
         error_bound=np.inf,
     ) -> Metrics:
-        """Add one step for the ``active`` agents."""
-        est = np.where(active, estimate_error, 0.0)
-        rows = np.flatnonzero(active)
-        if rows.size:
-            mag = np.abs(cross_track[rows])
-            bins = ((np.log(np.maximum(mag, 1e-300)) - _LOG_LO) / _LOG_STEP).astype(np.int64)
-            bins = np.clip(bins, 0, HIST_EDGES.size - 2)
-            self.histogram[rows, bins] += 1  # in place: a histogram is an accumulator
-        on = active.astype(np.int64)
-        abs_e = np.where(active, np.abs(cross_track), 0.0)
-        over = 1.0 + LIMIT_MARGIN
-        return replace(
-            self,
-            steps=self.steps + on,
-            max_abs_cross_track=np.maximum(self.max_abs_cross_track, abs_e),
-            sum_sq_cross_track=self.sum_sq_cross_track + abs_e * abs_e,
-            peak_speed=np.maximum(self.peak_speed, np.where(active, speed, 0.0)),
-            peak_lateral_accel=np.maximum(self.peak_lateral_accel, np.where(active, lateral_accel, 0.0)),
-            peak_longitudinal_accel=np.maximum(
-                self.peak_longitudinal_accel, np.where(active, longitudinal_accel, 0.0)
-            ),
-            speed_violations=self.speed_violations + (active & (speed > vmax * over)),
-            lateral_violations=self.lateral_violations + (active & (lateral_accel > amaxlat * over)),
-            longitudinal_violations=self.longitudinal_violations
-            + (active & (longitudinal_accel > amaxlon * over)),
-            max_estimate_error=np.maximum(self.max_estimate_error, est),
-            bound_violations=self.bound_violations + (active & (np.abs(cross_track) > error_bound)),
-            sum_sq_estimate_error=self.sum_sq_estimate_error + est * est,
+        """Add one step for the ``active`` agents (one compiled pass, :func:`_accumulate`).
+
+        The histogram is an accumulator and is updated in place; the other fields are
+        new arrays.
+        """
+        n = self.steps.size
+        per_agent = [
+            np.ascontiguousarray(np.broadcast_to(np.asarray(v, float), n))
+            for v in (cross_track, speed, lateral_accel, longitudinal_accel, estimate_error)
+        ]
+        limits = np.stack([np.broadcast_to(np.asarray(v, float), n) for v in (vmax, amaxlat, amaxlon)])
+        limits = np.vstack([limits, np.broadcast_to(np.asarray(error_bound, float), (1, n))])
+        floats = np.stack([getattr(self, name) for name in _FLOAT_FIELDS])
+        counts = np.stack([getattr(self, name) for name in _COUNT_FIELDS])
+        active = np.broadcast_to(active, n).astype(bool)
+        _accumulate(active, *per_agent, limits, floats, counts, self.histogram)
+        return Metrics(
+            **dict(zip(_FLOAT_FIELDS, floats)), **dict(zip(_COUNT_FIELDS, counts)), histogram=self.histogram
         )
 
     @property
@@ -120,3 +128,40 @@ class Metrics:
     @property
     def any_limit_exceeded(self) -> np.ndarray:
         return (self.speed_violations + self.lateral_violations + self.longitudinal_violations) > 0
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _accumulate(active, cross_track, speed, lateral, longitudinal, estimate, limits, floats, counts, hist):
+    """One step of :meth:`Metrics.update`, per agent, into ``floats`` and ``counts`` (rows
+    in the order of :data:`_FLOAT_FIELDS` and :data:`_COUNT_FIELDS`) and the histogram
+    ``hist``, in place. A NaN
+    (a diverged agent) propagates into the maxima as ``np.maximum`` would."""
+    over = 1.0 + LIMIT_MARGIN
+    last_bin = hist.shape[1] - 1
+    for i in range(active.size):
+        if not active[i]:
+            continue
+        mag = abs(cross_track[i])
+        if mag < 10.0:
+            b = int((math.log(max(mag, 1e-300)) - _LOG_LO) / _LOG_STEP)
+            b = min(max(b, 0), last_bin)
+        else:  # beyond the last edge, or NaN
+            b = last_bin
+        hist[i, b] += 1
+        counts[0, i] += 1
+        floats[0, i] = _max(floats[0, i], mag)
+        floats[1, i] += mag * mag
+        floats[2, i] = _max(floats[2, i], speed[i])
+        floats[3, i] = _max(floats[3, i], lateral[i])
+        floats[4, i] = _max(floats[4, i], longitudinal[i])
+        floats[5, i] = _max(floats[5, i], estimate[i])
+        floats[6, i] += estimate[i] * estimate[i]
+        counts[1, i] += speed[i] > limits[0, i] * over
+        counts[2, i] += lateral[i] > limits[1, i] * over
+        counts[3, i] += longitudinal[i] > limits[2, i] * over
+        counts[4, i] += mag > limits[3, i]
+
+
+@numba.njit(inline="always")
+def _max(old, new):
+    return new if (new > old or new != new) else old

@@ -17,6 +17,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 #: Joints must meet to this distance [m] and heading [rad] to count as tangent.
@@ -63,23 +64,68 @@ def advance_pose(x, y, heading, distance, curvature):
     )
 
 
-def _project_local(dx, dy, curvature):
-    """Exact projection onto a line or arc, in the frame of a pose on it.
+@numba.njit(cache=True, nogil=True)
+def _project_one(g, px, py, xm, ym, cos_hm, sin_hm, length, curvature, s0):
+    """Exact projection of ``(px, py)`` onto global segment ``g``, clamped to its ends.
 
-    ``(dx, dy)`` is the point relative to a pose on the segment, rotated into its
-    frame. Returns ``(ds, e)``: the arc length from that pose to the foot point
-    (in (-pi/|k|, pi/|k|]) and the signed lateral offset, positive to the left.
-    Both are stable as the curvature goes to zero.
+    Works in the frame of the segment's midpoint, which covers arcs that sweep up to
+    a full turn: there the foot point's arc length from the midpoint is
+    ``atan2(k dx, 1 - k dy)/k`` (in (-pi/|k|, pi/|k|]) and the signed offset
+    ``(1 - radial)/k``, both written to stay exact as ``k -> 0`` (a line). Off the
+    ends, the closest point is the nearer endpoint. Returns ``(s, e, distance)``.
     """
-    k = curvature
+    half = 0.5 * length[g]
+    k = curvature[g]
+    rx, ry = px - xm[g], py - ym[g]
+    dx = rx * cos_hm[g] + ry * sin_hm[g]
+    dy = -rx * sin_hm[g] + ry * cos_hm[g]
     one_minus = 1.0 - k * dy
-    phi = np.arctan2(k * dx, one_minus)
-    safe_k = np.where(np.abs(k) > 1e-12, k, 1.0)
-    ds = np.where(np.abs(k) > 1e-12, phi / safe_k, dx)
-    radial = np.sqrt((k * dx) ** 2 + one_minus**2)
-    # e = (1 - radial)/k, rewritten so that k -> 0 gives e = dy.
-    e = (2.0 * dy - k * (dx * dx + dy * dy)) / (1.0 + radial)
-    return ds, e
+    ds = math.atan2(k * dx, one_minus) / k if abs(k) > 1e-12 else dx
+    radial = math.sqrt((k * dx) ** 2 + one_minus**2)
+    e = (2.0 * dy - k * (dx * dx + dy * dy)) / (1.0 + radial)  # (1 - radial)/k
+    distance = abs(e)
+    if abs(ds) > half:
+        end_ds = half if ds > 0 else -half
+        turn = k * end_ds
+        if k != 0.0:
+            forward, left = math.sin(turn) / k, 2.0 * math.sin(0.5 * turn) ** 2 / k
+        else:
+            forward, left = end_ds, 0.0
+        ox, oy = dx - forward, dy - left
+        e = -ox * math.sin(turn) + oy * math.cos(turn)
+        ds = end_ds
+        distance = math.hypot(ox, oy)
+    return s0[g] + half + ds, e, distance
+
+
+@numba.njit(cache=True, nogil=True)
+def _project_segments(seg, x, y, xm, ym, cos_hm, sin_hm, length, curvature, s0, s_out, e_out, d_out):
+    for i in range(seg.size):
+        s_out[i], e_out[i], d_out[i] = _project_one(
+            seg[i], x[i], y[i], xm, ym, cos_hm, sin_hm, length, curvature, s0
+        )
+
+
+@numba.njit(cache=True, nogil=True)
+def _track(seg, x, y, xm, ym, cos_hm, sin_hm, length, curvature, s0, path_of, first, last, s_out, e_out):
+    """Appendix B step 4, exact: from the last segment, step forward (then back) while the
+    foot point is clamped at the segment's end (start) and the next segment is no further."""
+    for i in range(seg.size):
+        g = seg[i]
+        px, py = x[i], y[i]
+        s, e, d = _project_one(g, px, py, xm, ym, cos_hm, sin_hm, length, curvature, s0)
+        p = path_of[g]
+        for step in (1, -1):
+            while True:
+                at_bound = g == (last[p] if step > 0 else first[p])
+                clamped = s >= s0[g] + length[g] - 1e-12 if step > 0 else s <= s0[g] + 1e-12
+                if at_bound or not clamped:
+                    break
+                s_c, e_c, d_c = _project_one(g + step, px, py, xm, ym, cos_hm, sin_hm, length, curvature, s0)
+                if d_c > d:
+                    break
+                s, e, d, g = s_c, e_c, d_c, g + step
+        seg[i], s_out[i], e_out[i] = g, s, e
 
 
 @dataclass(frozen=True)
@@ -308,29 +354,16 @@ class PackedPaths:
         """Exact projection onto each agent's segment ``seg``, clamped to its ends.
 
         Returns ``(s, e, distance)``: path station, signed lateral error (positive
-        left) [m] and distance to the foot point [m]. Working in the frame of the
-        segment's midpoint covers arcs that sweep up to a full turn.
+        left) [m] and distance to the foot point [m] (see :func:`_project_one`).
         """
-        half = 0.5 * self.length[seg]
-        k = self.curvature[seg]
-        cos_h, sin_h = self.cos_hm[seg], self.sin_hm[seg]
-        rx, ry = x - self.xm[seg], y - self.ym[seg]
-        dx = rx * cos_h + ry * sin_h
-        dy = -rx * sin_h + ry * cos_h
-        ds, e = _project_local(dx, dy, k)
-        inside = np.abs(ds) <= half
-        distance = np.abs(e)
-        if not inside.all():
-            # Off the ends: the closest point is the nearer endpoint.
-            end_ds = np.where(ds > 0, half, -half)
-            ex, ey = _chord_offsets(end_ds, k)
-            ox, oy = dx - ex, dy - ey
-            end_h = k * end_ds
-            end_e = -ox * np.sin(end_h) + oy * np.cos(end_h)
-            ds = np.where(inside, ds, end_ds)
-            e = np.where(inside, e, end_e)
-            distance = np.where(inside, distance, np.hypot(ox, oy))
-        return self.s0[seg] + half + ds, e, distance
+        seg, x, y = np.broadcast_arrays(np.asarray(seg, np.int64), np.asarray(x, float), np.asarray(y, float))
+        out = np.empty((3,) + seg.shape)
+        _project_segments(seg.ravel(), x.ravel(), y.ravel(), *self._projection_tables, *out.reshape(3, -1))
+        return out[0], out[1], out[2]
+
+    @property
+    def _projection_tables(self):
+        return self.xm, self.ym, self.cos_hm, self.sin_hm, self.length, self.curvature, self.s0
 
     def project_span(self, x, y, first, last):
         """Exact closest point over global segments ``first..last`` of each agent.
@@ -355,25 +388,12 @@ class PackedPaths:
 
         Projects onto the last segment; where the foot point is clamped at its end
         (start), the search moves to the next (previous) segment while that is
-        closer, as the thesis steps forward while the next point is closer. Only
-        the agents still moving are touched. Returns ``(s, e, seg)``.
+        closer, as the thesis steps forward while the next point is closer. One
+        compiled pass over the batch (:func:`_track`); most agents stop after one
+        projection. Returns ``(s, e, seg)``.
         """
         seg = np.array(seg, dtype=np.int64, copy=True)
-        s, e, d = self.project_segment(seg, x, y)
-        path = self.path_of[seg]
-        for step, bound in ((1, self.last), (-1, self.first)):
-            idx = np.flatnonzero(self._clamped(seg, s, step) & (seg != bound[path]))
-            while idx.size:
-                cand = seg[idx] + step
-                s_c, e_c, d_c = self.project_segment(cand, x[idx], y[idx])
-                better = d_c <= d[idx]
-                idx, cand = idx[better], cand[better]
-                s[idx], e[idx], d[idx], seg[idx] = s_c[better], e_c[better], d_c[better], cand
-                idx = idx[self._clamped(cand, s[idx], step) & (cand != bound[path[idx]])]
+        x, y = np.ascontiguousarray(x, float), np.ascontiguousarray(y, float)
+        s, e = np.empty(seg.shape), np.empty(seg.shape)
+        _track(seg, x, y, *self._projection_tables, self.path_of, self.first, self.last, s, e)
         return s, e, seg
-
-    def _clamped(self, seg, s, step):
-        """Whether station ``s`` sits at the end (step +1) or start (step -1) of ``seg``."""
-        if step > 0:
-            return s >= self.s0[seg] + self.length[seg] - 1e-12
-        return s <= self.s0[seg] + 1e-12

@@ -156,3 +156,23 @@ def test_fcd_export_replays_in_sumo_terms(grid, tmp_path):
     v = vehicles[len(vehicles) // 2]
     assert {"id", "x", "y", "angle", "speed", "pos", "lane"} <= set(v.attrib)
     assert abs(sumo_angle(0.0) - 90.0) < 1e-12 and abs(sumo_angle(np.pi / 2)) < 1e-12
+
+
+@pytest.mark.parametrize("crowd", ["sparse", "jam", "duplicates"])
+def test_proximity_check_matches_all_pairs(crowd):
+    from scipy.spatial.distance import cdist
+
+    from fleet.proximity import has_neighbour
+
+    rng = np.random.default_rng({"sparse": 1, "jam": 2, "duplicates": 3}[crowd])
+    n = 3000
+    side = {"sparse": 2000.0, "jam": 60.0, "duplicates": 400.0}[crowd]
+    x, y = rng.uniform(-side, side, n), rng.uniform(-side, side, n)
+    if crowd == "duplicates":  # agents in one place, and points on cell edges
+        x[:50], y[:50] = x[50:100], y[50:100]
+        x[100:200], y[100:200] = np.round(x[100:200] / 1.8) * 1.8, np.round(y[100:200] / 1.8) * 1.8
+    d = cdist(np.column_stack([x, y]), np.column_stack([x, y]))
+    np.fill_diagonal(d, np.inf)
+    expected = (d < 1.8).any(axis=1)
+    assert 0 < expected.sum() < n or crowd == "jam"
+    assert np.array_equal(has_neighbour(x, y, 1.8), expected)

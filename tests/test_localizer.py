@@ -6,8 +6,8 @@ from filterpy.kalman import KalmanFilter
 
 from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path, run
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
-from fleet.localizer import GATE_2D, OdometryFilter, ThesisFilter
-from fleet.path import chain
+from fleet.localizer import GATE_1D, GATE_2D, REACQUIRE, OdometryFilter, ThesisFilter
+from fleet.path import chain, wrap_angle
 from fleet.sensors import SensorModel, Sensors
 
 
@@ -82,18 +82,39 @@ def test_thesis_filter_matches_filterpy_per_agent():
             assert abs(state.p[i] - kf.P[0, 0]) < 1e-12 and abs(kf.P[0, 1]) < 1e-15
 
 
-def test_default_filter_matches_filterpy_per_agent():
-    model, data = recorded(MODEL)
+HEADING_AND_LATENCY = SensorModel(
+    gps_sigma=0.5,
+    gps_rate_hz=10.0,
+    gps_latency_s=0.2,
+    gps_invalid=0.1,
+    gps_outlier=0.6,  # runs of gated fixes, so that the filter re-acquires
+    gps_outlier_m=30.0,
+    encoder_sigma=np.inf,
+    encoder_slots=32,
+    slip_sigma=0.01,
+    heading_sigma=0.05,
+    seed=12,
+)
+
+
+@pytest.mark.parametrize("model", [MODEL, HEADING_AND_LATENCY], ids=["gps-encoder", "heading-latency"])
+def test_default_filter_matches_filterpy_per_agent(model):
+    """The compiled step against filterpy, agent by agent: prediction with the filter's
+    own F and Q, then the gated GPS (latency-compensated, re-acquired after REACQUIRE
+    gated fixes), encoder-position and heading updates."""
+    model, data = recorded(model)
     n = 5
-    filt = OdometryFilter(model, 0.1)
+    latency = int(round(model.gps_latency_s / 0.1))
+    filt = OdometryFilter(model, 0.1, latency_steps=latency)
     state = filt.initial_state(np.zeros(n), np.zeros(n), np.zeros(n))
-    refs = []
+    refs, history, in_a_row = [], [], [0] * n
     for i in range(n):
         kf = KalmanFilter(dim_x=4, dim_z=2)
         kf.x = state.x[i].copy()
         kf.P = state.P[:, :, i].copy()
         refs.append(kf)
-    outliers = 0
+        history.append([kf.x[:2].copy() for _ in range(latency)])
+    outliers = invalid = reacquired = 0
     for readings, kappa, ds, _, _ in data:
         x_pred, _, F, Q = filt.predict(state, readings.d_left, readings.d_right, kappa, jacobians=True)
         new = filt.step(state, readings, kappa, ds)
@@ -101,24 +122,46 @@ def test_default_filter_matches_filterpy_per_agent():
             # filterpy's linear predict reproduces the EKF mean with B*u = f(x) - F*x.
             Fi, Qi = F[:, :, i], Q[:, :, i]
             kf.predict(u=np.array([1.0]), B=(x_pred[i] - Fi @ kf.x)[:, None], F=Fi, Q=Qi)
-            for z, sigma, valid in (
-                ((readings.gps_x[i], readings.gps_y[i]), model.gps_sigma[i], readings.gps_valid[i]),
-                ((readings.encoder_x[i], readings.encoder_y[i]), model.encoder_sigma[i], True),
+            gps = np.array([readings.gps_x[i], readings.gps_y[i]])
+            if latency:  # the fix is from `latency` steps ago: add the motion estimated since
+                gps = gps + (kf.x[:2] - history[i][0])
+            H = np.eye(4)[:2]
+            for z, sigma, valid, is_gps in (
+                (gps, model.gps_sigma[i], readings.gps_valid[i], True),
+                ((readings.encoder_x[i], readings.encoder_y[i]), model.encoder_sigma[i], True, False),
             ):
-                if not valid:
+                if not valid or not np.isfinite(sigma):
                     continue
-                H = np.eye(4)[:2]
+                if not np.isfinite(z).all():
+                    invalid += 1
+                    continue
                 R = sigma**2 * np.eye(2)
                 y = np.asarray(z) - H @ kf.x
-                S = H @ kf.P @ H.T + R
-                if y @ np.linalg.solve(S, y) >= GATE_2D:
+                gate = np.inf if is_gps and in_a_row[i] >= REACQUIRE else GATE_2D
+                reacquired += is_gps and in_a_row[i] >= REACQUIRE
+                if y @ np.linalg.solve(H @ kf.P @ H.T + R, y) >= gate:
                     outliers += 1
+                    in_a_row[i] += is_gps
                     continue
+                in_a_row[i] = 0 if is_gps else in_a_row[i]
                 kf.update(np.asarray(z), R=R, H=H)
+            z = readings.heading[i]
+            if np.isfinite(model.heading_sigma[i]):
+                # filterpy takes z - Hx as it comes: hand it the wrapped innovation.
+                innovation = float(wrap_angle(z - kf.x[2]))
+                r = model.heading_sigma[i] ** 2
+                if innovation**2 / (kf.P[2, 2] + r) < GATE_1D:
+                    kf.update(np.array([kf.x[2] + innovation]), R=np.array([[r]]), H=np.eye(4)[2:3])
+                else:
+                    outliers += 1
+            history[i] = (history[i] + [kf.x[:2].copy()])[1:] if latency else history[i]
             assert np.max(np.abs(new.x[i] - kf.x)) < 1e-9
             assert np.max(np.abs(new.P[:, :, i] - kf.P)) < 1e-9
         state = new
     assert outliers > 0 and outliers == int(state.rejected_outlier.sum())
+    assert invalid == int(state.rejected_invalid.sum())
+    if model.gps_latency_s > 0:  # the jumps are large enough to gate runs of fixes
+        assert reacquired > 0 and invalid > 0
 
 
 def test_each_agent_draws_its_own_stream_whatever_the_batch():
