@@ -1,18 +1,22 @@
 """Agent-steps per second and memory per agent of the fleet, beside highway-env and libsumo.
 
-    python benchmarks/fleet.py [--agents 1000 10000 100000] [--json]
+    python benchmarks/fleet.py [--agents 1000 10000 100000] [--routes 200] [--json]
 
 pathfleet runs the full stack for every agent: time-optimal profile, steering,
 bicycle plant, GPS (1 m, 4 Hz) and 4-slot wheel encoders, the default EKF, leaders,
-lane changes, junctions and the bundled grid's traffic lights. Agents start spread
-along 50 random routes of ``networks/data/grid.net.xml``, already on the road; at
-10,000 and 100,000 agents that is denser than the grid could hold, so those rows
-measure compute, not traffic. Peers, timed in the same run: highway-env's
+lane changes, junctions and traffic lights. The network is ``town`` (a 12x12 grid of
+4 km three-lane avenues with traffic lights, 6,274 km of lane; built on first use by
+``networks/data/make_networks.py``). Agents start on 200 random routes (each route
+getting agents in proportion to its length), already on the road, at least 12 m apart
+on each lane and off junctions (:meth:`fleet.fleet.Fleet.spread_stations`), and drive
+from rest: the timed steps follow a warm-up of 30 steps (3 s), so the fleet is moving,
+queueing at red lights and changing lanes while it is timed. Peers, timed in the same run: highway-env's
 ``highway-v0`` road with 50 vehicles (``road.act()`` and ``road.step()``, no
-rendering) and libsumo on the same network with the same number of vehicles
-requested (plain ``simulationStep``; SUMO inserts only what fits, and its rate is per
-vehicle actually running). ``bytes_per_agent`` is the traced peak of the fleet's
-state and one step, per agent, beyond the shared geometry.
+rendering) and libsumo on the same network and routes with the same number of
+vehicles, all departing at t = 0 at random free places (plain ``simulationStep``; its
+rate is per vehicle actually running). ``bytes_per_agent`` is the traced peak of the
+fleet's state and one step, per agent, beyond the shared geometry. Each row also
+reports the fleet's mean speed and the collisions counted over the run.
 """
 
 from __future__ import annotations
@@ -34,25 +38,27 @@ from experiments.thesis import NOISE_CASES  # noqa: E402
 from fleet.agent import AgentParams, Controller  # noqa: E402
 from fleet.fleet import Fleet, RouteGeometry, SignalPlan  # noqa: E402
 from fleet.vehicle import preset  # noqa: E402
+from networks.data.make_networks import town  # noqa: E402
 from networks.routes import build_route, random_routes  # noqa: E402
 from networks.sumo import RoadNetwork  # noqa: E402
 
 single_core()
 
-GRID = Path(__file__).resolve().parents[1] / "networks" / "data" / "grid.net.xml"
+WARMUP_STEPS = 30
+SPACING = 12.0  # [m] between agents on a lane at the start: a car length, its gap and 4.5 m
 
 
-def build_routes(count=50, seed=1):
-    net = RoadNetwork(GRID)
+def build_routes(count=200, seed=1):
+    net = RoadNetwork(town())
     radius = preset("passenger").min_radius
     edges = random_routes(net, count, seed)
     return net, edges, [RouteGeometry.from_route(build_route(net, e, radius), net) for e in edges]
 
 
 def pathfleet_row(n, net, routes, steps=10):
-    rng = np.random.default_rng(0)
-    route_of = np.arange(n) % len(routes)
-    station = rng.uniform(0.0, 1.0, n) * np.array([r.path.length for r in routes])[route_of]
+    # Routes get agents in proportion to their length, so that long and short ones are as full.
+    length = np.array([r.path.length for r in routes])
+    route_of = np.random.default_rng(0).choice(len(routes), n, p=length / length.sum())
     params = AgentParams.broadcast(
         n,
         vmax=13.9,
@@ -74,13 +80,14 @@ def pathfleet_row(n, net, routes, steps=10):
         sensors=NOISE_CASES["gps4hz"],
         localizer="default",
     )
+    station = fleet.spread_stations(SPACING, seed=0)
     base = tracemalloc.get_traced_memory()[0]
     tracemalloc.reset_peak()
     state = fleet.initial_state(station=station, on_road=True)
     state = fleet.step(state)
     peak = tracemalloc.get_traced_memory()[1] - base
     tracemalloc.stop()
-    for _ in range(2):
+    for _ in range(WARMUP_STEPS - 1):
         state = fleet.step(state)
     best = 0.0
     for _ in range(3):
@@ -88,7 +95,14 @@ def pathfleet_row(n, net, routes, steps=10):
         for _ in range(steps):
             state = fleet.step(state)
         best = max(best, n * steps / (time.perf_counter() - start))
-    return {"system": "pathfleet", "agents": n, "agent_steps_per_s": best, "bytes_per_agent": peak / n}
+    return {
+        "system": "pathfleet",
+        "agents": n,
+        "agent_steps_per_s": best,
+        "bytes_per_agent": peak / n,
+        "mean_speed_m_s": float(state.agents.v.mean()),
+        "collisions": int(state.collisions.sum()),
+    }
 
 
 def highway_row(vehicles=50, steps=60):
@@ -106,7 +120,14 @@ def highway_row(vehicles=50, steps=60):
             road.act()
             road.step(1 / 15)
         best = max(best, n * steps / (time.perf_counter() - start))
-    return {"system": "highway-env", "agents": n, "agent_steps_per_s": best, "bytes_per_agent": float("nan")}
+    return {
+        "system": "highway-env",
+        "agents": n,
+        "agent_steps_per_s": best,
+        "bytes_per_agent": float("nan"),
+        "mean_speed_m_s": float(np.mean([v.speed for v in road.vehicles])),
+        "collisions": sum(bool(v.crashed) for v in road.vehicles),
+    }
 
 
 def libsumo_row(n, edges, steps=20):
@@ -120,15 +141,15 @@ def libsumo_row(n, edges, steps=20):
                 fh.write(f'<route id="r{i}" edges="{" ".join(e)}"/>\n')
             for k in range(n):
                 fh.write(
-                    f'<vehicle id="v{k}" route="r{k % len(edges)}" depart="{k * 0.01:.2f}" '
-                    'departPos="random_free" departLane="best" departSpeed="max"/>\n'
+                    f'<vehicle id="v{k}" route="r{k % len(edges)}" depart="0" '
+                    'departPos="random_free" departLane="best" departSpeed="0"/>\n'
                 )
             fh.write("</routes>\n")
         libsumo.start(
             [
                 "sumo",
                 "-n",
-                str(GRID),
+                str(town()),
                 "-r",
                 str(rou),
                 "--no-step-log",
@@ -141,7 +162,7 @@ def libsumo_row(n, edges, steps=20):
                 "1",
             ]
         )
-        for _ in range(int(n * 0.1) + 20):  # until every vehicle has been inserted or given up
+        for _ in range(WARMUP_STEPS):  # inserted at t = 0 where they fit; the rest give up
             libsumo.simulationStep()
         running = libsumo.vehicle.getIDCount()
         start = time.perf_counter()
@@ -149,6 +170,7 @@ def libsumo_row(n, edges, steps=20):
             libsumo.simulationStep()
         elapsed = time.perf_counter() - start
         running = (running + libsumo.vehicle.getIDCount()) / 2
+        speed = float(np.mean([libsumo.vehicle.getSpeed(v) for v in libsumo.vehicle.getIDList()]))
         libsumo.close()
     return {
         "system": "libsumo",
@@ -156,6 +178,8 @@ def libsumo_row(n, edges, steps=20):
         "agents_requested": n,
         "agent_steps_per_s": running * steps / elapsed,
         "bytes_per_agent": float("nan"),
+        "mean_speed_m_s": speed,
+        "collisions": float("nan"),  # SUMO's vehicles keep gaps by construction (Krauss)
     }
 
 
@@ -164,9 +188,10 @@ def main(argv=None) -> int:
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     parser.add_argument("--agents", type=int, nargs="+", default=[1000, 10_000, 100_000])
+    parser.add_argument("--routes", type=int, default=200, help="random routes to spread the agents over")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
-    net, edges, routes = build_routes()
+    net, edges, routes = build_routes(args.routes)
     rows = [highway_row()]
     for n in args.agents:
         rows.append(pathfleet_row(n, net, routes))
@@ -181,6 +206,8 @@ def main(argv=None) -> int:
         ("agent_steps_per_s", "agent-steps/s", ",.0f"),
         ("us_per_agent_step", "us/agent-step", ".2f"),
         ("bytes_per_agent", "bytes/agent", ",.0f"),
+        ("mean_speed_m_s", "mean speed m/s", ".1f"),
+        ("collisions", "collisions", ","),
         ("ratio_to_highway_env", "x highway-env", ".1f"),
     ]
     notes = []

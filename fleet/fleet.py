@@ -292,6 +292,48 @@ class Fleet:
         depart = np.zeros(n) if on_road else self.depart
         return FleetState(agents, departed, depart, stretch, signal, np.zeros(n, np.int64), np.zeros(n, bool))
 
+    def spread_stations(self, spacing: float, seed: int = 0, rounds: int = 300) -> np.ndarray:
+        """Stations [m] that put each agent on its route at least ``spacing`` [m] from any
+        other agent on the same lane, off junctions and lane changes, for a fleet that
+        starts already on the road (``initial_state(station, on_road=True)``).
+
+        Random sequential placement: every agent draws a station uniformly along its
+        route; of two too close on a lane, one already placed keeps its place and the
+        other draws again, for up to ``rounds`` rounds.
+        """
+        rng = np.random.default_rng(seed)
+        n, route = self.n, self.route_of_agent
+        room = np.maximum(np.array([r.path.length for r in self.routes])[route] - spacing, 0.0)
+        station = np.zeros(n)
+        placed = np.zeros(n, bool)
+        for _ in range(rounds):
+            todo = np.flatnonzero(~placed)
+            if not todo.size:
+                return station
+            station[todo] = rng.uniform(0.0, 1.0, todo.size) * room[todo]
+            k = self._locate_stretch(self.stretch_first[route], station)
+            plain = (self.stretch_junction[k] < 0) & (self.stretch_second_lane[k] < 0)
+            key = self.stretch_lane[k] * LANE_KEY + station - self.stretch_start[k] + self.stretch_offset[k]
+            fresh = np.flatnonzero(~placed & plain)
+            # Fresh agents too close to a placed one draw again...
+            taken = np.sort(key[placed])
+            at = np.searchsorted(taken, key[fresh])
+            ahead = taken[np.minimum(at, taken.size - 1)] if taken.size else np.full(fresh.size, np.inf)
+            behind = taken[np.maximum(at - 1, 0)] if taken.size else np.full(fresh.size, -np.inf)
+            clear = (np.abs(ahead - key[fresh]) >= spacing) & (np.abs(key[fresh] - behind) >= spacing)
+            fresh = fresh[clear]
+            # ...and of the rest, each one too close to the one before it on the lane.
+            fresh = fresh[np.argsort(key[fresh])]
+            first = np.diff(key[fresh], prepend=-np.inf) >= spacing
+            placed[fresh[first]] = True
+        left = int(np.count_nonzero(~placed))
+        if left:
+            raise ValueError(
+                f"spread_stations: {left} of {n} agents found no room {spacing} m from the others "
+                f"after {rounds} rounds; use fewer agents, a smaller spacing or a larger network"
+            )
+        return station
+
     def _locate_stretch(self, k, s):
         last = self.stretch_last[self.route_of_agent]
         while True:
@@ -439,8 +481,6 @@ class Fleet:
         under_way[self.lane_edge[self.stretch_lane[k[blending]]]] = True
         claim = to_start <= brake + v * dt + 3.0
         slack = np.where(claim, to_start - brake, np.inf)
-        best = np.full(under_way.size, np.inf)
-        np.minimum.at(best, edge, slack)
         first = np.zeros(idx.size, bool)
         order = np.lexsort((idx, slack, edge))
         take = np.r_[True, edge[order][1:] != edge[order][:-1]]

@@ -65,15 +65,19 @@ def advance_pose(x, y, heading, distance, curvature):
 
 
 @numba.njit(cache=True, nogil=True)
-def _project_one(g, px, py, xm, ym, cos_hm, sin_hm, length, curvature, s0):
+def _project_one(g, px, py, tables):
     """Exact projection of ``(px, py)`` onto global segment ``g``, clamped to its ends.
 
     Works in the frame of the segment's midpoint, which covers arcs that sweep up to
     a full turn: there the foot point's arc length from the midpoint is
     ``atan2(k dx, 1 - k dy)/k`` (in (-pi/|k|, pi/|k|]) and the signed offset
     ``(1 - radial)/k``, both written to stay exact as ``k -> 0`` (a line). Off the
-    ends, the closest point is the nearer endpoint. Returns ``(s, e, distance)``.
+    ends, the closest point is the nearer endpoint. Returns ``(s, e, distance, side)``
+    with ``side`` +1 (-1) where the foot point is clamped at the segment's end (start),
+    else 0: decided here, not by comparing stations, which round off on long routes.
+    ``tables`` is :attr:`PackedPaths._projection_tables`.
     """
+    xm, ym, cos_hm, sin_hm, length, curvature, s0 = tables
     half = 0.5 * length[g]
     k = curvature[g]
     rx, ry = px - xm[g], py - ym[g]
@@ -84,8 +88,10 @@ def _project_one(g, px, py, xm, ym, cos_hm, sin_hm, length, curvature, s0):
     radial = math.sqrt((k * dx) ** 2 + one_minus**2)
     e = (2.0 * dy - k * (dx * dx + dy * dy)) / (1.0 + radial)  # (1 - radial)/k
     distance = abs(e)
-    if abs(ds) > half:
-        end_ds = half if ds > 0 else -half
+    side = 0
+    if abs(ds) >= half:
+        side = 1 if ds > 0 else -1
+        end_ds = side * half
         turn = k * end_ds
         if k != 0.0:
             forward, left = math.sin(turn) / k, 2.0 * math.sin(0.5 * turn) ** 2 / k
@@ -93,38 +99,43 @@ def _project_one(g, px, py, xm, ym, cos_hm, sin_hm, length, curvature, s0):
             forward, left = end_ds, 0.0
         ox, oy = dx - forward, dy - left
         e = -ox * math.sin(turn) + oy * math.cos(turn)
-        ds = end_ds
         distance = math.hypot(ox, oy)
-    return s0[g] + half + ds, e, distance
+        return (s0[g] + length[g] if side > 0 else s0[g]), e, distance, side
+    return s0[g] + half + ds, e, distance, side
 
 
 @numba.njit(cache=True, nogil=True)
-def _project_segments(seg, x, y, xm, ym, cos_hm, sin_hm, length, curvature, s0, s_out, e_out, d_out):
+def _project_segments(seg, x, y, tables, s_out, e_out, d_out):
     for i in range(seg.size):
-        s_out[i], e_out[i], d_out[i] = _project_one(
-            seg[i], x[i], y[i], xm, ym, cos_hm, sin_hm, length, curvature, s0
-        )
+        s_out[i], e_out[i], d_out[i], _ = _project_one(seg[i], x[i], y[i], tables)
 
 
 @numba.njit(cache=True, nogil=True)
-def _track(seg, x, y, xm, ym, cos_hm, sin_hm, length, curvature, s0, path_of, first, last, s_out, e_out):
+def _project_spans(first, last, x, y, tables, s_out, e_out, seg_out):
+    for i in range(first.size):
+        best_s, best_e, best_d, best = 0.0, 0.0, np.inf, first[i]
+        for g in range(first[i], last[i] + 1):
+            s, e, d, _ = _project_one(g, x[i], y[i], tables)
+            if d < best_d:
+                best_s, best_e, best_d, best = s, e, d, g
+        s_out[i], e_out[i], seg_out[i] = best_s, best_e, best
+
+
+@numba.njit(cache=True, nogil=True)
+def _track(seg, x, y, tables, path_of, first, last, s_out, e_out):
     """Appendix B step 4, exact: from the last segment, step forward (then back) while the
     foot point is clamped at the segment's end (start) and the next segment is no further."""
     for i in range(seg.size):
         g = seg[i]
         px, py = x[i], y[i]
-        s, e, d = _project_one(g, px, py, xm, ym, cos_hm, sin_hm, length, curvature, s0)
+        s, e, d, side = _project_one(g, px, py, tables)
         p = path_of[g]
         for step in (1, -1):
-            while True:
-                at_bound = g == (last[p] if step > 0 else first[p])
-                clamped = s >= s0[g] + length[g] - 1e-12 if step > 0 else s <= s0[g] + 1e-12
-                if at_bound or not clamped:
-                    break
-                s_c, e_c, d_c = _project_one(g + step, px, py, xm, ym, cos_hm, sin_hm, length, curvature, s0)
+            while side == step and g != (last[p] if step > 0 else first[p]):
+                s_c, e_c, d_c, side_c = _project_one(g + step, px, py, tables)
                 if d_c > d:
                     break
-                s, e, d, g = s_c, e_c, d_c, g + step
+                s, e, d, side, g = s_c, e_c, d_c, side_c, g + step
         seg[i], s_out[i], e_out[i] = g, s, e
 
 
@@ -358,7 +369,7 @@ class PackedPaths:
         """
         seg, x, y = np.broadcast_arrays(np.asarray(seg, np.int64), np.asarray(x, float), np.asarray(y, float))
         out = np.empty((3,) + seg.shape)
-        _project_segments(seg.ravel(), x.ravel(), y.ravel(), *self._projection_tables, *out.reshape(3, -1))
+        _project_segments(seg.ravel(), x.ravel(), y.ravel(), self._projection_tables, *out.reshape(3, -1))
         return out[0], out[1], out[2]
 
     @property
@@ -368,20 +379,15 @@ class PackedPaths:
     def project_span(self, x, y, first, last):
         """Exact closest point over global segments ``first..last`` of each agent.
 
-        Returns ``(s, e, seg)``. The loop runs over the span width, which is
-        the widest window any agent needs, not over agents.
+        Returns ``(s, e, seg)``; of equally close segments, the first. Each agent
+        searches its own span (:func:`_project_spans`).
         """
-        best_s, best_e, best_d = self.project_segment(first, x, y)
-        best_seg = first.copy()
-        for offset in range(1, int((last - first).max(initial=0)) + 1):
-            seg = np.minimum(first + offset, last)
-            s, e, d = self.project_segment(seg, x, y)
-            better = d < best_d
-            best_s = np.where(better, s, best_s)
-            best_e = np.where(better, e, best_e)
-            best_d = np.where(better, d, best_d)
-            best_seg = np.where(better, seg, best_seg)
-        return best_s, best_e, best_seg
+        x, y = np.ascontiguousarray(x, float), np.ascontiguousarray(y, float)
+        first = np.ascontiguousarray(np.broadcast_to(np.asarray(first, np.int64), x.shape))
+        last = np.ascontiguousarray(np.broadcast_to(np.asarray(last, np.int64), x.shape))
+        s, e, seg = np.empty(x.shape), np.empty(x.shape), np.empty(x.shape, np.int64)
+        _project_spans(first, last, x, y, self._projection_tables, s, e, seg)
+        return s, e, seg
 
     def track(self, seg, x, y):
         """Incremental projection from each agent's last segment (Appendix B step 4, exact).
@@ -395,5 +401,5 @@ class PackedPaths:
         seg = np.array(seg, dtype=np.int64, copy=True)
         x, y = np.ascontiguousarray(x, float), np.ascontiguousarray(y, float)
         s, e = np.empty(seg.shape), np.empty(seg.shape)
-        _track(seg, x, y, *self._projection_tables, self.path_of, self.first, self.last, s, e)
+        _track(seg, x, y, self._projection_tables, self.path_of, self.first, self.last, s, e)
         return s, e, seg

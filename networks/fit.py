@@ -253,27 +253,33 @@ def allowances(points, tol, min_radius):
     return allow, np.abs(signed)
 
 
-def polyline_distance(points, queries, stations=None, query_stations=None, window=20.0):
+def polyline_distance(points, queries, stations=None, query_stations=None, window=20.0, chunk=1024):
     """Distance from each query point to a polyline, searched within ``window`` metres of station.
 
-    Without stations the whole polyline is searched.
+    Without stations the whole polyline is searched. Queries go in chunks of
+    ``chunk``, each as wide as its own widest window: a few chords on a straight
+    road, however many a junction's curve has.
     """
     a, b = points[:-1], points[1:]
     if stations is None or query_stations is None:
         lo = np.zeros(len(queries), int)
-        width = len(a)
+        hi = np.full(len(queries), len(a))
     else:
         lo = np.clip(np.searchsorted(stations, query_stations - window) - 1, 0, len(a) - 1)
         hi = np.clip(np.searchsorted(stations, query_stations + window), 1, len(a))
-        width = int(np.max(hi - lo))
-    idx = np.minimum(lo[:, None] + np.arange(width)[None, :], len(a) - 1)
-    pa, pb = a[idx], b[idx]
-    ab = pb - pa
-    aq = queries[:, None, :] - pa
-    denom = np.maximum(np.einsum("nkd,nkd->nk", ab, ab), 1e-18)
-    u = np.clip(np.einsum("nkd,nkd->nk", aq, ab) / denom, 0.0, 1.0)
-    diff = aq - u[..., None] * ab
-    return np.sqrt(np.min(np.einsum("nkd,nkd->nk", diff, diff), axis=1))
+    out = np.empty(len(queries))
+    for start in range(0, len(queries), chunk):
+        part = slice(start, start + chunk)
+        width = int(np.max(hi[part] - lo[part], initial=1))
+        idx = np.minimum(lo[part, None] + np.arange(width)[None, :], len(a) - 1)
+        pa, pb = a[idx], b[idx]
+        ab = pb - pa
+        aq = queries[part, None, :] - pa
+        denom = np.maximum(np.einsum("nkd,nkd->nk", ab, ab), 1e-18)
+        u = np.clip(np.einsum("nkd,nkd->nk", aq, ab) / denom, 0.0, 1.0)
+        diff = aq - u[..., None] * ab
+        out[part] = np.sqrt(np.min(np.einsum("nkd,nkd->nk", diff, diff), axis=1))
+    return out
 
 
 def measure_fit(

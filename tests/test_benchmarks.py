@@ -42,7 +42,7 @@ def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():
 
 def test_fleet_benchmark_json_rows():
     out = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "fleet.py"), "--json", "--agents", "300"],
+        [sys.executable, str(ROOT / "benchmarks" / "fleet.py"), "--json", "--agents", "300", "--routes=20"],
         capture_output=True,
         text=True,
         check=True,
@@ -52,6 +52,10 @@ def test_fleet_benchmark_json_rows():
     for row in rows:
         assert {"system", "agents", "agent_steps_per_s", "bytes_per_agent"} <= set(row)
         assert row["agent_steps_per_s"] > 0
+    fleet = next(r for r in rows if r["system"] == "pathfleet")
+    # timed while driving: the fleet is moving, and SUMO ran the same number of vehicles
+    assert fleet["agents"] == 300 and fleet["mean_speed_m_s"] > 5.0
+    assert next(r for r in rows if r["system"] == "libsumo")["agents"] == 300
 
 
 def test_drive_loop_benchmark_reports_p50_and_p99():

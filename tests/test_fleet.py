@@ -176,3 +176,26 @@ def test_proximity_check_matches_all_pairs(crowd):
     expected = (d < 1.8).any(axis=1)
     assert 0 < expected.sum() < n or crowd == "jam"
     assert np.array_equal(has_neighbour(x, y, 1.8), expected)
+
+
+def test_spread_stations_start_a_fleet_on_the_road_without_overlaps(grid):
+    net, routes = grid
+    n = 80
+    fleet = Fleet(routes, np.arange(n) % len(routes), car_params(n), Controller(dt=0.1))
+    spacing = 12.0
+    station = fleet.spread_stations(spacing, seed=3)
+    state = fleet.initial_state(station=station, on_road=True)
+    k = state.stretch
+    assert np.all(fleet.stretch_junction[k] < 0) and np.all(fleet.stretch_second_lane[k] < 0)
+    lane = fleet.stretch_lane[k]
+    pos = station - fleet.stretch_start[k] + fleet.stretch_offset[k]
+    same = lane[:, None] == lane[None, :]
+    apart = np.abs(pos[:, None] - pos[None, :]) + np.eye(n) * 1e9
+    assert np.min(apart[same]) >= spacing
+    assert len(set(lane.tolist())) > 10  # spread over the network, not bunched
+    for _ in range(100):
+        state = fleet.step(state)
+    assert state.collisions.sum() == 0 and state.agents.v.max() > 5.0
+    with pytest.raises(ValueError, match=r"spread_stations: \d+ of 5000 agents found no room 12.0 m"):
+        crowd = Fleet(routes, np.arange(5000) % len(routes), car_params(5000), Controller(dt=0.1))
+        crowd.spread_stations(spacing, rounds=20)

@@ -115,3 +115,22 @@ def test_wrap_angle_range():
     a = wrap_angle(raw)
     assert np.all(np.abs(a) <= np.pi)
     assert np.allclose(np.cos(a), np.cos(raw)) and np.allclose(np.sin(a), np.sin(raw))
+
+
+def test_tracking_passes_joints_far_down_a_long_route():
+    # At stations of tens of km, a station's round-off (3.6e-12 m at 20 km) exceeds a
+    # fixed 1e-12 m tolerance: whether a foot point sits at a segment's end must come
+    # from the projection itself, or an agent sticks at the joint and drives off the road.
+    rng = np.random.default_rng(5)
+    lead, lengths = rng.uniform(1e4, 3e4, 300), rng.uniform(100.0, 2000.0, 300)
+    paths = [
+        chain(0, 0, 0, [(float(a), 0.0), (5.0, 0.02), (float(b), 0.0), (20.0, 0.01)])
+        for a, b in zip(lead, lengths)
+    ]
+    packed = PackedPaths(paths)
+    joint = lead + 5.0 + lengths
+    for ahead in (0.5, 1e-6):
+        x, y, _ = packed.pose(packed.first + 3, joint + ahead)
+        s, e, seg = packed.track(packed.first + 2, x, y)
+        assert np.array_equal(seg, packed.first + 3)
+        assert np.max(np.abs(s - (joint + ahead))) < 1e-9

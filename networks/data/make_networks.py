@@ -7,6 +7,10 @@ Each network is small (a few hundred kB) and made by the commands printed here:
 (six arms, three rings, traffic lights) and ``curvy`` (a random network with no angle
 under 70 degrees between roads, whose edges are re-drawn as arcs and rebuilt with
 netconvert at a 10 m junction radius, so it has curved roads a car can drive).
+
+``town`` (a 12x12 grid of 4 km three-lane avenues with traffic lights: 6,274 km of lane,
+room for 100,000 cars) is the fleet benchmark's network. It is 2.3 MB, so it is not
+committed: :func:`town` builds it on first use, in a fraction of a second.
 """
 
 from __future__ import annotations
@@ -48,6 +52,28 @@ def grid() -> None:
             str(HERE / "grid.net.xml"),
         ]
     )
+
+
+def town(out: Path = HERE / "town.net.xml") -> Path:
+    """The fleet benchmark's network, built once (netgenerate is deterministic)."""
+    if not out.exists():
+        tmp = out.with_suffix(".tmp.xml")
+        run(
+            [
+                tool("netgenerate"),
+                "--grid",
+                "--grid.number=12",
+                "--grid.length=4000",
+                "--default.lanenumber=3",
+                "--default.junctions.radius=10",
+                "--tls.guess=true",
+                "--seed=1",
+                "-o",
+                str(tmp),
+            ]
+        )
+        tmp.replace(out)  # whole or not at all
+    return out
 
 
 def spider() -> None:
@@ -136,6 +162,6 @@ def _arc(x0, y0, x1, y1, sagitta_ratio, points=12):
 
 
 if __name__ == "__main__":
-    for make in (grid, spider, curvy):
+    for make in (grid, spider, curvy, town):
         make()
     sys.exit(0)
