@@ -85,15 +85,21 @@ class SignalPlan:
         self.ids = sorted(programs)
         self.index = {tl: i for i, tl in enumerate(self.ids)}
         width = max((len(state) for phases in programs.values() for _, state in phases), default=1)
-        self.ends, self.states, self.cycle, self.offset = [], [], [], []
-        for tl in self.ids:
-            phases = programs[tl]
-            durations = np.array([d for d, _ in phases], dtype=float)
-            self.ends.append(np.cumsum(durations))
-            stop = np.array([[ch in "ryu" for ch in state.ljust(width, "G")] for _, state in phases])
-            self.states.append(stop)
-            self.cycle.append(float(durations.sum()))
-            self.offset.append(float((offsets or {}).get(tl, 0.0)))
+        # Every program packed into arrays, so that the table at any time is a few array
+        # operations: phase ends (padded with inf) and stop flags per phase and link.
+        phases = max((len(programs[tl]) for tl in self.ids), default=1)
+        self.ends = np.full((len(self.ids), phases), np.inf)
+        self.states = np.zeros((len(self.ids), phases, width), bool)
+        self.cycle = np.ones(len(self.ids))
+        self.last_phase = np.zeros(len(self.ids), np.int64)
+        for i, tl in enumerate(self.ids):
+            durations = np.array([d for d, _ in programs[tl]], dtype=float)
+            self.ends[i, : durations.size] = np.cumsum(durations)
+            stop = [[ch in "ryu" for ch in state.ljust(width, "G")] for _, state in programs[tl]]
+            self.states[i, : durations.size] = stop
+            self.cycle[i] = float(durations.sum())
+            self.last_phase[i] = durations.size - 1
+        self.offset = np.array([float((offsets or {}).get(tl, 0.0)) for tl in self.ids])
 
     @classmethod
     def from_network(cls, net) -> SignalPlan:
@@ -112,11 +118,9 @@ class SignalPlan:
         """``(n_tl, n_links)`` bool: links that show red, yellow or red-yellow at time ``t``."""
         if not self.ids:
             return np.zeros((1, 1), dtype=bool)
-        rows = []
-        for ends, states, cycle, offset in zip(self.ends, self.states, self.cycle, self.offset):
-            phase = int(np.searchsorted(ends, (t + offset) % cycle, side="right"))
-            rows.append(states[min(phase, len(states) - 1)])
-        return np.array(rows)
+        into_cycle = (t + self.offset) % self.cycle
+        phase = np.minimum((self.ends <= into_cycle[:, None]).sum(axis=1), self.last_phase)
+        return self.states[np.arange(len(self.ids)), phase]
 
 
 @dataclass

@@ -122,6 +122,21 @@ def _project_spans(first, last, x, y, tables, s_out, e_out, seg_out):
 
 
 @numba.njit(cache=True, nogil=True)
+def _locate(seg, s, s0, length, path_of, first, last):
+    """Walk each agent's ``seg`` (in place) to the segment holding station ``s`` on its path:
+    at a joint, the segment that starts there; before the start or past the end, the
+    first or last segment."""
+    for i in range(seg.size):
+        g = seg[i]
+        p = path_of[g]
+        while g < last[p] and s[i] >= s0[g] + length[g]:
+            g += 1
+        while g > first[p] and s[i] < s0[g]:
+            g -= 1
+        seg[i] = g
+
+
+@numba.njit(cache=True, nogil=True)
 def _track(seg, x, y, tables, path_of, first, last, s_out, e_out):
     """Appendix B step 4, exact: from the last segment, step forward (then back) while the
     foot point is clamped at the segment's end (start) and the next segment is no further."""
@@ -340,22 +355,17 @@ class PackedPaths:
     def n_segments(self) -> int:
         return self.length.size
 
-    def locate(self, seg, s, max_steps: int = 1_000_000):
+    def locate(self, seg, s):
         """Global segment holding station ``s`` on each agent's path, walking from ``seg``.
 
         The walk is incremental, like the thesis's closest-point search (Appendix B
-        step 4): the loop runs over the few agents still moving, never over all
-        agents, and most calls end after zero or one step.
+        step 4): each agent walks from its last segment (:func:`_locate`), and most
+        calls end after zero or one step.
         """
         seg = np.array(seg, dtype=np.int64, copy=True)
-        for _ in range(max_steps):
-            path = self.path_of[seg]
-            ahead = (s >= self.s0[seg] + self.length[seg]) & (seg < self.last[path])
-            behind = (s < self.s0[seg]) & (seg > self.first[path])
-            if not (ahead.any() or behind.any()):
-                return seg
-            seg += ahead.astype(np.int64) - behind.astype(np.int64)
-        raise RuntimeError("locate did not converge")
+        s = np.ascontiguousarray(np.broadcast_to(np.asarray(s, float), seg.shape))
+        _locate(seg.reshape(-1), s.reshape(-1), self.s0, self.length, self.path_of, self.first, self.last)
+        return seg
 
     def pose(self, seg, s):
         """Exact ``(x, y, heading)`` at station ``s`` of global segment ``seg``."""
