@@ -81,6 +81,7 @@ def pathfleet_row(n, net, routes, steps=10):
         localizer="default",
     )
     station = fleet.spread_stations(SPACING, seed=0)
+    fleet.step(fleet.initial_state(station=station, on_road=True))  # loads the compiled kernels
     base = tracemalloc.get_traced_memory()[0]
     tracemalloc.reset_peak()
     state = fleet.initial_state(station=station, on_road=True)

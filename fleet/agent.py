@@ -451,6 +451,13 @@ class AgentBatch:
         span = ahead - nav.s
         return np.where(span > 1e-9, turn / np.where(span > 1e-9, span, 1.0), here)
 
+    def planned_speed(self, state: AgentState, agents, station):
+        """Time-optimal profile speed [m/s] of ``agents`` (indices) at ``station`` [m] of their paths."""
+        seg = self.packed.locate(state.nav.seg[agents], station)
+        limits = (self.params.amaxlon[agents], np.broadcast_to(self.planned_amaxlat, (self.n,))[agents])
+        v2, _ = self.profiles.speed2(self.packed, seg, station, *limits, agents=agents)
+        return np.sqrt(np.maximum(v2, 0.0))
+
     def tracking_errors(self, state: AgentState, ds):
         """Cross-track and heading errors the steering law acts on [m, rad].
 

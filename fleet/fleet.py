@@ -462,7 +462,8 @@ class Fleet:
 
     def _lane_change_caps(self, state: FleetState, on_road, agent, key_road, a, dt):
         """Gap acceptance: wait at the start of a lane change until the target lane is clear
-        from :data:`LANE_CHANGE_CLEAR_BEHIND` metres behind the entry to a car length ahead."""
+        from :data:`LANE_CHANGE_CLEAR_BEHIND` metres behind the entry to a car length ahead,
+        and the agent behind the entry there could stop behind it."""
         cap = np.full(self.n, np.inf)
         k = state.stretch
         nxt = np.minimum(k + 1, self.stretch_last[self.route_of_agent])
@@ -477,6 +478,21 @@ class Fleet:
         to_start = self.stretch_start[nxt[idx]] - state.agents.nav.s[idx]
         v = state.agents.v[idx]
         brake = v * v / (2 * a[idx])
+        # The nearest agent behind the entry on the target lane, driving on while this one
+        # reaches the entry (at no more than its planned speed there, which is low before
+        # the S-curve of a wide change), must still be able to stop behind it (Gipps).
+        v_entry = np.minimum(v, self.batch.planned_speed(state.agents, idx, self.stretch_start[nxt[idx]]))
+        target = self.stretch_lane[nxt[idx]]
+        behind = np.maximum(np.searchsorted(key_road, entry) - 1, 0)
+        follower = agent[behind]
+        has_follower = (key_road[behind] < entry) & (key_road[behind] >= target * LANE_KEY)
+        v_f, a_f = state.agents.v[follower], a[follower]
+        reach_time = to_start / np.maximum(0.5 * (v + v_entry), 0.5)
+        gap_then = (self.stretch_offset[nxt[idx]] - self.length[idx]) - (
+            key_road[behind] - target * LANE_KEY + v_f * reach_time
+        )
+        need = np.maximum(v_f * v_f / (2 * a_f) - v_entry * v_entry / (2 * a[idx]), 0.0)
+        busy |= has_follower & (gap_then < need + v_f * dt + self.min_gap)
         # One lane change per edge at a time: none while another is under way there, and
         # of those about to start, the one with the least room to stop goes.
         edge = self.lane_edge[self.stretch_lane[nxt[idx]]]

@@ -336,9 +336,15 @@ class SpeedProfiles:
         self.friction_circle = np.asarray(friction_circle, bool)
         self.any_friction = bool(self.friction_circle.any())
 
-    def speed2(self, packed: PackedPaths, seg, s, amaxlon, amaxlat):
-        """Optimal ``v^2`` of each agent at station ``s`` on global segment ``seg``, and its slope."""
-        row = self.offset + seg
+    def speed2(self, packed: PackedPaths, seg, s, amaxlon, amaxlat, agents=None):
+        """Optimal ``v^2`` of each agent at station ``s`` on global segment ``seg``, and its slope.
+
+        With ``agents`` (indices), the arguments are for those agents only.
+        """
+        offset, friction = self.offset, self.friction_circle
+        if agents is not None:
+            offset, friction = offset[agents], friction[agents]
+        row = offset + seg
         return profile_speed2(
             s - packed.s0[seg],
             packed.length[seg],
@@ -348,7 +354,7 @@ class SpeedProfiles:
             self.v2_end[row],
             amaxlon,
             amaxlat,
-            self.friction_circle if self.any_friction else False,
+            friction if self.any_friction else False,
         )
 
 

@@ -199,3 +199,47 @@ def test_spread_stations_start_a_fleet_on_the_road_without_overlaps(grid):
     with pytest.raises(ValueError, match=r"spread_stations: \d+ of 5000 agents found no room 12.0 m"):
         crowd = Fleet(routes, np.arange(5000) % len(routes), car_params(5000), Controller(dt=0.1))
         crowd.spread_stations(spacing, rounds=20)
+
+
+def _lane_change_in_front_of(routes):
+    """A route with a lane change entering its target lane 200 m or more along it, and
+    another route already on that lane there: ``(changer, stretch, other, its stretch)``."""
+    for ri, r in enumerate(routes):
+        for j, (lane, src) in enumerate(zip(r.lane, r.from_lane)):
+            if not src or r.lane_offset[j] < 200:
+                continue
+            for rj, q in enumerate(routes):
+                for m, (lane_q, src_q) in enumerate(zip(q.lane, q.from_lane or [""] * len(q.lane))):
+                    end = q.stretch_start[m + 1] if m + 1 < len(q.lane) else q.path.length
+                    at = q.stretch_start[m] + r.lane_offset[j] - q.lane_offset[m]
+                    if rj != ri and lane_q == lane and not src_q and q.stretch_start[m] + 100 < at < end:
+                        return ri, j, rj, m
+    raise AssertionError("no such pair of routes")
+
+
+def test_a_lane_change_waits_for_a_fast_car_on_the_target_lane():
+    from dataclasses import replace
+
+    from networks.data.make_networks import town
+
+    net = RoadNetwork(town())
+    routes = [
+        RouteGeometry.from_route(build_route(net, e, R_CAR), net) for e in random_routes(net, 40, seed=2)
+    ]
+    ri, j, rj, m = _lane_change_in_front_of(routes)
+    changer, other = routes[ri], routes[rj]
+    fleet = Fleet([changer, other], [0, 1], car_params(2), Controller(dt=0.1))
+    # The changer is 25 m before its change at 11 m/s; a car at 13.9 m/s is 45 m behind the
+    # entry on the target lane, beyond the fixed 35 m clearance: only its speed says "wait".
+    entry = changer.lane_offset[j]
+    behind = other.stretch_start[m] + entry - 45.0 - other.lane_offset[m]
+    state = fleet.initial_state(station=np.array([changer.stretch_start[j] - 25.0, behind]), on_road=True)
+    state = replace(state, agents=replace(state.agents, v=np.array([11.0, 13.9])))
+    fast_car_past_entry = None
+    for _ in range(120):
+        state = fleet.step(state)
+        if fast_car_past_entry is None and state.stretch[0] >= fleet.stretch_first[0] + j:
+            on_lane = state.agents.nav.s[1] - other.stretch_start[m] + other.lane_offset[m]
+            fast_car_past_entry = on_lane - entry
+    assert state.collisions.sum() == 0
+    assert fast_car_past_entry > 5.0  # it went in behind the fast car, not in front of it
