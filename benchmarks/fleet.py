@@ -5,8 +5,8 @@
 pathfleet runs the full stack for every agent: time-optimal profile, steering,
 bicycle plant, GPS (1 m, 4 Hz) and 4-slot wheel encoders, the default EKF, leaders,
 lane changes, junctions and traffic lights. The network is ``town`` (a 12x12 grid of
-4 km three-lane avenues with traffic lights, 6,274 km of lane; built on first use by
-``networks/data/make_networks.py``). Agents start on 200 random routes (each route
+4 km three-lane avenues with traffic lights, 6,274 km of lane: the bundled
+``networks/data/town.net.xml.gz``). Agents start on 200 random routes (each route
 getting agents in proportion to its length), already on the road, at least 12 m apart
 on each lane and off junctions (:meth:`fleet.fleet.Fleet.spread_stations`), and drive
 from rest: the timed steps follow a warm-up of 30 steps (3 s), so the fleet is moving,

@@ -9,8 +9,8 @@ under 70 degrees between roads, whose edges are re-drawn as arcs and rebuilt wit
 netconvert at a 10 m junction radius, so it has curved roads a car can drive).
 
 ``town`` (a 12x12 grid of 4 km three-lane avenues with traffic lights: 6,274 km of lane,
-room for 100,000 cars) is the fleet benchmark's network. It is 2.3 MB, so it is not
-committed: :func:`town` builds it on first use, in a fraction of a second.
+room for 100,000 cars) is the fleet benchmark's network, kept gzipped (0.2 MB; 2.3 MB as
+XML).
 """
 
 from __future__ import annotations
@@ -54,10 +54,9 @@ def grid() -> None:
     )
 
 
-def town(out: Path = HERE / "town.net.xml") -> Path:
-    """The fleet benchmark's network, built once (netgenerate is deterministic)."""
+def town(out: Path = HERE / "town.net.xml.gz") -> Path:
+    """The fleet benchmark's network (SUMO reads and writes ``.gz`` as it is)."""
     if not out.exists():
-        tmp = out.with_suffix(".tmp.xml")
         run(
             [
                 tool("netgenerate"),
@@ -69,10 +68,9 @@ def town(out: Path = HERE / "town.net.xml") -> Path:
                 "--tls.guess=true",
                 "--seed=1",
                 "-o",
-                str(tmp),
+                str(out),
             ]
         )
-        tmp.replace(out)  # whole or not at all
     return out
 
 
@@ -162,6 +160,8 @@ def _arc(x0, y0, x1, y1, sagitta_ratio, points=12):
 
 
 if __name__ == "__main__":
-    for make in (grid, spider, curvy, town):
+    for make in (grid, spider, curvy):
         make()
+    (HERE / "town.net.xml.gz").unlink(missing_ok=True)
+    town()
     sys.exit(0)
