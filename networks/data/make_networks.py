@@ -33,7 +33,7 @@ def tool(name: str) -> str:
 
 
 def run(args: list[str]) -> None:
-    print("$", " ".join(Path(a).name if i == 0 else a for i, a in enumerate(args)))
+    print("$", " ".join(Path(a).name if i == 0 else a for i, a in enumerate(args)), file=sys.stderr)
     subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 
