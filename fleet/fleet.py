@@ -471,7 +471,8 @@ class Fleet:
         if not changing.any():
             return cap
         idx = np.flatnonzero(changing)
-        entry = self.stretch_lane[nxt[idx]] * LANE_KEY + self.stretch_offset[nxt[idx]]
+        target = self.stretch_lane[nxt[idx]]
+        entry = target * LANE_KEY + self.stretch_offset[nxt[idx]]
         lo = np.searchsorted(key_road, entry - LANE_CHANGE_CLEAR_BEHIND)
         hi = np.searchsorted(key_road, entry + self.length[idx] + self.min_gap)
         busy = hi > lo
@@ -482,7 +483,6 @@ class Fleet:
         # reaches the entry (at no more than its planned speed there, which is low before
         # the S-curve of a wide change), must still be able to stop behind it (Gipps).
         v_entry = np.minimum(v, self.batch.planned_speed(state.agents, idx, self.stretch_start[nxt[idx]]))
-        target = self.stretch_lane[nxt[idx]]
         behind = np.maximum(np.searchsorted(key_road, entry) - 1, 0)
         follower = agent[behind]
         has_follower = (key_road[behind] < entry) & (key_road[behind] >= target * LANE_KEY)
@@ -495,7 +495,7 @@ class Fleet:
         busy |= has_follower & (gap_then < need + v_f * dt + self.min_gap)
         # One lane change per edge at a time: none while another is under way there, and
         # of those about to start, the one with the least room to stop goes.
-        edge = self.lane_edge[self.stretch_lane[nxt[idx]]]
+        edge = self.lane_edge[target]
         blending = on_road & (self.stretch_second_lane[k] >= 0)
         under_way = np.zeros(self.lane_edge.max() + 1, bool)
         under_way[self.lane_edge[self.stretch_lane[k[blending]]]] = True

@@ -105,12 +105,6 @@ def _project_one(g, px, py, tables):
 
 
 @numba.njit(cache=True, nogil=True)
-def _project_segments(seg, x, y, tables, s_out, e_out, d_out):
-    for i in range(seg.size):
-        s_out[i], e_out[i], d_out[i], _ = _project_one(seg[i], x[i], y[i], tables)
-
-
-@numba.njit(cache=True, nogil=True)
 def _project_spans(first, last, x, y, tables, s_out, e_out, seg_out):
     for i in range(first.size):
         best_s, best_e, best_d, best = 0.0, 0.0, np.inf, first[i]
@@ -346,7 +340,7 @@ class PackedPaths:
         object.__setattr__(self, "first", np.asarray(first, dtype=np.int64))
         object.__setattr__(self, "last", np.asarray(last, dtype=np.int64))
         object.__setattr__(self, "path_length", np.array([p.length for p in paths]))
-        # Segment midpoints: projection works in their frames (see project_segment).
+        # Segment midpoints: projection works in their frames (see _project_one).
         xm, ym, hm = advance_pose(self.x0, self.y0, self.h0, 0.5 * self.length, self.curvature)
         for key, value in (("xm", xm), ("ym", ym), ("cos_hm", np.cos(hm)), ("sin_hm", np.sin(hm))):
             object.__setattr__(self, key, np.asarray(value, dtype=float))
@@ -370,17 +364,6 @@ class PackedPaths:
     def pose(self, seg, s):
         """Exact ``(x, y, heading)`` at station ``s`` of global segment ``seg``."""
         return advance_pose(self.x0[seg], self.y0[seg], self.h0[seg], s - self.s0[seg], self.curvature[seg])
-
-    def project_segment(self, seg, x, y):
-        """Exact projection onto each agent's segment ``seg``, clamped to its ends.
-
-        Returns ``(s, e, distance)``: path station, signed lateral error (positive
-        left) [m] and distance to the foot point [m] (see :func:`_project_one`).
-        """
-        seg, x, y = np.broadcast_arrays(np.asarray(seg, np.int64), np.asarray(x, float), np.asarray(y, float))
-        out = np.empty((3,) + seg.shape)
-        _project_segments(seg.ravel(), x.ravel(), y.ravel(), self._projection_tables, *out.reshape(3, -1))
-        return out[0], out[1], out[2]
 
     @property
     def _projection_tables(self):
