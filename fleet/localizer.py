@@ -175,6 +175,7 @@ class OdometryFilter:
         self.model, self.dt = model, dt
         self.latency_steps = latency_steps
         self.floors = floors or OdometryNoise()
+        self._constants_by_size = {}
 
     def initial_state(self, x, y, heading, v=None) -> OdometryFilterState:
         n = np.size(x)
@@ -276,12 +277,12 @@ class OdometryFilter:
 
     def _constants(self, n):
         """Per-agent sensor constants as one ``(7, N)`` array, in :func:`_odometry_step`'s order."""
-        if getattr(self, "_cached", (None,))[0] != n:
+        if n not in self._constants_by_size:
             m = self.model
             rows = (m.count_length, m.wheel_travel_sigma, m.slip_sigma, m.track, m.gps_sigma)
             rows += (m.encoder_sigma, m.heading_sigma)
-            self._cached = (n, np.stack(_floats(*rows, n=n)))
-        return self._cached[1]
+            self._constants_by_size[n] = np.stack(_floats(*rows, n=n))
+        return self._constants_by_size[n]
 
 
 def _floats(*arrays, n):
