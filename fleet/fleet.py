@@ -132,6 +132,7 @@ class FleetState:
     signal: np.ndarray  # next global signal index per agent
     collisions: np.ndarray
     colliding: np.ndarray
+    diverged: np.ndarray  # taken off the road: its state stopped being finite
     steps: int = 0
     last_collision_check: float = -np.inf
     near: np.ndarray | None = None
@@ -294,7 +295,8 @@ class Fleet:
         n = self.n
         departed = np.full(n, bool(on_road))
         depart = np.zeros(n) if on_road else self.depart
-        return FleetState(agents, departed, depart, stretch, signal, np.zeros(n, np.int64), np.zeros(n, bool))
+        zeros = np.zeros(n, bool)
+        return FleetState(agents, departed, depart, stretch, signal, np.zeros(n, np.int64), zeros, zeros)
 
     def spread_stations(self, spacing: float, seed: int = 0, rounds: int = 300) -> np.ndarray:
         """Stations [m] that put each agent on its route at least ``spacing`` [m] from any
@@ -617,9 +619,13 @@ class Fleet:
     # -- the step ------------------------------------------------------------------------
 
     def step(self, state: FleetState) -> FleetState:
+        """One control period for the whole fleet. An agent whose state stops being finite
+        (a diverged plant or filter) leaves the road, is reported as ``diverged``, and
+        takes no part in the others' interactions."""
         agents = state.agents
-        on_road = state.departed & ~agents.arrived
-        waiting = ~state.departed & (agents.t + 1e-9 >= state.depart_time)
+        diverged = state.diverged | (~agents.arrived & ~_finite(agents))
+        on_road = state.departed & ~agents.arrived & ~diverged
+        waiting = ~state.departed & ~diverged & (agents.t + 1e-9 >= state.depart_time)
         if self.interactions:
             entering = self._insertion_clear(state, waiting, on_road)
             on_road = on_road | entering
@@ -632,6 +638,7 @@ class Fleet:
             collision_fields = {}
         departed = state.departed | entering
         new_agents, _ = self.batch.step(agents, active=on_road, speed_cap=cap)
+        diverged |= on_road & ~_finite(new_agents)
         # Arrival time counts from departure; the batch clock counts from zero.
         stretch = self._locate_stretch(state.stretch, new_agents.nav.s)
         signal = state.signal
@@ -649,6 +656,7 @@ class Fleet:
             depart_time=depart_time,
             stretch=stretch,
             signal=signal,
+            diverged=diverged,
             steps=state.steps + 1,
             **collision_fields,
         )
@@ -659,7 +667,7 @@ class Fleet:
         idx = None if trace_agents is None else np.asarray(trace_agents, dtype=np.int64)
         rows = []
         for _ in range(int(np.ceil(max_time / self.controller.dt - 1e-9))):
-            if state.agents.arrived.all():
+            if (state.agents.arrived | state.diverged).all():
                 break
             state = self.step(state)
             if idx is not None:
@@ -696,6 +704,7 @@ class Fleet:
         reason = np.where(
             state.collisions > 0, np.where(a.arrived, "arrived after collision", "collision"), reason
         )
+        reason = np.where(state.diverged, "diverged", reason)
         return {
             "agent": np.arange(self.n),
             "route": self.route_of_agent,
@@ -721,6 +730,12 @@ class Fleet:
 def junction_of(internal_lane: str) -> str:
     """The junction id of an internal lane id ``:<junction>_<link>_<lane>``."""
     return internal_lane[1:].rsplit("_", 2)[0]
+
+
+def _finite(agents: AgentState) -> np.ndarray:
+    """Agents whose pose, speed and estimated station are all finite numbers."""
+    a = agents
+    return np.isfinite(a.x + a.y + a.heading + a.v + a.nav.s)
 
 
 def gipps_speed(gap, leader_v, leader_a, a, dt):

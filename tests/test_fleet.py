@@ -243,3 +243,30 @@ def test_a_lane_change_waits_for_a_fast_car_on_the_target_lane():
             fast_car_past_entry = on_lane - entry
     assert state.collisions.sum() == 0
     assert fast_car_past_entry > 5.0  # it went in behind the fast car, not in front of it
+
+
+@pytest.mark.parametrize("who", [1, 10], ids=["on the road", "waiting to depart"])
+def test_an_agent_that_diverges_leaves_the_road_and_the_others_finish(grid, who):
+    from dataclasses import replace
+
+    net, routes = grid
+    n = 20
+    fleet = Fleet(
+        routes,
+        np.arange(n) % len(routes),
+        car_params(n),
+        Controller(dt=0.1),
+        depart=np.arange(n) * 3.0,
+        signals=SignalPlan.from_network(net.net),
+    )
+    state = fleet.initial_state()
+    for _ in range(50):
+        state = fleet.step(state)
+    assert state.departed[who] == (who == 1) and not state.agents.arrived[who]
+    x = state.agents.x.copy()
+    x[who] = np.nan  # as a diverged plant or filter would leave it
+    state = replace(state, agents=replace(state.agents, x=x))
+    cols = fleet.run(400.0, state=state).columns
+    assert cols["reason"][who] == "diverged" and not cols["completed"][who]
+    others = np.arange(n) != who
+    assert cols["completed"][others].all() and np.isfinite(cols["traversal_time_s"][others]).all()
