@@ -481,20 +481,6 @@ class Fleet:
         to_start = self.stretch_start[nxt[idx]] - state.agents.nav.s[idx]
         v = state.agents.v[idx]
         brake = v * v / (2 * a[idx])
-        # The nearest agent behind the entry on the target lane, driving on while this one
-        # reaches the entry (at no more than its planned speed there, which is low before
-        # the S-curve of a wide change), must still be able to stop behind it (Gipps).
-        v_entry = np.minimum(v, self.batch.planned_speed(state.agents, idx, self.stretch_start[nxt[idx]]))
-        behind = np.maximum(np.searchsorted(key_road, entry) - 1, 0)
-        follower = agent[behind]
-        has_follower = (key_road[behind] < entry) & (key_road[behind] >= target * LANE_KEY)
-        v_f, a_f = state.agents.v[follower], a[follower]
-        reach_time = to_start / np.maximum(0.5 * (v + v_entry), 0.5)
-        gap_then = (self.stretch_offset[nxt[idx]] - self.length[idx]) - (
-            key_road[behind] - target * LANE_KEY + v_f * reach_time
-        )
-        need = np.maximum(v_f * v_f / (2 * a_f) - v_entry * v_entry / (2 * a[idx]), 0.0)
-        busy |= has_follower & (gap_then < need + v_f * dt + self.min_gap)
         # One lane change per edge at a time: none while another is under way there, and
         # of those about to start, the one with the least room to stop goes.
         edge = self.lane_edge[target]
@@ -502,6 +488,8 @@ class Fleet:
         under_way = np.zeros(self.lane_edge.max() + 1, bool)
         under_way[self.lane_edge[self.stretch_lane[k[blending]]]] = True
         claim = to_start <= brake + v * dt + 3.0
+        c = np.flatnonzero(claim)  # only those that must decide now can be held back
+        busy[c] |= self._cut_in(state, agent, key_road, a, dt, idx[c], target[c], to_start[c])
         slack = np.where(claim, to_start - brake, np.inf)
         first = np.zeros(idx.size, bool)
         order = np.lexsort((idx, slack, edge))
@@ -511,6 +499,24 @@ class Fleet:
         wait = busy & (brake <= to_start - 0.1)
         cap[idx[wait]] = gipps_speed(to_start[wait] - 0.5, 0.0, 1.0, a[idx[wait]], dt)
         return cap
+
+    def _cut_in(self, state: FleetState, agent, key_road, a, dt, idx, target, to_start):
+        """Whether changing into lane ``target`` now would cut in on the agent behind the
+        entry there: driving on while the changer reaches the entry (at no more than its
+        planned speed there, which is low before the S-curve of a wide change), that agent
+        could not stop behind it (Gipps)."""
+        change = state.stretch[idx] + 1
+        entry = target * LANE_KEY + self.stretch_offset[change]
+        v = state.agents.v[idx]
+        v_entry = np.minimum(v, self.batch.planned_speed(state.agents, idx, self.stretch_start[change]))
+        behind = np.maximum(np.searchsorted(key_road, entry) - 1, 0)
+        follower = agent[behind]
+        has_follower = (key_road[behind] < entry) & (key_road[behind] >= target * LANE_KEY)
+        v_f = state.agents.v[follower]
+        reach_time = to_start / np.maximum(0.5 * (v + v_entry), 0.5)
+        gap_then = (entry - self.length[idx]) - (key_road[behind] + v_f * reach_time)
+        need = np.maximum(v_f * v_f / (2 * a[follower]) - v_entry * v_entry / (2 * a[idx]), 0.0)
+        return has_follower & (gap_then < need + v_f * dt + self.min_gap)
 
     def _junction_caps(self, state: FleetState, on_road, a, dt, tail_room):
         """One approach at a time in each junction: others wait at the line.
