@@ -41,6 +41,19 @@ def car_params(n, **kw):
     return AgentParams.broadcast(n, **base)
 
 
+def signalled_fleet(grid, n, headway):
+    """``n`` cars on the grid's routes in turn, departing ``headway`` [s] apart, with its signals."""
+    net, routes = grid
+    return Fleet(
+        routes,
+        np.arange(n) % len(routes),
+        car_params(n),
+        Controller(dt=0.1),
+        depart=np.arange(n) * headway,
+        signals=SignalPlan.from_network(net.net),
+    )
+
+
 def test_a_fleet_of_one_drives_exactly_like_the_single_agent(grid):
     _, routes = grid
     route = routes[0]
@@ -56,16 +69,8 @@ def test_a_fleet_of_one_drives_exactly_like_the_single_agent(grid):
 
 
 def test_dense_traffic_with_signals_has_no_collisions(grid):
-    net, routes = grid
     n = 160
-    fleet = Fleet(
-        routes,
-        np.arange(n) % len(routes),
-        car_params(n),
-        Controller(dt=0.1),
-        depart=np.arange(n) * 0.6,
-        signals=SignalPlan.from_network(net.net),
-    )
+    fleet = signalled_fleet(grid, n, headway=0.6)
     result = fleet.run(300.0, trace_agents=np.arange(n))
     cols = result.columns
     assert result.collision_events == 0 and cols["collisions"].sum() == 0
@@ -78,16 +83,8 @@ def test_dense_traffic_with_signals_has_no_collisions(grid):
 
 
 def test_leaders_match_an_all_pairs_search(grid):
-    net, routes = grid
     n = 80
-    fleet = Fleet(
-        routes,
-        np.arange(n) % len(routes),
-        car_params(n),
-        Controller(dt=0.1),
-        depart=np.arange(n) * 0.8,
-        signals=SignalPlan.from_network(net.net),
-    )
+    fleet = signalled_fleet(grid, n, headway=0.8)
     state = fleet.initial_state()
     for _ in range(400):
         state = fleet.step(state)
@@ -249,16 +246,8 @@ def test_a_lane_change_waits_for_a_fast_car_on_the_target_lane():
 def test_an_agent_that_diverges_leaves_the_road_and_the_others_finish(grid, who):
     from dataclasses import replace
 
-    net, routes = grid
     n = 20
-    fleet = Fleet(
-        routes,
-        np.arange(n) % len(routes),
-        car_params(n),
-        Controller(dt=0.1),
-        depart=np.arange(n) * 3.0,
-        signals=SignalPlan.from_network(net.net),
-    )
+    fleet = signalled_fleet(grid, n, headway=3.0)
     state = fleet.initial_state()
     for _ in range(50):
         state = fleet.step(state)
