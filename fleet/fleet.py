@@ -33,6 +33,18 @@ LOOKAHEAD_STRETCHES = 4
 DEFAULT_MIN_GAP = 2.5
 #: Lane index scale in the combined sort key ``lane*LANE_KEY + position`` [m].
 LANE_KEY = 1e7
+#: A passenger car in town traffic, for :meth:`AgentParams.broadcast`: 50 km/h, 3 m/s^2
+#: either way, gains for its 1,500 kg, and a 0.5 m error bound (the fleet benchmark's).
+CITY_CAR = dict(
+    vmax=13.9,
+    amaxlat=3.0,
+    amaxlon=3.0,
+    k_path=3000.0,
+    k_heading=4500.0,
+    mass=1500.0,
+    vehicle_preset="passenger",
+    error_bound=0.5,
+)
 #: A lane change waits unless its target lane is clear this far behind the entry [m].
 LANE_CHANGE_CLEAR_BEHIND = 35.0
 #: No agent may be this close to a start position when an agent departs there [m].
@@ -629,7 +641,7 @@ class Fleet:
         (a diverged plant or filter) leaves the road, is reported as ``diverged``, and
         takes no part in the others' interactions."""
         agents = state.agents
-        diverged = state.diverged | (~agents.arrived & ~_finite(agents))
+        diverged = _diverged(state)
         on_road = state.departed & ~agents.arrived & ~diverged
         waiting = ~state.departed & ~diverged & (agents.t + 1e-9 >= state.depart_time)
         if self.interactions:
@@ -644,7 +656,6 @@ class Fleet:
             collision_fields = {}
         departed = state.departed | entering
         new_agents, _ = self.batch.step(agents, active=on_road, speed_cap=cap)
-        diverged |= on_road & ~_finite(new_agents)
         # Arrival time counts from departure; the batch clock counts from zero.
         stretch = self._locate_stretch(state.stretch, new_agents.nav.s)
         signal = state.signal
@@ -673,7 +684,7 @@ class Fleet:
         idx = None if trace_agents is None else np.asarray(trace_agents, dtype=np.int64)
         rows = []
         for _ in range(int(np.ceil(max_time / self.controller.dt - 1e-9))):
-            if (state.agents.arrived | state.diverged).all():
+            if (state.agents.arrived | _diverged(state)).all():
                 break
             state = self.step(state)
             if idx is not None:
@@ -710,7 +721,7 @@ class Fleet:
         reason = np.where(
             state.collisions > 0, np.where(a.arrived, "arrived after collision", "collision"), reason
         )
-        reason = np.where(state.diverged, "diverged", reason)
+        reason = np.where(_diverged(state), "diverged", reason)
         return {
             "agent": np.arange(self.n),
             "route": self.route_of_agent,
@@ -738,10 +749,11 @@ def junction_of(internal_lane: str) -> str:
     return internal_lane[1:].rsplit("_", 2)[0]
 
 
-def _finite(agents: AgentState) -> np.ndarray:
-    """Agents whose pose, speed and estimated station are all finite numbers."""
-    a = agents
-    return np.isfinite(a.x + a.y + a.heading + a.v + a.nav.s)
+def _diverged(state: FleetState) -> np.ndarray:
+    """Agents that have diverged: before, or now, with a pose, speed or estimated
+    station that is not a finite number (and not yet arrived)."""
+    a = state.agents
+    return state.diverged | (~a.arrived & ~np.isfinite(a.x + a.y + a.heading + a.v + a.nav.s))
 
 
 def gipps_speed(gap, leader_v, leader_a, a, dt):
