@@ -36,7 +36,7 @@ import numpy as np  # noqa: E402
 from experiments.tables import emit, single_core  # noqa: E402
 from experiments.thesis import NOISE_CASES  # noqa: E402
 from fleet.agent import AgentParams, Controller  # noqa: E402
-from fleet.fleet import Fleet, RouteGeometry, SignalPlan  # noqa: E402
+from fleet.fleet import CITY_CAR, Fleet, RouteGeometry, SignalPlan  # noqa: E402
 from fleet.vehicle import preset  # noqa: E402
 from networks.data.make_networks import town  # noqa: E402
 from networks.routes import build_route, random_routes  # noqa: E402
@@ -59,17 +59,7 @@ def pathfleet_row(n, net, routes, steps=10):
     # Routes get agents in proportion to their length, so that long and short ones are as full.
     length = np.array([r.path.length for r in routes])
     route_of = np.random.default_rng(0).choice(len(routes), n, p=length / length.sum())
-    params = AgentParams.broadcast(
-        n,
-        vmax=13.9,
-        amaxlat=3.0,
-        amaxlon=3.0,
-        k_path=3000.0,
-        k_heading=4500.0,
-        mass=1500.0,
-        vehicle_preset="passenger",
-        error_bound=0.5,
-    )
+    params = AgentParams.broadcast(n, **CITY_CAR)
     tracemalloc.start()
     fleet = Fleet(
         routes,

@@ -8,14 +8,14 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def json_rows(script, *args):
+    """Run ``benchmarks/<script>`` with ``--json`` and the arguments; its rows."""
+    cmd = [sys.executable, str(ROOT / "benchmarks" / script), "--json", *args]
+    return json.loads(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
+
+
 def test_agent_step_json_rows():
-    out = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "agent_step.py"), "--json", "--agents", "1", "50"],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    rows = json.loads(out.stdout)
+    rows = json_rows("agent_step.py", "--agents", "1", "50")
     assert {r["system"] for r in rows} == {"scalar-appendix-c", "pathfleet-default", "pathfleet-thesis"}
     for row in rows:
         assert {"system", "agents", "sensors", "agent_steps_per_s"} <= set(row)
@@ -41,13 +41,7 @@ def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():
 
 
 def test_fleet_benchmark_json_rows():
-    out = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "fleet.py"), "--json", "--agents", "300", "--routes=20"],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    rows = json.loads(out.stdout)
+    rows = json_rows("fleet.py", "--agents", "300", "--routes=20")
     assert {r["system"] for r in rows} == {"pathfleet", "highway-env", "libsumo"}
     for row in rows:
         assert {"system", "agents", "agent_steps_per_s", "bytes_per_agent"} <= set(row)
@@ -59,12 +53,6 @@ def test_fleet_benchmark_json_rows():
 
 
 def test_drive_loop_benchmark_reports_p50_and_p99():
-    out = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "drive_loop.py"), "--json"],
-        capture_output=True,
-        text=True,
-        check=True,
-    )
-    rows = json.loads(out.stdout)
+    rows = json_rows("drive_loop.py")
     replay = next(r for r in rows if r["system"].endswith("replayed"))
     assert replay["cycles"] > 100 and 0 < replay["p50_ms"] <= replay["p99_ms"] and replay["completed"]

@@ -8,7 +8,7 @@ import pytest
 
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
 from fleet.fcd import sumo_angle, write_fcd
-from fleet.fleet import Fleet, RouteGeometry, SignalPlan, gipps_speed
+from fleet.fleet import CITY_CAR, Fleet, RouteGeometry, SignalPlan, gipps_speed
 from fleet.vehicle import preset
 from networks.routes import build_route, random_routes
 from networks.sumo import RoadNetwork
@@ -27,18 +27,7 @@ def grid():
 
 
 def car_params(n, **kw):
-    base = dict(
-        vmax=13.9,
-        amaxlat=3.0,
-        amaxlon=3.0,
-        k_path=3000.0,
-        k_heading=4500.0,
-        mass=1500.0,
-        vehicle_preset="passenger",
-        error_bound=0.5,
-    )
-    base.update(kw)
-    return AgentParams.broadcast(n, **base)
+    return AgentParams.broadcast(n, **{**CITY_CAR, **kw})
 
 
 def signalled_fleet(grid, n, headway):
