@@ -97,6 +97,9 @@ class AgentParams:
         friction_circle: the default planner shares braking and cornering grip.
         lateral_margin: share of ``amaxlat`` the default planner leaves unused in
             curves, so that steering corrections have grip to work with.
+        steer_rate_margin: share of ``max_steer_rate`` the default planner may use to
+            follow the path's curvature on clothoids (the rest is the feedback terms');
+            in (0, 1], default :data:`fleet.speed.DEFAULT_STEER_RATE_MARGIN`.
         curvature_bias: a disturbance the plant adds to every command [1/m], such
             as a steering trim error; the controller does not know it.
         error_bound: the allowed distance from the path [m]; steps beyond it count.
@@ -121,6 +124,7 @@ class AgentParams:
     v_end: np.ndarray
     friction_circle: np.ndarray
     lateral_margin: np.ndarray
+    steer_rate_margin: np.ndarray
     curvature_bias: np.ndarray
     error_bound: np.ndarray
     design_speed: np.ndarray
@@ -142,6 +146,7 @@ class AgentParams:
         v_end=0.0,
         friction_circle=False,
         lateral_margin=0.05,
+        steer_rate_margin=speed.DEFAULT_STEER_RATE_MARGIN,
         curvature_bias=0.0,
         error_bound=np.inf,
         design_speed=0.0,
@@ -164,6 +169,7 @@ class AgentParams:
             v_end=v_end,
             friction_circle=friction_circle,
             lateral_margin=lateral_margin,
+            steer_rate_margin=steer_rate_margin,
             curvature_bias=curvature_bias,
             error_bound=error_bound,
             design_speed=design_speed,
@@ -187,6 +193,8 @@ class AgentParams:
                 raise ValueError(f"agent parameter {name}={bad!r} must be positive")
         if np.any((out["lateral_margin"] < 0) | (out["lateral_margin"] >= 1)):
             raise ValueError("agent parameter lateral_margin must lie in [0, 1)")
+        if np.any((out["steer_rate_margin"] <= 0) | (out["steer_rate_margin"] > 1)):
+            raise ValueError("agent parameter steer_rate_margin must lie in (0, 1]")
         return cls(**out)
 
 
@@ -306,9 +314,9 @@ class AgentBatch:
         # The thesis planner has no margin; the default profile plans below amaxlat.
         margin = 0.0 if controller.planner == "thesis" else params.lateral_margin
         self.planned_amaxlat = params.amaxlat * (1.0 - margin)
-        # The bicycle's steering-rate limit caps the speed at curvature jumps (default planner).
+        # The default planner keeps the bicycle's wheel within its share of the steering rate.
         steering_rate = (
-            params.max_steer_rate
+            params.max_steer_rate * params.steer_rate_margin
             if controller.plant == "bicycle" and controller.planner != "thesis"
             else None
         )
@@ -346,8 +354,10 @@ class AgentBatch:
         return self.path_of_agent.size
 
     def time_optimal(self) -> np.ndarray:
-        """Each agent's time-optimal traversal time [s] under its full limits (no margin)."""
+        """Each agent's time-optimal traversal time [s] under its full limits (no margins):
+        ``vmax``, ``amaxlat``, ``amaxlon`` and, on the bicycle, its whole steering rate."""
         p = self.params
+        bicycle = self.controller.plant == "bicycle"
         bound = speed.SpeedProfiles(
             self.paths,
             self.packed,
@@ -358,6 +368,8 @@ class AgentBatch:
             p.v_start,
             p.v_end,
             p.friction_circle,
+            p.max_steer_rate if bicycle else None,
+            p.wheelbase if bicycle else None,
         )
         return bound.time_of_agent
 
@@ -407,12 +419,14 @@ class AgentBatch:
     # -- stages ---------------------------------------------------------------------------
 
     def _path_heading(self, seg, s):
-        packed = self.packed
-        return packed.h0[seg] + packed.curvature[seg] * (s - packed.s0[seg])
+        return self.packed.heading(seg, s)
 
     def _segment_top_speed(self, seg):
-        p = self.params
-        return speed.segment_top_speed(self.packed.curvature[seg], p.vmax, p.amaxlat)
+        """The thesis planner's segment top speed (§2.3); a clothoid counts at its tightest."""
+        p, packed = self.params, self.packed
+        end = packed.s0[seg] + packed.length[seg]
+        tightest = np.maximum(np.abs(packed.curvature[seg]), np.abs(packed.curvature_at(seg, end)))
+        return speed.segment_top_speed(tightest, p.vmax, p.amaxlat)
 
     def speed_command(self, state: AgentState):
         """End speed [m/s], distance [m] and moving time [s] of this step (steps 6-10)."""
@@ -432,7 +446,7 @@ class AgentBatch:
 
         def profile_at(station):
             seg = packed.locate(nav.seg, station)
-            return profiles.speed2(packed, seg, station, p.amaxlon, self.planned_amaxlat)
+            return profiles.speed2(packed, seg, station)
 
         return speed.track_profile(state.v, nav.s, dt, p.amaxlon, profile_at)
 
@@ -442,7 +456,7 @@ class AgentBatch:
         if mode == "off":
             return np.zeros(self.n)
         nav = state.nav
-        here = self.packed.curvature[nav.seg]
+        here = self.packed.curvature_at(nav.seg, nav.s)
         if mode == "point":
             return here
         ahead = np.minimum(nav.s + ds, self.end_station)
@@ -454,8 +468,7 @@ class AgentBatch:
     def planned_speed(self, state: AgentState, agents, station):
         """Time-optimal profile speed [m/s] of ``agents`` (indices) at ``station`` [m] of their paths."""
         seg = self.packed.locate(state.nav.seg[agents], station)
-        limits = (self.params.amaxlon[agents], np.broadcast_to(self.planned_amaxlat, (self.n,))[agents])
-        v2, _ = self.profiles.speed2(self.packed, seg, station, *limits, agents=agents)
+        v2, _ = self.profiles.speed2(self.packed, seg, station, agents=agents)
         return np.sqrt(np.maximum(v2, 0.0))
 
     def tracking_errors(self, state: AgentState, ds):
@@ -468,7 +481,7 @@ class AgentBatch:
         if not self.controller.delay_compensation:
             return nav.e, nav.heading_error
         half = 0.5 * ds
-        rel = state.curvature - self.packed.curvature[nav.seg]
+        rel = state.curvature - self.packed.curvature_at(nav.seg, nav.s)
         e = nav.e + half * np.sin(nav.heading_error) + 0.5 * half * half * rel * np.cos(nav.heading_error)
         return e, nav.heading_error + half * rel
 
@@ -581,6 +594,7 @@ class AgentBatch:
             p.amaxlat,
             p.amaxlon,
             estimate_error,
+            p.error_bound,
         )
         # The agent stops where it believes the end is (the truth without a localizer).
         s = nav.s

@@ -1,11 +1,18 @@
-"""Paths as tangent chains of constant-curvature segments (thesis §2.2, §2.5.1).
+"""Paths as tangent chains of lines, arcs and clothoids (thesis §2.2, §2.5.1).
 
-A segment is a line (curvature 0) or a circular arc. A path is a chain of segments
-that join without a gap or a heading jump (§2.2 assumption 2). Geometry is exact:
-where the thesis samples the path every ``dels`` = 0.05 m by forward Euler
-(Appendix B steps 1-2) and searches the sampled points for the closest one
-(Appendix B step 4), this module evaluates lines and arcs in closed form and
-projects onto them exactly.
+A segment has a start pose, a length and a curvature that is linear in arc length:
+``kappa(u) = k0 + c*u`` with ``c = (k1 - k0)/length``. ``c = 0`` is the thesis's line
+(``k0 = 0``) or circular arc; ``c != 0`` is a clothoid (an Euler spiral, OpenDRIVE's
+``spiral``), the transition that lets curvature, and so the steering wheel, change
+continuously. A path is a chain of segments that join without a gap or a heading
+jump (§2.2 assumption 2).
+
+Geometry is exact: where the thesis samples the path every ``dels`` = 0.05 m by
+forward Euler (Appendix B steps 1-2) and searches the sampled points for the closest
+one (Appendix B step 4), this module evaluates every segment in closed form or, on a
+clothoid, by Gauss-Legendre quadrature of the Fresnel-type integral
+``int_0^s exp(i*(k0*u + c*u^2/2)) du`` that is exact to rounding (see
+:func:`clothoid_offsets`), and projects onto segments exactly.
 
 Many paths pack into one :class:`PackedPaths` so that a batch of agents, each on its
 own path, is served by array lookups with a global segment index per agent.
@@ -15,14 +22,25 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-import numba
 import numpy as np
+
+from fleet.jit import kernel
 
 #: Joints must meet to this distance [m] and heading [rad] to count as tangent.
 JOINT_POSITION_TOLERANCE = 1e-6
 JOINT_HEADING_TOLERANCE = 1e-6
+KINDS = ("line", "arc", "clothoid")
+
+_TWO_PI = 2.0 * np.pi
+# Gauss-Legendre, 10 nodes on [-1, 1]: the positive half (the rule is symmetric).
+_GL_X, _GL_W = (a[5:].copy() for a in np.polynomial.legendre.leggauss(10))
+#: A quadrature panel of half-length ``h`` keeps ``max|kappa|*h`` and ``|c|*h^2/2`` within
+#: these [rad]; there the 10-node rule's error is below 1e-13 of the panel length
+#: (measured against a 120-node rule).
+_PANEL_LINEAR_PHASE = 1.5
+_PANEL_QUADRATIC_PHASE = 0.5
 
 
 class PathError(ValueError):
@@ -35,76 +53,149 @@ def wrap_angle(angle):
     return angle - _TWO_PI * np.rint(angle / _TWO_PI)
 
 
-_TWO_PI = 2.0 * np.pi
+# ----------------------------------------------------------------------------- scalar geometry
 
 
-def _chord_offsets(s, curvature):
-    """Local displacement after arc length ``s`` [m] at ``curvature`` [1/m].
+@kernel
+def arc_offsets(s, k):
+    """Local displacement ``(forward, left)`` [m] after arc length ``s`` [m] at constant
+    curvature ``k`` [1/m]: ``sin(k s)/k`` and ``(1 - cos(k s))/k``, the latter written as
+    ``2 sin^2(k s/2)/k`` so that it stays exact as ``k -> 0`` (a line)."""
+    if k == 0.0:
+        return s, 0.0
+    turn = k * s
+    return math.sin(turn) / k, 2.0 * math.sin(0.5 * turn) ** 2 / k
 
-    Returns ``(forward, left)`` in the frame of the start pose, in forms that stay
-    exact as the curvature goes to zero (a line): ``sin(k s)/k`` and
-    ``(1 - cos(k s))/k``, written with ``sinc``.
+
+@kernel
+def clothoid_offsets(s, k0, c):
+    """Local displacement ``(forward, left)`` [m] after arc length ``s`` [m] (either sign)
+    from a pose whose curvature is ``k0`` [1/m] and changes at ``c`` [1/m^2].
+
+    This is ``int_0^s (cos, sin)(k0*u + c*u^2/2) du``, a generalized Fresnel integral.
+    Each panel is integrated in the frame of its middle, where the phase is
+    ``km*v + c*v^2/2`` with ``km`` the curvature there: paired nodes ``+-v`` give
+    ``2*cos(km*v)*exp(i*c*v^2/2)``, so the rule needs no difference of large Fresnel
+    values and has no cancellation near an arc (``c -> 0``) or a line. Panels turn at
+    most ``_PANEL_HALF_TURN`` either side of their middle, where 8 nodes are exact to
+    rounding; a junction's transition is one panel. ``c = 0`` is :func:`arc_offsets`.
     """
-    turn = curvature * s
-    curved = curvature != 0
-    safe_k = np.where(curved, curvature, 1.0)
-    forward = np.where(curved, np.sin(turn) / safe_k, s)
-    left = 2.0 * np.sin(0.5 * turn) ** 2 / safe_k  # (1 - cos)/k without cancellation
-    return forward, np.where(curved, left, 0.0)
+    if c == 0.0:
+        return arc_offsets(s, k0)
+    k1 = k0 + c * s
+    linear = max(abs(k0), abs(k1)) * abs(s) / (2.0 * _PANEL_LINEAR_PHASE)
+    quadratic = abs(s) * math.sqrt(abs(c) / (8.0 * _PANEL_QUADRATIC_PHASE))
+    panels = max(1, int(math.ceil(max(linear, quadratic))))
+    h = 0.5 * s / panels
+    forward, left = 0.0, 0.0
+    for p in range(panels):
+        um = (2 * p + 1) * h
+        km = k0 + c * um
+        cos_sum, sin_sum = 0.0, 0.0
+        for j in range(_GL_X.size):
+            v = h * _GL_X[j]
+            weight = 2.0 * _GL_W[j] * math.cos(km * v)
+            q = 0.5 * c * v * v
+            cos_sum += weight * math.cos(q)
+            sin_sum += weight * math.sin(q)
+        theta = k0 * um + 0.5 * c * um * um
+        ct, st = math.cos(theta), math.sin(theta)
+        forward += h * (cos_sum * ct - sin_sum * st)
+        left += h * (cos_sum * st + sin_sum * ct)
+    return forward, left
 
 
-def advance_pose(x, y, heading, distance, curvature):
-    """Pose after driving ``distance`` [m] at constant ``curvature`` [1/m] from ``(x, y, heading)``."""
-    forward, left = _chord_offsets(distance, curvature)
-    cos_h, sin_h = np.cos(heading), np.sin(heading)
-    return (
-        x + forward * cos_h - left * sin_h,
-        y + forward * sin_h + left * cos_h,
-        heading + curvature * distance,
-    )
+@kernel
+def advance(x, y, heading, s, k0, c):
+    """Pose ``(x, y, heading)`` after driving ``s`` [m] from ``(x, y, heading)`` on a
+    segment of start curvature ``k0`` [1/m] and sharpness ``c`` [1/m^2]."""
+    forward, left = clothoid_offsets(s, k0, c)
+    ch, sh = math.cos(heading), math.sin(heading)
+    return x + forward * ch - left * sh, y + forward * sh + left * ch, heading + k0 * s + 0.5 * c * s * s
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
+def _advance_batch(x, y, heading, s, k0, c, out_x, out_y, out_h):
+    for i in range(x.size):
+        out_x[i], out_y[i], out_h[i] = advance(x[i], y[i], heading[i], s[i], k0[i], c[i])
+
+
+def advance_pose(x, y, heading, distance, curvature, sharpness=0.0):
+    """Poses after driving ``distance`` [m] from ``(x, y, heading)`` at ``curvature`` [1/m]
+    changing at ``sharpness`` [1/m^2] (0: a line or an arc); arrays broadcast."""
+    values = (x, y, heading, distance, curvature, sharpness)
+    arrays = np.broadcast_arrays(*(np.asarray(v, float) for v in values))
+    shape = arrays[0].shape
+    flat = [np.ascontiguousarray(a).reshape(-1) for a in arrays]
+    out = [np.empty(flat[0].size) for _ in range(3)]
+    _advance_batch(*flat, *out)
+    return tuple(o.reshape(shape) for o in out)
+
+
+# ----------------------------------------------------------------------------- projection
+
+
+@kernel
 def _project_one(g, px, py, tables):
     """Exact projection of ``(px, py)`` onto global segment ``g``, clamped to its ends.
 
-    Works in the frame of the segment's midpoint, which covers arcs that sweep up to
-    a full turn: there the foot point's arc length from the midpoint is
+    Works in the frame of the segment's midpoint, which covers arcs that sweep up to a
+    full turn: on a line or an arc the foot point's arc length from the midpoint is
     ``atan2(k dx, 1 - k dy)/k`` (in (-pi/|k|, pi/|k|]) and the signed offset
-    ``(1 - radial)/k``, both written to stay exact as ``k -> 0`` (a line). Off the
-    ends, the closest point is the nearer endpoint. Returns ``(s, e, distance, side)``
-    with ``side`` +1 (-1) where the foot point is clamped at the segment's end (start),
-    else 0: decided here, not by comparing stations, which round off on long routes.
-    ``tables`` is :attr:`PackedPaths._projection_tables`.
+    ``(1 - radial)/k``, both written to stay exact as ``k -> 0``. On a clothoid that
+    projection onto the osculating circle of the midpoint starts Newton's method on
+    ``(P - C(u)).T(u) = 0``, whose derivative is ``-(1 - kappa(u)*e)``; it converges
+    to rounding in two or three steps. Off the ends, the closest point is the nearer
+    endpoint. Returns ``(s, e, distance, side)`` with ``side`` +1 (-1) where the foot
+    point is clamped at the segment's end (start), else 0: decided here, not by
+    comparing stations, which round off on long routes. ``tables`` is
+    :attr:`PackedPaths._projection_tables`.
     """
-    xm, ym, cos_hm, sin_hm, length, curvature, s0 = tables
+    xm, ym, cos_hm, sin_hm, length, k_mid, sharp, s0 = tables
     half = 0.5 * length[g]
-    k = curvature[g]
+    k, c = k_mid[g], sharp[g]
     rx, ry = px - xm[g], py - ym[g]
     dx = rx * cos_hm[g] + ry * sin_hm[g]
     dy = -rx * sin_hm[g] + ry * cos_hm[g]
     one_minus = 1.0 - k * dy
     ds = math.atan2(k * dx, one_minus) / k if abs(k) > 1e-12 else dx
-    radial = math.sqrt((k * dx) ** 2 + one_minus**2)
-    e = (2.0 * dy - k * (dx * dx + dy * dy)) / (1.0 + radial)  # (1 - radial)/k
-    distance = abs(e)
-    side = 0
-    if abs(ds) >= half:
-        side = 1 if ds > 0 else -1
-        end_ds = side * half
-        turn = k * end_ds
-        if k != 0.0:
-            forward, left = math.sin(turn) / k, 2.0 * math.sin(0.5 * turn) ** 2 / k
-        else:
-            forward, left = end_ds, 0.0
+    if c == 0.0:
+        radial = math.sqrt((k * dx) ** 2 + one_minus**2)
+        e = (2.0 * dy - k * (dx * dx + dy * dy)) / (1.0 + radial)  # (1 - radial)/k
+        if abs(ds) < half:
+            return s0[g] + half + ds, e, abs(e), 0
+        u = half if ds > 0 else -half
+        forward, left = arc_offsets(u, k)
+        turn = k * u
         ox, oy = dx - forward, dy - left
+        side = 1 if ds > 0 else -1
         e = -ox * math.sin(turn) + oy * math.cos(turn)
-        distance = math.hypot(ox, oy)
-        return (s0[g] + length[g] if side > 0 else s0[g]), e, distance, side
-    return s0[g] + half + ds, e, distance, side
+        return (s0[g] + length[g] if side > 0 else s0[g]), e, math.hypot(ox, oy), side
+    u = min(max(ds, -half), half)
+    along, e, ox, oy = 0.0, 0.0, 0.0, 0.0
+    for _ in range(20):
+        forward, left = clothoid_offsets(u, k, c)
+        phi = k * u + 0.5 * c * u * u
+        cp, sp = math.cos(phi), math.sin(phi)
+        ox, oy = dx - forward, dy - left
+        along = ox * cp + oy * sp
+        e = -ox * sp + oy * cp
+        slope = max(1.0 - (k + c * u) * e, 0.25)  # damped far off a tight turn
+        new = min(max(u + along / slope, -half), half)
+        if abs(new - u) <= 1e-13 * (1.0 + half):
+            break
+        u = new
+    side = 0
+    if u >= half and along > 0:
+        side = 1
+    elif u <= -half and along < 0:
+        side = -1
+    distance = math.hypot(ox, oy) if side != 0 else abs(e)
+    s = s0[g] + length[g] if side > 0 else (s0[g] if side < 0 else s0[g] + half + u)
+    return s, e, distance, side
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _project_spans(first, last, x, y, tables, s_out, e_out, seg_out):
     for i in range(first.size):
         best_s, best_e, best_d, best = 0.0, 0.0, np.inf, first[i]
@@ -115,7 +206,7 @@ def _project_spans(first, last, x, y, tables, s_out, e_out, seg_out):
         s_out[i], e_out[i], seg_out[i] = best_s, best_e, best
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _locate(seg, s, s0, length, path_of, first, last):
     """Walk each agent's ``seg`` (in place) to the segment holding station ``s`` on its path:
     at a joint, the segment that starts there; before the start or past the end, the
@@ -130,7 +221,7 @@ def _locate(seg, s, s0, length, path_of, first, last):
         seg[i] = g
 
 
-@numba.njit(cache=True, nogil=True)
+@kernel
 def _track(seg, x, y, tables, path_of, first, last, s_out, e_out):
     """Appendix B step 4, exact: from the last segment, step forward (then back) while the
     foot point is clamped at the segment's end (start) and the next segment is no further."""
@@ -148,15 +239,20 @@ def _track(seg, x, y, tables, path_of, first, last, s_out, e_out):
         seg[i], s_out[i], e_out[i] = g, s, e
 
 
+# ----------------------------------------------------------------------------- segments and paths
+
+
 @dataclass(frozen=True)
 class Segment:
-    """A line or circular arc with a start pose.
+    """A line, circular arc or clothoid with a start pose.
 
     Attributes:
         x, y: start position [m].
         heading: start heading [rad], counter-clockwise from +x.
         length: arc length [m], positive.
-        curvature: signed curvature [1/m], positive turns left (thesis ``rho``).
+        curvature: signed curvature at the start [1/m], positive turns left (thesis ``rho``).
+        curvature_end: signed curvature at the end [1/m]; equal to ``curvature`` (the
+            default) for a line or an arc.
     """
 
     x: float
@@ -164,33 +260,57 @@ class Segment:
     heading: float
     length: float
     curvature: float
+    curvature_end: float | None = field(default=None)
+
+    def __post_init__(self):
+        if self.curvature_end is None:
+            object.__setattr__(self, "curvature_end", self.curvature)
+
+    @property
+    def sharpness(self) -> float:
+        """Rate of change of curvature along the segment [1/m^2]; 0 on lines and arcs."""
+        if self.curvature_end == self.curvature:
+            return 0.0
+        return (self.curvature_end - self.curvature) / self.length
+
+    @property
+    def kind(self) -> str:
+        """``"line"``, ``"arc"`` or ``"clothoid"``."""
+        if self.curvature_end != self.curvature:
+            return "clothoid"
+        return "arc" if self.curvature != 0.0 else "line"
+
+    def pose(self, s):
+        """Exact ``(x, y, heading)`` at arc length ``s`` [m] from the segment start."""
+        return advance_pose(self.x, self.y, self.heading, s, self.curvature, self.sharpness)
 
     def position(self, s):
         """Position ``(x, y)`` [m] at arc length ``s`` [m] from the segment start."""
-        x, y, _ = advance_pose(self.x, self.y, self.heading, np.asarray(s, float), self.curvature)
+        x, y, _ = self.pose(s)
         return x, y
 
     def heading_at(self, s):
         """Heading [rad] at arc length ``s`` [m] from the segment start (not wrapped)."""
-        return self.heading + self.curvature * np.asarray(s, float)
+        s = np.asarray(s, float)
+        return self.heading + self.curvature * s + 0.5 * self.sharpness * s * s
+
+    def curvature_at(self, s):
+        """Curvature [1/m] at arc length ``s`` [m] from the segment start."""
+        return self.curvature + self.sharpness * np.asarray(s, float)
 
     def end_pose(self) -> tuple[float, float, float]:
-        """Pose ``(x, y, heading)`` at the segment's end (scalar math: paths are built often)."""
-        k, s = self.curvature, self.length
-        turn = k * s
-        if k != 0.0:
-            forward, left = math.sin(turn) / k, 2.0 * math.sin(0.5 * turn) ** 2 / k
-        else:
-            forward, left = s, 0.0
-        c, sn = math.cos(self.heading), math.sin(self.heading)
-        return self.x + forward * c - left * sn, self.y + forward * sn + left * c, self.heading + turn
+        """Pose ``(x, y, heading)`` at the segment's end (scalar: paths are built often)."""
+        return advance(self.x, self.y, self.heading, self.length, self.curvature, self.sharpness)
 
 
-def chain(x: float, y: float, heading: float, pieces: Sequence[tuple[float, float]]) -> Path:
-    """Build a tangent :class:`Path` from a start pose and ``(length, curvature)`` pieces."""
+def chain(x: float, y: float, heading: float, pieces: Sequence[tuple]) -> Path:
+    """Build a tangent :class:`Path` from a start pose and pieces ``(length, curvature)``
+    (a line or an arc) or ``(length, curvature_start, curvature_end)`` (a clothoid)."""
     segments = []
-    for length, curvature in pieces:
-        segment = Segment(x, y, heading, float(length), float(curvature))
+    for piece in pieces:
+        length, k0 = float(piece[0]), float(piece[1])
+        k1 = float(piece[2]) if len(piece) > 2 else k0
+        segment = Segment(x, y, heading, length, k0, k1)
         segments.append(segment)
         if length > 0:
             x, y, heading = segment.end_pose()
@@ -208,9 +328,9 @@ class Path:
     def __init__(self, segments: Sequence[Segment]):
         segments = list(segments)
         if not segments:
-            raise PathError("path has no segments: give at least one line or arc")
+            raise PathError("path has no segments: give at least one line, arc or clothoid")
         for i, seg in enumerate(segments):
-            values = (seg.x, seg.y, seg.heading, seg.length, seg.curvature)
+            values = (seg.x, seg.y, seg.heading, seg.length, seg.curvature, seg.curvature_end)
             if not all(np.isfinite(values)):
                 raise PathError(f"segment {i}: non-finite value in {seg}; give finite numbers")
             if seg.length <= 0:
@@ -236,11 +356,18 @@ class Path:
         self.segments = tuple(segments)
         self.lengths = np.array([s.length for s in segments])
         self.curvatures = np.array([s.curvature for s in segments])
+        self.curvature_ends = np.array([s.curvature_end for s in segments])
+        self.sharpness = np.array([s.sharpness for s in segments])
         self.starts = np.concatenate([[0.0], np.cumsum(self.lengths)[:-1]])
         self.length = float(self.lengths.sum())
 
     def __len__(self) -> int:
         return len(self.segments)
+
+    @property
+    def curvature_jumps(self) -> np.ndarray:
+        """``|curvature|`` change across each joint [1/m]: 0 everywhere on a G2 chain."""
+        return np.abs(self.curvatures[1:] - self.curvature_ends[:-1])
 
     def segment_index(self, s):
         """Index of the segment holding station ``s``; the ends clamp to the first and last."""
@@ -259,7 +386,9 @@ class Path:
         s = np.clip(np.asarray(s, float), 0.0, self.length)
         idx = self.segment_index(s)
         x0, y0, h0 = self._columns()
-        return advance_pose(x0[idx], y0[idx], h0[idx], s - self.starts[idx], self.curvatures[idx])
+        return advance_pose(
+            x0[idx], y0[idx], h0[idx], s - self.starts[idx], self.curvatures[idx], self.sharpness[idx]
+        )
 
     def position(self, s):
         """Exact position ``(x, y)`` [m] at stations ``s`` [m]."""
@@ -272,7 +401,9 @@ class Path:
 
     def curvature(self, s):
         """Signed curvature [1/m] at stations ``s`` [m]; at a joint, the segment that starts there."""
-        return self.curvatures[self.segment_index(s)]
+        s = np.clip(np.asarray(s, float), 0.0, self.length)
+        idx = self.segment_index(s)
+        return self.curvatures[idx] + self.sharpness[idx] * (s - self.starts[idx])
 
     def project(self, x, y, s_last=None, window=None):
         """Closest point on the path: ``(s, e)`` with ``e`` the signed lateral error [m].
@@ -305,8 +436,10 @@ class PackedPaths:
 
     Path ``p`` owns global segments ``first[p] .. last[p]``. An agent on path ``p``
     keeps a global segment index and never leaves that range. Per-segment arrays:
-    start pose (``x0``, ``y0``, ``h0``), ``length``, ``curvature``, the station of
-    the segment start within its path (``s0``), and the owning path (``path_of``).
+    start pose (``x0``, ``y0``, ``h0``), ``length``, start ``curvature`` and
+    ``sharpness`` (its rate of change), the station of the segment start within its
+    path (``s0``), and the owning path (``path_of``); the midpoint frame (``xm``,
+    ``ym``, ``cos_hm``, ``sin_hm``, ``k_mid``) serves the projection.
     """
 
     x0: np.ndarray
@@ -314,6 +447,7 @@ class PackedPaths:
     h0: np.ndarray
     length: np.ndarray
     curvature: np.ndarray
+    sharpness: np.ndarray
     s0: np.ndarray
     path_of: np.ndarray
     first: np.ndarray
@@ -323,31 +457,45 @@ class PackedPaths:
     ym: np.ndarray
     cos_hm: np.ndarray
     sin_hm: np.ndarray
+    k_mid: np.ndarray
+    any_clothoid: bool
 
     def __init__(self, paths: Sequence[Path]):
-        cols = {k: [] for k in ("x0", "y0", "h0", "length", "curvature", "s0", "path_of")}
-        first, last, total = [], [], 0
+        columns = {
+            "x0": [],
+            "y0": [],
+            "h0": [],
+            "length": [],
+            "curvature": [],
+            "sharpness": [],
+            "s0": [],
+        }
+        path_of, first, last, total = [], [], [], 0
         for p, path in enumerate(paths):
+            x0, y0, h0 = path._columns()
+            for key, value in zip(
+                columns, (x0, y0, h0, path.lengths, path.curvatures, path.sharpness, path.starts)
+            ):
+                columns[key].append(value)
             first.append(total)
-            for seg, s0 in zip(path.segments, path.starts):
-                for key, value in zip(cols, (seg.x, seg.y, seg.heading, seg.length, seg.curvature, s0, p)):
-                    cols[key].append(value)
+            path_of.append(np.full(len(path), p))
             total += len(path)
             last.append(total - 1)
-        for key, values in cols.items():
-            dtype = np.int64 if key == "path_of" else float
-            object.__setattr__(self, key, np.asarray(values, dtype=dtype))
+        for key, values in columns.items():
+            object.__setattr__(self, key, np.concatenate(values) if values else np.zeros(0))
+        owner = np.concatenate(path_of).astype(np.int64) if path_of else np.zeros(0, np.int64)
+        object.__setattr__(self, "path_of", owner)
         object.__setattr__(self, "first", np.asarray(first, dtype=np.int64))
         object.__setattr__(self, "last", np.asarray(last, dtype=np.int64))
         object.__setattr__(self, "path_length", np.array([p.length for p in paths]))
         # Segment midpoints: projection works in their frames (see _project_one).
-        xm, ym, hm = advance_pose(self.x0, self.y0, self.h0, 0.5 * self.length, self.curvature)
-        for key, value in (("xm", xm), ("ym", ym), ("cos_hm", np.cos(hm)), ("sin_hm", np.sin(hm))):
+        half = 0.5 * self.length
+        xm, ym, hm = advance_pose(self.x0, self.y0, self.h0, half, self.curvature, self.sharpness)
+        midpoint = (("xm", xm), ("ym", ym), ("cos_hm", np.cos(hm)), ("sin_hm", np.sin(hm)))
+        for key, value in midpoint:
             object.__setattr__(self, key, np.asarray(value, dtype=float))
-
-    @property
-    def n_segments(self) -> int:
-        return self.length.size
+        object.__setattr__(self, "k_mid", self.curvature + self.sharpness * half)
+        object.__setattr__(self, "any_clothoid", bool(np.any(self.sharpness != 0.0)))
 
     def locate(self, seg, s):
         """Global segment holding station ``s`` on each agent's path, walking from ``seg``.
@@ -363,11 +511,21 @@ class PackedPaths:
 
     def pose(self, seg, s):
         """Exact ``(x, y, heading)`` at station ``s`` of global segment ``seg``."""
-        return advance_pose(self.x0[seg], self.y0[seg], self.h0[seg], s - self.s0[seg], self.curvature[seg])
+        start = (self.x0[seg], self.y0[seg], self.h0[seg])
+        return advance_pose(*start, s - self.s0[seg], self.curvature[seg], self.sharpness[seg])
+
+    def heading(self, seg, s):
+        """Path heading [rad] at station ``s`` of global segment ``seg`` (not wrapped)."""
+        u = s - self.s0[seg]
+        return self.h0[seg] + u * (self.curvature[seg] + 0.5 * self.sharpness[seg] * u)
+
+    def curvature_at(self, seg, s):
+        """Path curvature [1/m] at station ``s`` of global segment ``seg``."""
+        return self.curvature[seg] + self.sharpness[seg] * (s - self.s0[seg])
 
     @property
     def _projection_tables(self):
-        return self.xm, self.ym, self.cos_hm, self.sin_hm, self.length, self.curvature, self.s0
+        return self.xm, self.ym, self.cos_hm, self.sin_hm, self.length, self.k_mid, self.sharpness, self.s0
 
     def project_span(self, x, y, first, last):
         """Exact closest point over global segments ``first..last`` of each agent.

@@ -41,7 +41,14 @@ def test_identical_agents_share_one_profile():
     batch, _ = mixed_batch(4, Controller())
     same = AgentParams.broadcast(50, vmax=5, amaxlat=5, amaxlon=5, k_path=100, k_heading=10)
     shared = AgentBatch(batch.paths, np.zeros(50, dtype=int), same, Controller())
-    assert shared.profiles.cap2.size == len(batch.paths[0])
+    assert shared.profiles.rows.size == len(batch.paths[0])  # one table, not fifty
+    # ... and it is the profile of that path: the closed-form Appendix C bound at 5 m/s,
+    # planned 5 % below amaxlat (the lateral margin)
+    a, v_arc = 5.0, np.sqrt(0.95 * 5.0 / 0.5)
+    ramp_up, ramp_down = 25 / (2 * a), (25 - v_arc**2) / (2 * a)
+    straight = 5 / a + (5 - v_arc) / a + (10 - ramp_up - ramp_down) / 5
+    expected = 2 * straight + np.pi / v_arc
+    assert np.allclose(shared.profiles.time_of_agent, expected, rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("settings", [APPENDIX_C, TABLE_3], ids=["appc", "table3"])
