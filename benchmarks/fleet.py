@@ -37,7 +37,6 @@ from experiments.tables import emit, single_core  # noqa: E402
 from experiments.thesis import NOISE_CASES  # noqa: E402
 from fleet.agent import AgentParams, Controller  # noqa: E402
 from fleet.fleet import CITY_CAR, Fleet, RouteGeometry, SignalPlan  # noqa: E402
-from fleet.vehicle import preset  # noqa: E402
 from networks.data.make_networks import town  # noqa: E402
 from networks.routes import build_route, random_routes  # noqa: E402
 from networks.sumo import RoadNetwork  # noqa: E402
@@ -50,9 +49,8 @@ SPACING = 12.0  # [m] between agents on a lane at the start: a car length, its g
 
 def build_routes(count=200, seed=1):
     net = RoadNetwork(town())
-    radius = preset("passenger").min_radius
     edges = random_routes(net, count, seed)
-    return net, edges, [RouteGeometry.from_route(build_route(net, e, radius), net) for e in edges]
+    return net, edges, [RouteGeometry.from_route(build_route(net, e), net) for e in edges]
 
 
 def pathfleet_row(n, net, routes, steps=10):

@@ -55,6 +55,9 @@ AGENT_KEYS = {
     "gps_rate_hz": "positive",
     "encoder_sigma": "non-negative",
     "agents": "count",
+    "lateral_margin": "share",
+    "steer_rate_margin": "portion",
+    "geometry": ("g2", "g1"),
 }
 GRID_KEYS = set(AGENT_KEYS) | {"design"}
 
@@ -119,6 +122,10 @@ def _check(file, key, value, rule):
         _fail(file, key, value, "must be zero or positive")
     if rule == "fraction" and not 0 < value < 1:
         _fail(file, key, value, "must lie strictly between 0 and 1 (0.1 for 10 % overshoot)")
+    if rule == "share" and not 0 <= value < 1:
+        _fail(file, key, value, "must lie in [0, 1)")
+    if rule == "portion" and not 0 < value <= 1:
+        _fail(file, key, value, "must lie in (0, 1]")
     if rule == "count" and not (int(value) == value and value >= 1):
         _fail(file, key, value, "must be a whole number of at least 1")
 

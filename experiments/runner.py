@@ -39,7 +39,7 @@ def run_seed(experiment_seed: int, rid: str) -> int:
 
 
 @lru_cache(maxsize=8)
-def _network_routes(network: str, routes_key: str, vehicle: str):
+def _network_routes(network: str, routes_key: str, vehicle: str, geometry: str = "g2"):
     """Fitted routes of a network, cached per worker process."""
     from fleet.fleet import RouteGeometry, SignalPlan
     from fleet.vehicle import preset
@@ -48,7 +48,7 @@ def _network_routes(network: str, routes_key: str, vehicle: str):
 
     spec = json.loads(routes_key)
     net = RoadNetwork(network)
-    radius = preset(vehicle).min_radius
+    car = preset(vehicle)
     edge_routes = (
         read_route_file(net, spec["file"])
         if "file" in spec
@@ -57,7 +57,7 @@ def _network_routes(network: str, routes_key: str, vehicle: str):
     geometries = []
     for edges in edge_routes:
         try:
-            geometries.append(RouteGeometry.from_route(build_route(net, edges, radius), net))
+            geometries.append(RouteGeometry.from_route(build_route(net, edges, car, geometry), net))
         except NetworkError:
             continue  # reported by `pathfleet net inspect`; the sweep uses the routes that fit
     return geometries, SignalPlan.from_network(net.net)
@@ -77,8 +77,9 @@ def run_point(exp_dict: dict, point: dict):
     seed = run_seed(exp_dict["seed"], rid)
     vehicle = exp_dict["fleet"].get("vehicle", "passenger")
     car = preset(vehicle)
+    geometry = point.get("geometry", "g2")
     routes, signals = _network_routes(
-        exp_dict["network"], json.dumps(exp_dict["routes"], sort_keys=True), vehicle
+        exp_dict["network"], json.dumps(exp_dict["routes"], sort_keys=True), vehicle, geometry
     )
     n = int(point["agents"])
     vmax = float(point.get("vmax", 13.9))
@@ -98,6 +99,7 @@ def run_point(exp_dict: dict, point: dict):
         vehicle_preset=car,
         error_bound=exp_dict["error_bound_m"],
         design_speed=design_speed,
+        **{key: float(point[key]) for key in ("lateral_margin", "steer_rate_margin") if key in point},
     )
     planner = point.get("planner", "time-optimal")
     controller = (

@@ -334,6 +334,10 @@ class AgentBatch:
             params.wheelbase,
         )
         self.end_station = self.packed.path_length[self.path_of_agent]
+        # Gain scheduling (designed gains only): below this speed the steering angle, not
+        # the grip, bounds the curvature (see steering.scheduled_gains).
+        self.scheduled = bool(np.any(params.design_speed > 0))
+        self.knee_speed = np.sqrt(params.amaxlat * params.wheelbase / np.tan(params.max_steer))
         self.last_seg = self.packed.last[self.path_of_agent]
         if (sensors is None) != (localizer is None):
             raise ValueError("give sensors and a localizer together, or neither")
@@ -512,13 +516,13 @@ class AgentBatch:
             # steering and the vehicle overshoots, further the faster it goes.
             reach = 0.5 * p.mass * p.amaxlat / p.k_path
             e = np.clip(e, -reach, reach)
-        k_heading = p.k_heading
-        if np.any(p.design_speed > 0):
-            scheduled = np.maximum(v_steer, p.min_steering_speed) / np.where(
-                p.design_speed > 0, p.design_speed, 1.0
+        k_path, k_heading = p.k_path, p.k_heading
+        if self.scheduled:
+            v_gain = np.maximum(v_steer, p.min_steering_speed)
+            k_path, k_heading = steering.scheduled_gains(
+                p.k_path, p.k_heading, v_gain, p.design_speed, self.knee_speed
             )
-            k_heading = np.where(p.design_speed > 0, p.k_heading * scheduled, p.k_heading)
-        force = steering.steering_force(p.mass, v_steer, rho, e, heading_error, p.k_path, k_heading)
+        force = steering.steering_force(p.mass, v_steer, rho, e, heading_error, k_path, k_heading)
         curvature_cmd = steering.commanded_curvature(force, p.mass, v_steer, p.min_steering_speed)
         if c.lateral_limit:
             grip = p.amaxlat / np.maximum(np.maximum(state.v, v_new), p.min_steering_speed) ** 2

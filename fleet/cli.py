@@ -7,6 +7,7 @@ import json
 import sys
 
 from experiments.tables import format_table
+from networks.fit import GEOMETRIES
 
 THESIS_COLUMNS = [
     ("name", "run", ""),
@@ -68,7 +69,12 @@ def cmd_net(args) -> int:
     from networks.inspect import inspect_network, plot_report, route_records
 
     report = inspect_network(
-        args.net, routes=args.routes, seed=args.seed, vehicle=args.vehicle, min_radius=args.min_radius
+        args.net,
+        routes=args.routes,
+        seed=args.seed,
+        vehicle=args.vehicle,
+        min_radius=args.min_radius,
+        geometry=args.geometry,
     )
     summary = report.summary()
     if args.action == "inspect":
@@ -76,10 +82,16 @@ def cmd_net(args) -> int:
             print(json.dumps(summary, indent=2))
         else:
             print(
-                f"{summary['network']}: {summary['lanes']} lanes, min radius {summary['min_radius_m']:.2f} m"
+                f"{summary['network']}: {summary['lanes']} lanes, "
+                f"min radius {summary['min_radius_m']:.2f} m, geometry {summary['geometry']}"
             )
             print(format_table([summary], NET_COLUMNS))
-            print(f"flagged by cause: {summary['flagged_by_cause'] or 'none'}")
+            print(f"flagged by cause (routes): {summary['flagged_by_cause'] or 'none'}")
+            if summary["short_ramps"]:
+                print(
+                    f"short ramps: {summary['short_ramps']}, "
+                    f"longest shortfall {summary['max_ramp_shortfall_m']:.2f} m"
+                )
             print(f"failures by reason: {summary['failures'] or 'none'}")
     elif args.action == "plot":
         plot_report(report, args.net, args.out)
@@ -215,9 +227,17 @@ def build_parser() -> argparse.ArgumentParser:
         a.add_argument("--seed", type=int, default=0)
         radius = a.add_mutually_exclusive_group()
         radius.add_argument(
-            "--vehicle", default="passenger", help="preset giving the min radius (default passenger)"
+            "--vehicle",
+            default="passenger",
+            help="preset giving the min radius and the steering rate (default passenger)",
         )
         radius.add_argument("--min-radius", type=float, help="min turning radius [m] instead of a preset")
+        a.add_argument(
+            "--geometry",
+            choices=GEOMETRIES,
+            default="g2",
+            help="g2: clothoid transitions (default); g1: the thesis's lines and arcs",
+        )
         if action == "inspect":
             a.add_argument("--json", action="store_true")
         else:

@@ -12,4 +12,8 @@ import numba
 
 kernel = numba.njit(cache=True, nogil=True, error_model="numpy")
 
-__all__ = ["kernel"]
+__all__ = ["inline", "kernel"]
+
+#: The same, inlined into its callers at compile time: for the small helpers of a
+#: per-agent loop, where a call costs more than the arithmetic.
+inline = numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")

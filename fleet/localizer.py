@@ -24,9 +24,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-import numba
 import numpy as np
 
+from fleet.jit import inline, kernel
 from fleet.sensors import Readings, SensorModel
 
 #: Chi-square gate for a 2-D position innovation at 99.9 % (and 1-D heading).
@@ -125,14 +125,38 @@ class ThesisFilter:
 
 # ----------------------------------------------------------------------------- default filter
 
+#: State indices of the default filter.
+X, Y, HEADING, SPEED, SLIP, GYRO_BIAS = range(6)
+#: Per-agent sensor constants of the default filter, by name.
+CONSTANTS = np.dtype(
+    [
+        ("count_length", "f8"),  # wheel travel per encoder count [m]
+        ("travel_sigma", "f8"),  # reading noise of each wheel's travel per step [m]
+        ("slip_sigma", "f8"),  # spread of each wheel's slip fraction
+        ("track", "f8"),  # [m]
+        ("gps_sigma", "f8"),  # [m]
+        ("encoder_sigma", "f8"),  # encoder position noise [m]; inf: none
+        ("heading_sigma", "f8"),  # [rad]; inf: no heading sensor
+        ("gyro_sigma", "f8"),  # yaw-rate reading noise [rad/s]
+        ("gyro_walk", "f8"),  # gyro bias random walk [rad/s/sqrt(s)]
+        # Derived once, so that the step divides little:
+        ("q_wheel", "f8"),  # variance of each wheel's travel per step [m^2]
+        ("wheel_info", "f8"),  # 1/variance of the wheels' turn per step [1/rad^2]
+        ("gyro_info", "f8"),  # 1/variance of the gyro's turn per step [1/rad^2]
+        ("inv_track", "f8"),  # [1/m]
+    ]
+)
+#: Process noise floors, by name (see :class:`OdometryNoise`).
+FLOORS = np.dtype(
+    [("position", "f8"), ("heading", "f8"), ("speed", "f8"), ("steering", "f8"), ("slip_walk", "f8")]
+)
+
 
 @dataclass(frozen=True)
 class OdometryFilterState:
-    """Default filter state. ``x`` is ``(N, 4)``: x [m], y [m], heading [rad], speed [m/s].
-
-    ``P`` is stored as ``(4, 4, N)``: each covariance entry is one contiguous array
-    over agents, so the 4x4 algebra is a few dozen vector operations instead of a
-    Python-level loop or N tiny matrix products. ``P[:, :, i]`` is agent i's matrix.
+    """Default filter state. ``x`` is ``(N, S)``: x [m], y [m], heading [rad], speed [m/s],
+    the wheels' slip turn per metre [rad/m] and, with a gyro, its bias [rad/s] (``S`` 5 or 6).
+    ``P`` is ``(N, S, S)``: agent i's covariance is ``P[i]``, contiguous for the compiled step.
     """
 
     x: np.ndarray
@@ -149,21 +173,32 @@ class OdometryFilterState:
     @property
     def position_variance(self):
         """Mean of the x and y variances [m^2]."""
-        return 0.5 * (self.P[0, 0] + self.P[1, 1])
+        return 0.5 * (self.P[:, X, X] + self.P[:, Y, Y])
 
 
 @dataclass(frozen=True)
 class OdometryNoise:
-    """Process noise floors the encoder model does not cover (unmodelled motion)."""
+    """Process noise floors the sensor model does not cover (unmodelled motion)."""
 
     position: float = 1e-4  # [m^2] per step
-    heading: float = 1e-4  # [rad^2] per step
+    heading: float = 1e-6  # [rad^2] per step
     speed: float = 1e-2  # [(m/s)^2] per step
     steering: float = 0.02  # how far the driven curvature strays from the command [1/m]
+    slip_walk: float = 1e-10  # how far the wheels' slip turn wanders [(rad/m)^2] per step
 
 
 class OdometryFilter:
-    """Extended Kalman filter over ``[x, y, heading, v]`` predicted from wheel odometry."""
+    """Extended Kalman filter over ``[x, y, heading, v, slip, (gyro bias)]``.
+
+    The prediction is wheel odometry (eqs. 12-20, exact-arc chord) with the turn of the
+    step fused from up to three sources by inverse variance (:func:`_turn`): the wheels'
+    ``(d_r - d_l)/l_t`` (eq. 12) less the slip turn ``slip*d`` (a per-agent differential
+    wheel slip, constant, so estimated as a state: a 1 % slip difference turns a car by
+    0.1 rad/s at 10 m/s), the servo's ``kappa*d``, and a gyro's ``(omega - bias)*dt``
+    (bias a state). GPS updates at their own rate with latency compensation and
+    Mahalanobis gating; an encoder-position and a heading sensor update too; through
+    outages the filter predicts alone and its covariance grows.
+    """
 
     name = "default"
     #: Its turn model is the curvature sent through the rate-limited servo.
@@ -175,76 +210,53 @@ class OdometryFilter:
         self.model, self.dt = model, dt
         self.latency_steps = latency_steps
         self.floors = floors or OdometryNoise()
-        self._constants_by_size = {}
+        self.size = 6 if model.has_gyro else 5
+        n = np.size(model.gps_sigma)
+        self.constants = np.zeros(n, dtype=CONSTANTS)
+        for name, value in (
+            ("count_length", model.count_length),
+            ("travel_sigma", model.wheel_travel_sigma),
+            ("slip_sigma", model.slip_sigma),
+            ("track", model.track),
+            ("gps_sigma", model.gps_sigma),
+            ("encoder_sigma", model.encoder_sigma),
+            ("heading_sigma", model.heading_sigma),
+            ("gyro_sigma", model.gyro_sigma),
+            ("gyro_walk", model.gyro_bias_walk),
+        ):
+            self.constants[name] = np.broadcast_to(np.asarray(value, float), n)
+        c = self.constants
+        # Count quantization (two uniform residuals) and reading noise (two readings).
+        c["q_wheel"] = 2.0 * c["count_length"] ** 2 / 12.0 + 2.0 * c["travel_sigma"] ** 2
+        c["wheel_info"] = c["track"] ** 2 / (2.0 * c["q_wheel"])
+        c["gyro_info"] = 1.0 / ((c["gyro_sigma"] * dt) ** 2 + 1e-18)
+        c["inv_track"] = 1.0 / c["track"]
+        f = self.floors
+        floors = (f.position, f.heading, f.speed, f.steering, f.slip_walk)
+        self.floor_table = np.array([floors], dtype=FLOORS)[0]
 
-    def initial_state(self, x, y, heading, v=None) -> OdometryFilterState:
-        n = np.size(x)
+    def initial_state(self, x, y, heading, v=None, position_sigma=None, heading_sigma=None):
+        """Start at a known pose: ``position_sigma`` [m] and ``heading_sigma`` [rad] (default
+        the thesis's ``P0 = 0.1*I`` and 0.1 rad), speed ``v`` (default rest), no slip
+        or bias yet, with their priors from the sensor model."""
+        n, size, c = np.size(x), self.size, self.constants
         v = np.zeros(n) if v is None else v
-        P = np.zeros((4, 4, n))
-        P[0, 0] = P[1, 1] = 0.1  # as the thesis's P0
-        P[2, 2] = 0.01
-        P[3, 3] = 0.1
+        P = np.zeros((n, size, size))
+        P[:, X, X] = P[:, Y, Y] = 0.1 if position_sigma is None else position_sigma**2
+        P[:, HEADING, HEADING] = 0.01 if heading_sigma is None else heading_sigma**2
+        P[:, SPEED, SPEED] = 0.1
+        # Each wheel slips by its own fraction: the difference over the track turns the car.
+        P[:, SLIP, SLIP] = 2.0 * (c["slip_sigma"] / c["track"]) ** 2
+        state = np.zeros((n, size))
+        state[:, X], state[:, Y], state[:, HEADING], state[:, SPEED] = x, y, heading, v
+        if size > GYRO_BIAS:
+            P[:, GYRO_BIAS, GYRO_BIAS] = np.asarray(self.model.gyro_bias_sigma, float) ** 2
         history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps, axis=1)
         zeros = np.zeros(n, dtype=np.int64)
-        return OdometryFilterState(np.stack([x, y, heading, v], axis=1), P, history, zeros, zeros)
-
-    def predict(self, state: OdometryFilterState, d_left, d_right, curvature_cmd, jacobians=False):
-        """Odometry prediction (eqs. 12-20, exact-arc chord): returns ``(x, P)``, and
-        ``F`` and ``Q`` too with ``jacobians``.
-
-        The turn of the step has two independent estimates: the wheels'
-        ``(d_r - d_l)/l_t`` (eq. 12), coarse with few encoder slots, and the steering
-        command's ``kappa*d``. They are fused by inverse variance before the turn is
-        applied, so a 4-slot truck does not steer on its count quantization.
-        ``F`` and ``Q`` are ``(4, 4, N)`` like ``P``.
-        """
-        m, x, f = self.model, state.x, self.floors
-        d = 0.5 * (d_left + d_right)  # eq. (14) over the step
-        # Wheel travel variance per step: count quantization (two uniform residuals),
-        # reading noise (two readings) and slip in proportion to the travel.
-        q_wheel = 2.0 * m.count_length**2 / 12.0 + 2.0 * m.wheel_travel_sigma**2 + (m.slip_sigma * d) ** 2
-        var_d, var_wheel_turn = 0.5 * q_wheel, 2.0 * q_wheel / m.track**2
-        var_command_turn = (f.steering * d) ** 2 + 1e-12
-        w = var_command_turn / (var_command_turn + var_wheel_turn)
-        turn = w * (d_right - d_left) / m.track + (1.0 - w) * curvature_cmd * d
-        var_turn = var_wheel_turn * w
-        mid = x[:, 2] + 0.5 * turn
-        c, s = np.cos(mid), np.sin(mid)
-        # The chord of an arc of turn angle phi is d*sinc(phi/2) long, along the midpoint heading.
-        chord = d * np.sinc(0.5 * turn / np.pi)
-        x_new = np.stack([x[:, 0] + chord * c, x[:, 1] + chord * s, x[:, 2] + turn, d / self.dt], axis=1)
-        f0, f1 = -chord * s, chord * c  # d(x, y)/d(heading); F is I with these, and v replaced
-        # Q = G diag(var_d, var_turn) G^T with G = d(x, y, heading, v)/d(d, turn).
-        g = ((c, 0.5 * f0), (s, 0.5 * f1), (0.0, 1.0), (1.0 / self.dt, 0.0))
-        P = state.P
-        n = x.shape[0]
-        A = np.empty((3, 4, n))  # A = F P, without its zero row 3
-        A[0] = P[0] + f0 * P[2]
-        A[1] = P[1] + f1 * P[2]
-        A[2] = P[2]
-        Q = np.empty((4, 4, n))
-        floors = (f.position, f.position, f.heading, f.speed)
-        for a in range(4):  # symmetric: fill the upper triangle and mirror it
-            for b in range(a, 4):
-                Q[a, b] = g[a][0] * g[b][0] * var_d + g[a][1] * g[b][1] * var_turn
-                if a == b:
-                    Q[a, a] += floors[a]
-                else:
-                    Q[b, a] = Q[a, b]
-        P_new = Q.copy()  # F P F^T + Q
-        for a in range(3):  # row and column 3 of F P F^T are zero: the speed is replaced
-            P_new[a, 0] += A[a, 0] + f0 * A[a, 2]
-            P_new[a, 1] += A[a, 1] + f1 * A[a, 2]
-            P_new[a, 2] += A[a, 2]
-        if not jacobians:
-            return x_new, P_new
-        F = np.zeros((4, 4, n))
-        F[0, 0] = F[1, 1] = F[2, 2] = 1.0
-        F[0, 2], F[1, 2] = f0, f1
-        return x_new, P_new, F, Q
+        return OdometryFilterState(state, P, history, zeros, zeros)
 
     def step(self, state: OdometryFilterState, readings: Readings, curvature_cmd, ds=None):
-        """Predict (:meth:`predict`), then the gated GPS, encoder-position and heading
+        """Predict (:func:`_predict`), then the gated GPS, encoder-position and heading
         updates, in one compiled pass over the batch (:func:`_odometry_step`)."""
         n = state.x.shape[0]
         gps_x, gps_y = readings.gps_x, readings.gps_y
@@ -255,18 +267,18 @@ class OdometryFilter:
             gps_x = gps_x - state.history[:, 0, 0]
             gps_y = gps_y - state.history[:, 0, 1]
         in_a_row = state.gated_in_a_row if state.gated_in_a_row is not None else np.zeros(n, np.int64)
+        yaw_rate = readings.yaw_rate if readings.yaw_rate is not None else np.full(n, np.nan)
         x, P = np.empty_like(state.x), np.empty_like(state.P)
         counts = np.empty((3, n), np.int64)
-        f = self.floors
+        inputs = _floats(
+            readings.d_left, readings.d_right, curvature_cmd, yaw_rate, gps_x, gps_y,
+            readings.encoder_x, readings.encoder_y, readings.heading, n=n,
+        )  # fmt: skip
         _odometry_step(
-            state.x, state.P, *_floats(
-                readings.d_left, readings.d_right, curvature_cmd, gps_x, gps_y,
-                readings.encoder_x, readings.encoder_y, readings.heading, n=n,
-            ),
-            np.broadcast_to(readings.gps_valid, n).astype(bool),
-            self._constants(n), np.array([f.position, f.position, f.heading, f.speed, f.steering]),
-            self.dt, bool(self.latency_steps), in_a_row.astype(np.int64), x, P, counts,
-        )
+            state.x, state.P, *inputs, np.broadcast_to(readings.gps_valid, n).astype(bool),
+            self.constants, self.floor_table, self.dt, bool(self.latency_steps),
+            in_a_row.astype(np.int64), x, P, counts,
+        )  # fmt: skip
         if self.latency_steps:
             history = np.concatenate([state.history[:, 1:], x[:, None, :2]], axis=1)
         else:
@@ -275,133 +287,201 @@ class OdometryFilter:
             x, P, history, state.rejected_invalid + counts[0], state.rejected_outlier + counts[1], counts[2]
         )
 
-    def _constants(self, n):
-        """Per-agent sensor constants as one ``(7, N)`` array, in :func:`_odometry_step`'s order."""
-        if n not in self._constants_by_size:
-            m = self.model
-            rows = (m.count_length, m.wheel_travel_sigma, m.slip_sigma, m.track, m.gps_sigma)
-            rows += (m.encoder_sigma, m.heading_sigma)
-            self._constants_by_size[n] = np.stack(_floats(*rows, n=n))
-        return self._constants_by_size[n]
-
 
 def _floats(*arrays, n):
     return [np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), n)) for a in arrays]
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+@inline
+def _turn(x, i, d_left, d_right, kappa, yaw_rate, c, floors, dt):
+    """The step's travel ``d`` and turn, fused from the wheels, the servo and the gyro by
+    inverse variance, with the turn's variance and its slopes in the slip and gyro-bias
+    states. The wheels' variance is count quantization (two uniform residuals) and
+    reading noise (two readings); the servo's grows with the travel."""
+    d = 0.5 * (d_left + d_right)  # eq. (14) over the step
+    command_info = 1.0 / ((floors.steering * d) ** 2 + 1e-12)
+    info = c.wheel_info + command_info
+    total = ((d_right - d_left) * c.inv_track - x[i, SLIP] * d) * c.wheel_info + kappa * d * command_info
+    gyro = x.shape[1] > GYRO_BIAS and math.isfinite(yaw_rate)
+    if gyro:
+        info += c.gyro_info
+        total += (yaw_rate - x[i, GYRO_BIAS]) * dt * c.gyro_info
+    var_turn = 1.0 / info
+    slope_slip = -d * c.wheel_info * var_turn
+    slope_bias = -dt * c.gyro_info * var_turn if gyro else 0.0
+    var_d = 0.5 * (c.q_wheel + (c.slip_sigma * d) ** 2)
+    return d, total * var_turn, var_turn, var_d, slope_slip, slope_bias
+
+
+@inline
+def _predict(x, P, i, d_left, d_right, kappa, yaw_rate, c, floors, dt, x_out, P_out):
+    """One agent's prediction into ``x_out`` and ``P_out = F P F^T + Q``: the rear axle
+    moves along the arc of its turn ``phi``, i.e. the chord ``d*sinc(phi/2)`` at the
+    midpoint heading (eqs. 17-20 exactly); the speed becomes ``d/dt``; slip and bias
+    persist. ``F`` is the identity but for its speed row (zero, so the speed's own
+    covariance never enters) and the slopes of x, y and heading in heading, slip and
+    bias; ``F P F^T`` is written out for that shape, as ``u_a . P u_b`` with ``u_a``
+    row ``a`` of ``F``. ``Q = G diag(var_d, var_phi) G^T`` plus the floors and the bias
+    walk, with ``G`` the slopes in ``(d, phi)``. Agent ``i`` of the batch arrays, indexed
+    in place: a view per agent would cost more than its arithmetic."""
+    size = x.shape[1]
+    bias = size > GYRO_BIAS
+    d, turn, var_turn, var_d, slope_slip, slope_bias = _turn(
+        x, i, d_left, d_right, kappa, yaw_rate, c, floors, dt
+    )
+    half = 0.5 * turn
+    if abs(half) > 0.1:
+        inv = 1.0 / half
+        sinc = math.sin(half) * inv
+        dsinc = (math.cos(half) - sinc) * inv  # d(sinc)/d(half)
+    else:  # a step's usual turn: their series, exact to rounding here and cheaper
+        h2 = half * half
+        sinc = 1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 * (1.0 / 5040.0 - h2 / 362880.0)))
+        dsinc = -half * (1.0 / 3.0 - h2 * (1.0 / 30.0 - h2 * (1.0 / 840.0 - h2 / 45360.0)))
+    mid = x[i, HEADING] + half
+    cm, sm = math.cos(mid), math.sin(mid)
+    chord = d * sinc
+    dchord = 0.5 * d * dsinc  # d(chord)/d(turn)
+    for a in range(size):
+        x_out[i, a] = x[i, a]
+    x_out[i, X] += chord * cm
+    x_out[i, Y] += chord * sm
+    x_out[i, HEADING] += turn
+    x_out[i, SPEED] = d / dt
+    dx_turn, dy_turn = dchord * cm - 0.5 * chord * sm, dchord * sm + 0.5 * chord * cm
+    fxh, fyh = -chord * sm, chord * cm  # slopes in heading
+    fxs, fys, fhs = dx_turn * slope_slip, dy_turn * slope_slip, slope_slip  # ... in slip
+    fxb, fyb, fhb = dx_turn * slope_bias, dy_turn * slope_bias, slope_bias  # ... in gyro bias
+    pxx, pxy, pxh, pxs = P[i, X, X], P[i, X, Y], P[i, X, HEADING], P[i, X, SLIP]
+    pyy, pyh, pys = P[i, Y, Y], P[i, Y, HEADING], P[i, Y, SLIP]
+    phh, phs, pss = P[i, HEADING, HEADING], P[i, HEADING, SLIP], P[i, SLIP, SLIP]
+    pxb = pyb = phb = psb = pbb = 0.0
+    if bias:
+        pxb, pyb, phb = P[i, X, GYRO_BIAS], P[i, Y, GYRO_BIAS], P[i, HEADING, GYRO_BIAS]
+        psb, pbb = P[i, SLIP, GYRO_BIAS], P[i, GYRO_BIAS, GYRO_BIAS]
+    # w_a = P u_a for the rows a = x, y, heading, over the columns x, y, heading, slip, bias.
+    wxx = pxx + fxh * pxh + fxs * pxs + fxb * pxb
+    wxy = pxy + fxh * pyh + fxs * pys + fxb * pyb
+    wxh = pxh + fxh * phh + fxs * phs + fxb * phb
+    wxs = pxs + fxh * phs + fxs * pss + fxb * psb
+    wxb = pxb + fxh * phb + fxs * psb + fxb * pbb
+    wyy = pyy + fyh * pyh + fys * pys + fyb * pyb
+    wyh = pyh + fyh * phh + fys * phs + fyb * phb
+    wys = pys + fyh * phs + fys * pss + fyb * psb
+    wyb = pyb + fyh * phb + fys * psb + fyb * pbb
+    whh = phh + fhs * phs + fhb * phb
+    whs = phs + fhs * pss + fhb * psb
+    whb = phb + fhs * psb + fhb * pbb
+    # P_out = u_a . w_b, plus Q through G = d(x, y, heading, speed)/d(d, turn).
+    gx, gy, gv = sinc * cm, sinc * sm, 1.0 / dt
+    qxy = gx * gy * var_d + dx_turn * dy_turn * var_turn
+    P_out[i, X, X] = wxx + fxh * wxh + fxs * wxs + fxb * wxb + gx * gx * var_d + dx_turn**2 * var_turn
+    P_out[i, X, Y] = P_out[i, Y, X] = wxy + fyh * wxh + fys * wxs + fyb * wxb + qxy
+    P_out[i, X, HEADING] = P_out[i, HEADING, X] = wxh + fhs * wxs + fhb * wxb + dx_turn * var_turn
+    P_out[i, Y, Y] = wyy + fyh * wyh + fys * wys + fyb * wyb + gy * gy * var_d + dy_turn**2 * var_turn
+    P_out[i, Y, HEADING] = P_out[i, HEADING, Y] = wyh + fhs * wys + fhb * wyb + dy_turn * var_turn
+    P_out[i, HEADING, HEADING] = whh + fhs * whs + fhb * whb + var_turn + floors.heading
+    P_out[i, X, X] += floors.position
+    P_out[i, Y, Y] += floors.position
+    P_out[i, X, SLIP] = P_out[i, SLIP, X] = wxs
+    P_out[i, Y, SLIP] = P_out[i, SLIP, Y] = wys
+    P_out[i, HEADING, SLIP] = P_out[i, SLIP, HEADING] = whs
+    P_out[i, SLIP, SLIP] = pss + floors.slip_walk
+    P_out[i, X, SPEED] = P_out[i, SPEED, X] = gx * gv * var_d
+    P_out[i, Y, SPEED] = P_out[i, SPEED, Y] = gy * gv * var_d
+    P_out[i, SPEED, SPEED] = gv * gv * var_d + floors.speed
+    P_out[i, HEADING, SPEED] = P_out[i, SPEED, HEADING] = 0.0
+    P_out[i, SLIP, SPEED] = P_out[i, SPEED, SLIP] = 0.0
+    if bias:
+        P_out[i, SPEED, GYRO_BIAS] = P_out[i, GYRO_BIAS, SPEED] = 0.0
+        P_out[i, X, GYRO_BIAS] = P_out[i, GYRO_BIAS, X] = wxb
+        P_out[i, Y, GYRO_BIAS] = P_out[i, GYRO_BIAS, Y] = wyb
+        P_out[i, HEADING, GYRO_BIAS] = P_out[i, GYRO_BIAS, HEADING] = whb
+        P_out[i, SLIP, GYRO_BIAS] = P_out[i, GYRO_BIAS, SLIP] = psb
+        P_out[i, GYRO_BIAS, GYRO_BIAS] = pbb + c.gyro_walk**2 * dt
+
+
+@kernel
 def _odometry_step(
-    x, P, d_left, d_right, kappa, gps_x, gps_y, enc_x, enc_y, heading, gps_valid,
+    x, P, d_left, d_right, kappa, yaw_rate, gps_x, gps_y, enc_x, enc_y, heading, gps_valid,
     constants, floors, dt, latency, in_a_row, x_out, P_out, counts,
-):
-    """The default filter's step for each agent: the prediction of
-    :meth:`OdometryFilter.predict` (the same expressions, per agent) and the updates of
+):  # fmt: skip
+    """The default filter's step for each agent: :func:`_predict`, then the updates of
     :func:`_position_fix` and :func:`_heading_fix`. ``counts`` gets the invalid and
     outlier readings of the step and the GPS fixes gated out in a row."""
-    # One agent's state, covariance and scratch rows, reused: nothing is allocated per agent.
-    xi, Pi, work = np.empty(4), np.empty((4, 4)), np.empty((4, 4))
-    A, G = np.empty((3, 4)), np.empty((2, 4))
+    size = x.shape[1]
+    work = np.empty((size, size))  # scratch, reused: nothing is allocated per agent
     for i in range(x.shape[0]):
-        count_length, travel_sigma = constants[0, i], constants[1, i]
-        slip_sigma, track = constants[2, i], constants[3, i]
-        d = 0.5 * (d_left[i] + d_right[i])
-        q_wheel = 2.0 * count_length**2 / 12.0 + 2.0 * travel_sigma**2 + (slip_sigma * d) ** 2
-        var_d, var_wheel_turn = 0.5 * q_wheel, 2.0 * q_wheel / track**2
-        var_command_turn = (floors[4] * d) ** 2 + 1e-12
-        w = var_command_turn / (var_command_turn + var_wheel_turn)
-        turn = w * (d_right[i] - d_left[i]) / track + (1.0 - w) * kappa[i] * d
-        var_turn = var_wheel_turn * w
-        mid = x[i, 2] + 0.5 * turn
-        c, s = math.cos(mid), math.sin(mid)
-        half = 0.5 * turn
-        chord = d * (math.sin(half) / half if half != 0.0 else 1.0)
-        xi[0], xi[1], xi[2], xi[3] = x[i, 0] + chord * c, x[i, 1] + chord * s, x[i, 2] + turn, d / dt
-        f0, f1 = -chord * s, chord * c
-        # Q = G diag(var_d, var_turn) G^T with G = d(x, y, heading, v)/d(d, turn).
-        G[0, 0], G[0, 1], G[0, 2], G[0, 3] = c, s, 0.0, 1.0 / dt
-        G[1, 0], G[1, 1], G[1, 2], G[1, 3] = 0.5 * f0, 0.5 * f1, 1.0, 0.0
-        for b in range(4):
-            A[0, b] = P[0, b, i] + f0 * P[2, b, i]
-            A[1, b] = P[1, b, i] + f1 * P[2, b, i]
-            A[2, b] = P[2, b, i]
-        for a in range(4):
-            for b in range(4):
-                Pi[a, b] = G[0, a] * G[0, b] * var_d + G[1, a] * G[1, b] * var_turn
-            Pi[a, a] += floors[a]
-        for a in range(3):  # row and column 3 of F P F^T are zero: the speed is replaced
-            Pi[a, 0] += A[a, 0] + f0 * A[a, 2]
-            Pi[a, 1] += A[a, 1] + f1 * A[a, 2]
-            Pi[a, 2] += A[a, 2]
+        c = constants[i]
+        _predict(x, P, i, d_left[i], d_right[i], kappa[i], yaw_rate[i], c, floors, dt, x_out, P_out)
         zx, zy = gps_x[i], gps_y[i]
         if latency:
-            zx, zy = zx + xi[0], zy + xi[1]
+            zx, zy = zx + x_out[i, X], zy + x_out[i, Y]
         gate = np.inf if in_a_row[i] >= REACQUIRE else GATE_2D
-        bad_gps, out_gps = _position_fix(xi, Pi, work, zx, zy, gps_valid[i], constants[4, i], gate)
-        sigma = constants[5, i]
-        enc_valid = math.isfinite(sigma)
-        bad_enc, out_enc = _position_fix(xi, Pi, work, enc_x[i], enc_y[i], enc_valid, sigma, GATE_2D)
-        bad_h, out_h = _heading_fix(xi, Pi, work, heading[i], constants[6, i])
+        bad_gps, out_gps = _position_fix(x_out, P_out, i, work, zx, zy, gps_valid[i], c.gps_sigma, gate)
+        has_encoder = math.isfinite(c.encoder_sigma)
+        bad_enc, out_enc = _position_fix(
+            x_out, P_out, i, work, enc_x[i], enc_y[i], has_encoder, c.encoder_sigma, GATE_2D
+        )
+        bad_h, out_h = _heading_fix(x_out, P_out, i, work, heading[i], c.heading_sigma)
         took = gps_valid[i] and bad_gps == 0 and out_gps == 0
         counts[0, i] = bad_gps + bad_enc + bad_h
         counts[1, i] = out_gps + out_enc + out_h
         counts[2, i] = 0 if took else in_a_row[i] + out_gps
-        for a in range(4):
-            x_out[i, a] = xi[a]
-            for b in range(4):
-                P_out[a, b, i] = Pi[a, b]
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
-def _position_fix(x, P, work, zx, zy, valid, sigma, gate):
+@inline
+def _position_fix(x, P, i, work, zx, zy, valid, sigma, gate):
     """Gated Kalman update of one agent's ``(x, P)`` with a position fix ``(zx, zy)``,
     ``R = sigma^2 I``, in place. ``P - K H P`` equals the Joseph form for the optimal
     gain (filterpy's, which the tests compare against). A missing, invalid or gated
-    fix changes nothing. ``work`` is ``(4, 4)`` scratch. Returns ``(invalid, outlier)`` as 0/1."""
+    fix changes nothing. Agent ``i`` of the batch arrays; ``work`` is scratch, at least
+    ``(4, S)``. Returns ``(invalid, outlier)`` as 0/1."""
     if not valid:
         return 0, 0
     if not (math.isfinite(zx) and math.isfinite(zy)):
         return 1, 0
     r = max(sigma, 1e-9) ** 2 if math.isfinite(sigma) else 1.0
-    y0, y1 = zx - x[0], zy - x[1]
-    s00, s01, s11 = P[0, 0] + r, P[0, 1], P[1, 1] + r
+    y0, y1 = zx - x[i, X], zy - x[i, Y]
+    s00, s01, s11 = P[i, X, X] + r, P[i, X, Y], P[i, Y, Y] + r
     det = s00 * s11 - s01 * s01
     i00, i01, i11 = s11 / det, -s01 / det, s00 / det
     d2 = y0 * (i00 * y0 + i01 * y1) + y1 * (i01 * y0 + i11 * y1)
     if not d2 < gate:
         return 0, 1
-    k0, k1, p0, p1 = work[0], work[1], work[2], work[3]
-    for a in range(4):
-        k0[a] = P[a, 0] * i00 + P[a, 1] * i01
-        k1[a] = P[a, 0] * i01 + P[a, 1] * i11
-        p0[a], p1[a] = P[0, a], P[1, a]
-    for a in range(4):
-        x[a] += k0[a] * y0 + k1[a] * y1
-        for b in range(4):
-            P[a, b] = P[a, b] - k0[a] * p0[b] - k1[a] * p1[b]
+    size = x.shape[1]
+    for a in range(size):  # rows of work: the gain's two columns, then P's rows x and y
+        work[0, a] = P[i, a, X] * i00 + P[i, a, Y] * i01
+        work[1, a] = P[i, a, X] * i01 + P[i, a, Y] * i11
+        work[2, a], work[3, a] = P[i, X, a], P[i, Y, a]
+    for a in range(size):
+        x[i, a] += work[0, a] * y0 + work[1, a] * y1
+        for b in range(size):
+            P[i, a, b] -= work[0, a] * work[2, b] + work[1, a] * work[3, b]
     return 0, 0
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
-def _heading_fix(x, P, work, z, sigma):
+@inline
+def _heading_fix(x, P, i, work, z, sigma):
     """Gated Kalman update of one agent's ``(x, P)`` with a heading reading ``z`` [rad]."""
     if not math.isfinite(sigma):
         return 0, 0
     if not math.isfinite(z):
         return 1, 0
     r = max(sigma, 1e-9) ** 2
-    innovation = z - x[2]
+    innovation = z - x[i, HEADING]
     innovation -= 2.0 * math.pi * np.rint(innovation / (2.0 * math.pi))
-    S = P[2, 2] + r
+    S = P[i, HEADING, HEADING] + r
     if not innovation**2 / S < GATE_1D:
         return 0, 1
-    k, p2 = work[0], work[1]
-    for a in range(4):
-        k[a] = P[a, 2] / S
-        p2[a] = P[2, a]
-    for a in range(4):
-        x[a] += k[a] * innovation
-        for b in range(4):
-            P[a, b] = P[a, b] - k[a] * p2[b]
+    size = x.shape[1]
+    for a in range(size):
+        work[0, a] = P[i, a, HEADING] / S
+        work[1, a] = P[i, HEADING, a]
+    for a in range(size):
+        x[i, a] += work[0, a] * innovation
+        for b in range(size):
+            P[i, a, b] -= work[0, a] * work[1, b]
     return 0, 0
 
 

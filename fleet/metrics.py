@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
-import numba
 import numpy as np
+
+from fleet.jit import inline, kernel
 
 #: A limit counts as exceeded beyond this relative margin (float round-off).
 LIMIT_MARGIN = 1e-6
@@ -15,7 +16,7 @@ LIMIT_MARGIN = 1e-6
 #: 10 m in the last (the maximum itself is kept exactly).
 HIST_EDGES = np.geomspace(1e-3, 10.0, 101)
 _LOG_LO, _LOG_STEP = np.log(HIST_EDGES[0]), np.log(HIST_EDGES[1] / HIST_EDGES[0])
-_FLOAT_FIELDS = (
+FLOAT_FIELDS = (
     "max_abs_cross_track",
     "sum_sq_cross_track",
     "peak_speed",
@@ -24,7 +25,7 @@ _FLOAT_FIELDS = (
     "max_estimate_error",
     "sum_sq_estimate_error",
 )
-_COUNT_FIELDS = (
+COUNT_FIELDS = (
     "steps",
     "speed_violations",
     "lateral_violations",
@@ -35,9 +36,10 @@ _COUNT_FIELDS = (
 
 @dataclass(frozen=True)
 class Metrics:
-    """Running truth-based metrics of each agent (arrays of shape ``(N,)``).
+    """Running truth-based metrics of each agent, arrays of shape ``(N,)`` by name.
 
-    Attributes:
+    Attributes (properties over two packed arrays, ``floats`` ``(7, N)`` and ``counts``
+    ``(5, N)``, rows in the order of :data:`FLOAT_FIELDS` and :data:`COUNT_FIELDS`):
         steps: control steps driven.
         max_abs_cross_track: largest ``|e|`` [m].
         sum_sq_cross_track: sum of ``e^2`` over steps [m^2], for the RMS.
@@ -50,30 +52,21 @@ class Metrics:
             estimate to the true position [m], largest and summed squares.
         bound_violations: steps with ``|e|`` over the agent's error bound.
         histogram: ``(N, 100)`` counts of ``|e|`` per :data:`HIST_EDGES` bin, for p95.
+            It is an accumulator: each update adds to it in place (40 MB a step at
+            100,000 agents is too much to copy), so it belongs to the newest state.
     """
 
-    steps: np.ndarray
-    max_abs_cross_track: np.ndarray
-    sum_sq_cross_track: np.ndarray
-    peak_speed: np.ndarray
-    peak_lateral_accel: np.ndarray
-    peak_longitudinal_accel: np.ndarray
-    speed_violations: np.ndarray
-    lateral_violations: np.ndarray
-    longitudinal_violations: np.ndarray
-    max_estimate_error: np.ndarray
-    sum_sq_estimate_error: np.ndarray
-    bound_violations: np.ndarray
+    floats: np.ndarray
+    counts: np.ndarray
     histogram: np.ndarray
 
     @classmethod
     def zeros(cls, n: int) -> Metrics:
-        values = {
-            f.name: np.zeros(n, dtype=np.int64 if f.name.endswith(("steps", "violations")) else float)
-            for f in fields(cls)
-            if f.name != "histogram"
-        }
-        return cls(**values, histogram=np.zeros((n, HIST_EDGES.size - 1), dtype=np.uint32))
+        return cls(
+            np.zeros((len(FLOAT_FIELDS), n)),
+            np.zeros((len(COUNT_FIELDS), n), dtype=np.int64),
+            np.zeros((n, HIST_EDGES.size - 1), dtype=np.uint32),
+        )
 
     def update(
         self,
@@ -88,25 +81,27 @@ class Metrics:
         estimate_error,
         error_bound=np.inf,
     ) -> Metrics:
-        """Add one step for the ``active`` agents (one compiled pass, :func:`_accumulate`).
-
-        The histogram is an accumulator and is updated in place; the other fields are
-        new arrays.
-        """
-        n = self.steps.size
-        per_agent = [
+        """Add one step for the ``active`` agents (one compiled pass, :func:`_accumulate`):
+        new ``floats`` and ``counts``, the histogram added to in place."""
+        n = self.counts.shape[1]
+        arrays = [
             np.ascontiguousarray(np.broadcast_to(np.asarray(v, float), n))
-            for v in (cross_track, speed, lateral_accel, longitudinal_accel, estimate_error)
-        ]
-        limits = np.stack([np.broadcast_to(np.asarray(v, float), n) for v in (vmax, amaxlat, amaxlon)])
-        limits = np.vstack([limits, np.broadcast_to(np.asarray(error_bound, float), (1, n))])
-        floats = np.stack([getattr(self, name) for name in _FLOAT_FIELDS])
-        counts = np.stack([getattr(self, name) for name in _COUNT_FIELDS])
-        active = np.broadcast_to(active, n).astype(bool)
-        _accumulate(active, *per_agent, limits, floats, counts, self.histogram)
-        return Metrics(
-            **dict(zip(_FLOAT_FIELDS, floats)), **dict(zip(_COUNT_FIELDS, counts)), histogram=self.histogram
-        )
+            for v in (
+                cross_track, speed, lateral_accel, longitudinal_accel, estimate_error,
+                vmax, amaxlat, amaxlon, error_bound,
+            )
+        ]  # fmt: skip
+        active = np.ascontiguousarray(np.broadcast_to(active, n), dtype=bool)
+        floats, counts = self.floats.copy(), self.counts.copy()
+        _accumulate(active, *arrays, floats, counts, self.histogram)
+        return Metrics(floats, counts, self.histogram)
+
+    def __getattr__(self, name):
+        if name in FLOAT_FIELDS:
+            return self.floats[FLOAT_FIELDS.index(name)]
+        if name in COUNT_FIELDS:
+            return self.counts[COUNT_FIELDS.index(name)]
+        raise AttributeError(name)
 
     @property
     def rms_cross_track(self) -> np.ndarray:
@@ -130,12 +125,15 @@ class Metrics:
         return (self.speed_violations + self.lateral_violations + self.longitudinal_violations) > 0
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
-def _accumulate(active, cross_track, speed, lateral, longitudinal, estimate, limits, floats, counts, hist):
+@kernel
+def _accumulate(
+    active, cross_track, speed, lateral, longitudinal, estimate, vmax, amaxlat, amaxlon, bound,
+    floats, counts, hist,
+):  # fmt: skip
     """One step of :meth:`Metrics.update`, per agent, into ``floats`` and ``counts`` (rows
-    in the order of :data:`_FLOAT_FIELDS` and :data:`_COUNT_FIELDS`) and the histogram
-    ``hist``, in place. A NaN
-    (a diverged agent) propagates into the maxima as ``np.maximum`` would."""
+    in the order of :data:`FLOAT_FIELDS` and :data:`COUNT_FIELDS`) and the histogram
+    ``hist``, in place. A NaN (a diverged agent) propagates into the maxima as
+    ``np.maximum`` would."""
     over = 1.0 + LIMIT_MARGIN
     last_bin = hist.shape[1] - 1
     for i in range(active.size):
@@ -156,12 +154,12 @@ def _accumulate(active, cross_track, speed, lateral, longitudinal, estimate, lim
         floats[4, i] = _max(floats[4, i], longitudinal[i])
         floats[5, i] = _max(floats[5, i], estimate[i])
         floats[6, i] += estimate[i] * estimate[i]
-        counts[1, i] += speed[i] > limits[0, i] * over
-        counts[2, i] += lateral[i] > limits[1, i] * over
-        counts[3, i] += longitudinal[i] > limits[2, i] * over
-        counts[4, i] += mag > limits[3, i]
+        counts[1, i] += speed[i] > vmax[i] * over
+        counts[2, i] += lateral[i] > amaxlat[i] * over
+        counts[3, i] += longitudinal[i] > amaxlon[i] * over
+        counts[4, i] += mag > bound[i]
 
 
-@numba.njit(inline="always")
+@inline
 def _max(old, new):
     return new if (new > old or new != new) else old

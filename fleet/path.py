@@ -34,6 +34,20 @@ JOINT_HEADING_TOLERANCE = 1e-6
 KINDS = ("line", "arc", "clothoid")
 
 _TWO_PI = 2.0 * np.pi
+#: What the projection needs of a segment, in one record (one cache line) per segment:
+#: its midpoint frame and curvature there, its sharpness, length and start station.
+FRAME = np.dtype(
+    [
+        ("xm", "f8"),
+        ("ym", "f8"),
+        ("cos_hm", "f8"),
+        ("sin_hm", "f8"),
+        ("k_mid", "f8"),
+        ("sharp", "f8"),
+        ("length", "f8"),
+        ("s0", "f8"),
+    ]
+)
 # Gauss-Legendre, 10 nodes on [-1, 1]: the positive half (the rule is symmetric).
 _GL_X, _GL_W = (a[5:].copy() for a in np.polynomial.legendre.leggauss(10))
 #: A quadrature panel of half-length ``h`` keeps ``max|kappa|*h`` and ``|c|*h^2/2`` within
@@ -136,7 +150,7 @@ def advance_pose(x, y, heading, distance, curvature, sharpness=0.0):
 
 
 @kernel
-def _project_one(g, px, py, tables):
+def _project_one(g, px, py, frames):
     """Exact projection of ``(px, py)`` onto global segment ``g``, clamped to its ends.
 
     Works in the frame of the segment's midpoint, which covers arcs that sweep up to a
@@ -148,29 +162,38 @@ def _project_one(g, px, py, tables):
     to rounding in two or three steps. Off the ends, the closest point is the nearer
     endpoint. Returns ``(s, e, distance, side)`` with ``side`` +1 (-1) where the foot
     point is clamped at the segment's end (start), else 0: decided here, not by
-    comparing stations, which round off on long routes. ``tables`` is
-    :attr:`PackedPaths._projection_tables`.
+    comparing stations, which round off on long routes. ``frames`` is
+    :attr:`PackedPaths.frames`, one record of :data:`FRAME` per segment.
     """
-    xm, ym, cos_hm, sin_hm, length, k_mid, sharp, s0 = tables
-    half = 0.5 * length[g]
-    k, c = k_mid[g], sharp[g]
-    rx, ry = px - xm[g], py - ym[g]
-    dx = rx * cos_hm[g] + ry * sin_hm[g]
-    dy = -rx * sin_hm[g] + ry * cos_hm[g]
+    f = frames[g]
+    half = 0.5 * f.length
+    k, c = f.k_mid, f.sharp
+    rx, ry = px - f.xm, py - f.ym
+    dx = rx * f.cos_hm + ry * f.sin_hm
+    dy = -rx * f.sin_hm + ry * f.cos_hm
     one_minus = 1.0 - k * dy
     ds = math.atan2(k * dx, one_minus) / k if abs(k) > 1e-12 else dx
     if c == 0.0:
         radial = math.sqrt((k * dx) ** 2 + one_minus**2)
         e = (2.0 * dy - k * (dx * dx + dy * dy)) / (1.0 + radial)  # (1 - radial)/k
         if abs(ds) < half:
-            return s0[g] + half + ds, e, abs(e), 0
+            return f.s0 + half + ds, e, abs(e), 0
         u = half if ds > 0 else -half
         forward, left = arc_offsets(u, k)
         turn = k * u
         ox, oy = dx - forward, dy - left
         side = 1 if ds > 0 else -1
         e = -ox * math.sin(turn) + oy * math.cos(turn)
-        return (s0[g] + length[g] if side > 0 else s0[g]), e, math.hypot(ox, oy), side
+        return (f.s0 + f.length if side > 0 else f.s0), e, math.hypot(ox, oy), side
+    return _project_clothoid(dx, dy, ds, half, k, c, f.s0)
+
+
+@kernel
+def _project_clothoid(dx, dy, ds, half, k, c, s0):
+    """:func:`_project_one` on a clothoid, from the foot point ``ds`` on the midpoint's
+    osculating circle, in the midpoint frame (``dx``, ``dy``): Newton's method on
+    ``(P - C(u)).T(u) = 0``, whose derivative is ``-(1 - kappa(u)*e)``. Kept apart so that
+    the line and arc path stays small enough to inline."""
     u = min(max(ds, -half), half)
     along, e, ox, oy = 0.0, 0.0, 0.0, 0.0
     for _ in range(20):
@@ -191,16 +214,16 @@ def _project_one(g, px, py, tables):
     elif u <= -half and along < 0:
         side = -1
     distance = math.hypot(ox, oy) if side != 0 else abs(e)
-    s = s0[g] + length[g] if side > 0 else (s0[g] if side < 0 else s0[g] + half + u)
+    s = s0 + 2.0 * half if side > 0 else (s0 if side < 0 else s0 + half + u)
     return s, e, distance, side
 
 
 @kernel
-def _project_spans(first, last, x, y, tables, s_out, e_out, seg_out):
+def _project_spans(first, last, x, y, frames, s_out, e_out, seg_out):
     for i in range(first.size):
         best_s, best_e, best_d, best = 0.0, 0.0, np.inf, first[i]
         for g in range(first[i], last[i] + 1):
-            s, e, d, _ = _project_one(g, x[i], y[i], tables)
+            s, e, d, _ = _project_one(g, x[i], y[i], frames)
             if d < best_d:
                 best_s, best_e, best_d, best = s, e, d, g
         s_out[i], e_out[i], seg_out[i] = best_s, best_e, best
@@ -222,17 +245,17 @@ def _locate(seg, s, s0, length, path_of, first, last):
 
 
 @kernel
-def _track(seg, x, y, tables, path_of, first, last, s_out, e_out):
+def _track(seg, x, y, frames, path_of, first, last, s_out, e_out):
     """Appendix B step 4, exact: from the last segment, step forward (then back) while the
     foot point is clamped at the segment's end (start) and the next segment is no further."""
     for i in range(seg.size):
         g = seg[i]
         px, py = x[i], y[i]
-        s, e, d, side = _project_one(g, px, py, tables)
+        s, e, d, side = _project_one(g, px, py, frames)
         p = path_of[g]
         for step in (1, -1):
             while side == step and g != (last[p] if step > 0 else first[p]):
-                s_c, e_c, d_c, side_c = _project_one(g + step, px, py, tables)
+                s_c, e_c, d_c, side_c = _project_one(g + step, px, py, frames)
                 if d_c > d:
                     break
                 s, e, d, side, g = s_c, e_c, d_c, side_c, g + step
@@ -338,22 +361,26 @@ class Path:
                     f"segment {i}: length {seg.length!r} m is not positive; "
                     "drop the segment or give it a positive length"
                 )
-        for i in range(1, len(segments)):
-            x, y, h = segments[i - 1].end_pose()
-            seg = segments[i]
-            gap = float(np.hypot(seg.x - x, seg.y - y))
-            jump = float(abs(wrap_angle(seg.heading - h)))
-            if gap > JOINT_POSITION_TOLERANCE:
+        self.segments = tuple(segments)
+        if len(segments) > 1:
+            x0, y0, h0 = self._columns()
+            lengths = np.array([s.length for s in segments])
+            k0 = np.array([s.curvature for s in segments])
+            sharp = np.array([s.sharpness for s in segments])
+            xe, ye, he = advance_pose(x0[:-1], y0[:-1], h0[:-1], lengths[:-1], k0[:-1], sharp[:-1])
+            gap = np.hypot(x0[1:] - xe, y0[1:] - ye)
+            jump = np.abs(wrap_angle(h0[1:] - he))
+            broken = (gap > JOINT_POSITION_TOLERANCE) | (jump > JOINT_HEADING_TOLERANCE)
+            for i in np.flatnonzero(broken)[:1] + 1:
+                if gap[i - 1] > JOINT_POSITION_TOLERANCE:
+                    raise PathError(
+                        f"segment {i} starts {gap[i - 1]:.3g} m from the end of segment {i - 1}; "
+                        "segments must join without a gap"
+                    )
                 raise PathError(
-                    f"segment {i} starts {gap:.3g} m from the end of segment {i - 1}; "
-                    "segments must join without a gap"
-                )
-            if jump > JOINT_HEADING_TOLERANCE:
-                raise PathError(
-                    f"segment {i} starts with a heading jump of {jump:.3g} rad from segment "
+                    f"segment {i} starts with a heading jump of {jump[i - 1]:.3g} rad from segment "
                     f"{i - 1}; segments must be tangent (thesis §2.2 assumption 2)"
                 )
-        self.segments = tuple(segments)
         self.lengths = np.array([s.length for s in segments])
         self.curvatures = np.array([s.curvature for s in segments])
         self.curvature_ends = np.array([s.curvature_end for s in segments])
@@ -458,6 +485,7 @@ class PackedPaths:
     cos_hm: np.ndarray
     sin_hm: np.ndarray
     k_mid: np.ndarray
+    frames: np.ndarray
     any_clothoid: bool
 
     def __init__(self, paths: Sequence[Path]):
@@ -495,6 +523,10 @@ class PackedPaths:
         for key, value in midpoint:
             object.__setattr__(self, key, np.asarray(value, dtype=float))
         object.__setattr__(self, "k_mid", self.curvature + self.sharpness * half)
+        frames = np.zeros(self.length.size, dtype=FRAME)
+        for name in FRAME.names:
+            frames[name] = getattr(self, "sharpness" if name == "sharp" else name)
+        object.__setattr__(self, "frames", frames)
         object.__setattr__(self, "any_clothoid", bool(np.any(self.sharpness != 0.0)))
 
     def locate(self, seg, s):
@@ -517,15 +549,16 @@ class PackedPaths:
     def heading(self, seg, s):
         """Path heading [rad] at station ``s`` of global segment ``seg`` (not wrapped)."""
         u = s - self.s0[seg]
+        if not self.any_clothoid:  # the thesis's lines and arcs: spare the batch two passes
+            return self.h0[seg] + u * self.curvature[seg]
         return self.h0[seg] + u * (self.curvature[seg] + 0.5 * self.sharpness[seg] * u)
 
     def curvature_at(self, seg, s):
         """Path curvature [1/m] at station ``s`` of global segment ``seg``."""
+        if not self.any_clothoid:
+            return self.curvature[seg]
         return self.curvature[seg] + self.sharpness[seg] * (s - self.s0[seg])
 
-    @property
-    def _projection_tables(self):
-        return self.xm, self.ym, self.cos_hm, self.sin_hm, self.length, self.k_mid, self.sharpness, self.s0
 
     def project_span(self, x, y, first, last):
         """Exact closest point over global segments ``first..last`` of each agent.
@@ -537,7 +570,7 @@ class PackedPaths:
         first = np.ascontiguousarray(np.broadcast_to(np.asarray(first, np.int64), x.shape))
         last = np.ascontiguousarray(np.broadcast_to(np.asarray(last, np.int64), x.shape))
         s, e, seg = np.empty(x.shape), np.empty(x.shape), np.empty(x.shape, np.int64)
-        _project_spans(first, last, x, y, self._projection_tables, s, e, seg)
+        _project_spans(first, last, x, y, self.frames, s, e, seg)
         return s, e, seg
 
     def track(self, seg, x, y):
@@ -552,5 +585,5 @@ class PackedPaths:
         seg = np.array(seg, dtype=np.int64, copy=True)
         x, y = np.ascontiguousarray(x, float), np.ascontiguousarray(y, float)
         s, e = np.empty(seg.shape), np.empty(seg.shape)
-        _track(seg, x, y, self._projection_tables, self.path_of, self.first, self.last, s, e)
+        _track(seg, x, y, self.frames, self.path_of, self.first, self.last, s, e)
         return s, e, seg

@@ -18,6 +18,10 @@ Channels per control step, read after the plant has moved:
   error does not drift. It is kept as its own channel so both filters see the data
   the thesis's filter saw.
 * Optionally, a heading sensor with white noise.
+* Optionally, a yaw-rate gyro (a MEMS rate sensor): a reading at its own rate of the
+  mean yaw rate over the last step, plus a per-agent bias that walks (a random walk
+  of ``gyro_bias_walk`` rad/s per root second from an initial spread
+  ``gyro_bias_sigma``), plus white noise ``gyro_sigma``, ``gyro_latency_s`` old.
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ from fleet.vehicle import wheel_speeds_from_curvature
 # Noise channels per agent and step; a normal pair takes two.
 _GPS_XY, _GPS_DROP, _GPS_OUT, _GPS_DIR, _GPS_BAD = 0, 2, 3, 4, 5
 _ENC_XY, _WHEELS, _HEADING, _SLIP, _PHASE = 6, 8, 10, 12, 14
+_GYRO, _GYRO_BIAS, _GYRO_WALK, _GYRO_PHASE = 16, 18, 20, 22
 
 
 @dataclass(frozen=True)
@@ -54,6 +59,11 @@ class SensorModel:
         wheel_travel_sigma: reading noise of each wheel's travel per step [m].
         slip_sigma: spread of each agent's wheel slip (fraction of travel).
         heading_sigma: heading sensor noise [rad]; ``inf`` for no heading sensor.
+        gyro_rate_hz: yaw-rate readings per second; 0 for no gyro.
+        gyro_sigma: white noise of a yaw-rate reading [rad/s].
+        gyro_bias_sigma: spread of each agent's initial gyro bias [rad/s].
+        gyro_bias_walk: the bias's random walk [rad/s per sqrt(s)].
+        gyro_latency_s: age of a reading when it arrives [s], rounded to whole steps.
         seed: the experiment seed every agent's stream derives from.
     """
 
@@ -71,6 +81,11 @@ class SensorModel:
     wheel_travel_sigma: np.ndarray | float = 0.0
     slip_sigma: np.ndarray | float = 0.0
     heading_sigma: np.ndarray | float = np.inf
+    gyro_rate_hz: np.ndarray | float = 0.0
+    gyro_sigma: np.ndarray | float = 0.005
+    gyro_bias_sigma: np.ndarray | float = 0.002
+    gyro_bias_walk: np.ndarray | float = 1e-4
+    gyro_latency_s: float = 0.0
     seed: int = 0
 
     def broadcast(self, n: int) -> SensorModel:
@@ -78,7 +93,7 @@ class SensorModel:
         out = {}
         for f in fields(self):
             value = getattr(self, f.name)
-            if f.name in ("seed", "gps_latency_s"):
+            if f.name in ("seed", "gps_latency_s", "gyro_latency_s"):
                 out[f.name] = value
                 continue
             arr = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
@@ -93,9 +108,17 @@ class SensorModel:
                 raise ValueError(
                     f"sensor {name}={getattr(self, name)!r} is a probability: give a value in [0, 1]"
                 )
-        if self.gps_latency_s < 0:
-            raise ValueError(f"sensor gps_latency_s={self.gps_latency_s!r} must be non-negative")
+        for name in ("gps_latency_s", "gyro_latency_s"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value >= 0):
+                raise ValueError(f"sensor {name}={value!r} s must be a non-negative number")
+        if not np.all(np.isfinite(out["gyro_rate_hz"])):
+            raise ValueError(f"sensor gyro_rate_hz={self.gyro_rate_hz!r} must be finite (0: no gyro)")
         return replace(self, **out)
+
+    @property
+    def has_gyro(self) -> bool:
+        return bool(np.any(np.asarray(self.gyro_rate_hz) > 0))
 
     @property
     def count_length(self):
@@ -107,6 +130,14 @@ class SensorModel:
 GPS_PRESETS = {
     "1m-4hz": {"gps_sigma": 1.0, "gps_rate_hz": 4.0},
     "2cm-10hz": {"gps_sigma": 0.02, "gps_rate_hz": 10.0},
+}
+#: A MEMS yaw-rate gyro (automotive ESC grade): 100 Hz, 0.005 rad/s noise, a bias of
+#: 0.002 rad/s (about 0.1 deg/s) walking at 1e-4 rad/s per root second.
+IMU_PRESET = {
+    "gyro_rate_hz": 100.0,
+    "gyro_sigma": 0.005,
+    "gyro_bias_sigma": 0.002,
+    "gyro_bias_walk": 1e-4,
 }
 
 
@@ -120,6 +151,9 @@ class SensorState:
     next_fix: np.ndarray  # (N,) time of the next GPS fix [s]
     history: np.ndarray  # (N, L + 1, 2) true positions of the last L steps, newest last
     slip: np.ndarray  # (N, 2) each agent's slip fraction per wheel
+    gyro_bias: np.ndarray | None = None  # (N,) [rad/s]
+    next_gyro: np.ndarray | None = None  # (N,) time of the next gyro reading [s]
+    yaw_history: np.ndarray | None = None  # (N, L + 1) true mean yaw rates of the last steps [rad/s]
 
 
 @dataclass(frozen=True)
@@ -134,6 +168,7 @@ class Readings:
     encoder_x: np.ndarray
     encoder_y: np.ndarray
     heading: np.ndarray  # NaN without a heading sensor
+    yaw_rate: np.ndarray | None = None  # [rad/s]; NaN where no gyro reading arrived
 
 
 class Sensors:
@@ -145,6 +180,7 @@ class Sensors:
         self.streams = noise.Streams(model.seed, self.ids)
         self.dt = dt
         self.latency_steps = int(round(model.gps_latency_s / dt))
+        self.gyro_latency_steps = int(round(model.gyro_latency_s / dt))
         m = self.model
         # Channels whose setting is off everywhere draw nothing.
         self._any = {
@@ -153,6 +189,8 @@ class Sensors:
         }
         self._encoder_fix = np.isfinite(m.encoder_sigma)
         self._heading = np.isfinite(m.heading_sigma)
+        self._gyro = m.gyro_rate_hz > 0
+        self.has_gyro = bool(self._gyro.any())
 
     def initial_state(self, x, y) -> SensorState:
         m, n = self.model, self.ids.size
@@ -160,7 +198,17 @@ class Sensors:
         slip_l, slip_r = self.streams.normal_pair(0, _SLIP)
         slip = m.slip_sigma[:, None] * np.stack([slip_l, slip_r], axis=1)
         history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps + 1, axis=1)
-        return SensorState(0, np.zeros((n, 2)), np.zeros((n, 2)), phase, history, slip)
+        state = SensorState(0, np.zeros((n, 2)), np.zeros((n, 2)), phase, history, slip)
+        if not self.has_gyro:
+            return state
+        bias, _ = self.streams.normal_pair(0, _GYRO_BIAS)
+        rate = np.where(self._gyro, m.gyro_rate_hz, 1.0)
+        return replace(
+            state,
+            gyro_bias=m.gyro_bias_sigma * bias,
+            next_gyro=self.streams.uniform(0, _GYRO_PHASE) / rate,
+            yaw_history=np.zeros((n, self.gyro_latency_steps + 1)),
+        )
 
     def read(self, state: SensorState, t: float, x, y, heading, ds, curvature):
         """Readings after a step that drove ``ds`` at ``curvature`` to ``(x, y, heading)`` at ``t``."""
@@ -211,7 +259,22 @@ class Sensors:
         if self._heading.any():
             nh, _ = rng.normal_pair(k, _HEADING)
             h = np.where(self._heading, heading + np.where(self._heading, m.heading_sigma, 0.0) * nh, np.nan)
-        readings = Readings(gps_valid, gx, gy, odometry[:, 0], odometry[:, 1], ex, ey, h)
-        return replace(
-            state, step=k, travel=travel, counts=counts, next_fix=next_fix, history=history
-        ), readings
+        state = replace(state, step=k, travel=travel, counts=counts, next_fix=next_fix, history=history)
+        yaw_rate = None
+        if self.has_gyro:
+            state, yaw_rate = self._gyro_reading(state, t, ds * curvature / self.dt)
+        return state, Readings(gps_valid, gx, gy, odometry[:, 0], odometry[:, 1], ex, ey, h, yaw_rate)
+
+    def _gyro_reading(self, state: SensorState, t: float, yaw_rate):
+        """The gyro's reading of the mean yaw rate over the step ``latency`` steps ago, where
+        one is due: the true rate, plus the agent's walking bias, plus white noise."""
+        m, k, rng = self.model, state.step, self.streams
+        walk, _ = rng.normal_pair(k, _GYRO_WALK)
+        bias = state.gyro_bias + m.gyro_bias_walk * np.sqrt(self.dt) * walk
+        history = np.concatenate([state.yaw_history[:, 1:], yaw_rate[:, None]], axis=1)
+        due = self._gyro & (t + 1e-9 >= state.next_gyro)
+        rate = np.where(self._gyro, m.gyro_rate_hz, 1.0)
+        next_gyro = np.where(due, np.maximum(state.next_gyro + 1.0 / rate, t), state.next_gyro)
+        noise, _ = rng.normal_pair(k, _GYRO)
+        reading = np.where(due, history[:, 0] + bias + m.gyro_sigma * noise, np.nan)
+        return replace(state, gyro_bias=bias, next_gyro=next_gyro, yaw_history=history), reading

@@ -47,6 +47,24 @@ def commanded_curvature(force, mass, v, min_speed=DEFAULT_MIN_STEERING_SPEED):
     return force / (mass * v_eff * v_eff)
 
 
+def scheduled_gains(k_path, k_heading, v, design_speed, knee_speed):
+    """Gains ``(Kpath, Kheading)`` designed at ``design_speed`` [m/s], scheduled to ``v``.
+
+    The loop ``m s^2 + (Kheading/v) s + Kpath`` (§3.3) keeps its damping at every speed
+    with ``Kheading*v/v_d``: a gain designed at ``vmax`` is far too stiff in slow traffic.
+    Below ``knee_speed``, where the steering angle, not the grip, limits the curvature
+    (``sqrt(amaxlat/kappa_max)``), a fixed natural frequency would ask for ever tighter
+    corrections in distance (``wn/v`` per metre) and saturate the wheel; there ``wn``
+    falls with speed, ``Kpath*(v/v_k)^2`` and ``Kheading*(v/v_d)*(v/v_k)``, so the
+    correction of a given error stays within the steering angle and the damping holds.
+    Agents with ``design_speed`` 0 keep the fixed gains (the thesis's).
+    """
+    scheduled = design_speed > 0
+    low = np.where(scheduled, np.minimum(1.0, v / np.where(knee_speed > 0, knee_speed, np.inf)), 1.0)
+    speed_ratio = np.where(scheduled, v / np.where(scheduled, design_speed, 1.0), 1.0)
+    return k_path * low * low, k_heading * speed_ratio * low
+
+
 def damping_ratio(overshoot):
     """Damping ratio ``zeta`` for a fractional overshoot ``Mp`` (eq. 26)."""
     overshoot = np.asarray(overshoot, float)

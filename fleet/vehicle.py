@@ -34,6 +34,8 @@ class VehiclePreset:
         max_steer_rate: steering-rate limit [rad/s].
         length, width: body size [m].
         encoder_slots: encoder counts per wheel revolution.
+        vmax [m/s], amaxlat [m/s^2], amaxlon [m/s^2]: the limits it is driven at by
+            default (agents, the truck, and the speeds a route's curves are fitted for).
     """
 
     name: str
@@ -46,6 +48,9 @@ class VehiclePreset:
     length: float
     width: float
     encoder_slots: int = 4
+    vmax: float = 13.9
+    amaxlat: float = 3.0
+    amaxlon: float = 3.0
 
     @property
     def min_radius(self) -> float:
@@ -67,6 +72,9 @@ PRESETS = {
         length=0.42,
         width=0.30,
         encoder_slots=4,
+        vmax=8.0,  # Appendix C: 8 m/s and 3/4 g
+        amaxlat=7.35,
+        amaxlon=7.35,
     ),
     # A mid-size passenger car: 35 degrees at the wheels, a 0.6 rad/s wheel rate
     # (about 500 degrees/s at the steering wheel with a 15:1 ratio).
@@ -81,6 +89,9 @@ PRESETS = {
         length=5.0,
         width=1.8,
         encoder_slots=48,
+        vmax=13.9,  # 50 km/h in town, 3 m/s^2 either way
+        amaxlat=3.0,
+        amaxlon=3.0,
     ),
 }
 

@@ -1,17 +1,31 @@
-"""Fit a polyline with a drivable tangent chain of lines and arcs (thesis §2.2 path model).
+"""Fit a polyline with a drivable tangent chain (thesis §2.2 path model, with transitions).
 
-The fit is a fillet chain: every polyline vertex becomes a circular arc tangent to
-its two chords, and the chords between become lines, so the chain is G1 by
-construction. Each arc's radius is chosen within ``[min_radius, ...]``: never
-tighter than the vehicle can drive, and no farther from the vertex than the
-allowance. A vertex turning by ``d`` is cut by ``R*(1/cos(d/2) - 1)`` at least, so
-the allowance there is the tolerance plus that unavoidable cut.
+The fit is a fillet chain: every polyline vertex becomes a curve tangent to its two
+chords, and the chords between become lines. Two curve families:
 
-Where two neighbouring arcs do not fit on the chord between them (a coarsely drawn
-curve, an S-bend on a short edge), the two vertices are merged: same-direction
-turns into the intersection of their outer chords, opposite turns into the chord's
-midpoint. The result is then measured against the original polyline; a route that
-still leaves its allowances is produced all the same and flagged ``tight-turn``.
+* ``g2`` (the default, :class:`Transitions` given): a symmetric clothoid-arc-clothoid,
+  so position, heading *and curvature* are continuous at every joint, as a steering
+  wheel, which turns at a finite rate, needs. Each clothoid ramps the curvature from 0
+  to ``1/R`` over ``Ls``, sized so that at the speed planned in the curve,
+  ``min(vmax, sqrt(amaxlat*R))``, the wheel turns no faster than the design rate.
+  For each vertex the fit picks, among curves that fit in the room on both chords
+  and within the allowance, the fastest one (its lateral and steering-rate speed
+  limits, :func:`_design`); where no full ramp fits, the ramp is shortened to what
+  does and the route is flagged ``short-ramp`` with where and by how much.
+* ``g1`` (``transitions=None``): the thesis's lines and arcs, a fillet arc per vertex;
+  curvature jumps at every joint.
+
+Each curve's radius is at least ``min_radius``: never tighter than the vehicle can
+drive. A vertex turning by ``d`` is cut at least by the least cut of its family
+(``R*(1/cos(d/2) - 1)`` for an arc, more with clothoids, which shift the arc inward),
+so the allowance there is the tolerance plus that unavoidable cut.
+
+Where two neighbouring curves do not fit on the chord between them (a coarsely drawn
+curve, an S-bend on a short edge, a junction drawn in several chords), the two
+vertices are merged: same-direction turns into the intersection of their outer
+chords, opposite turns into the chord's midpoint. The result is then measured
+against the original polyline; a route that still leaves its allowances is produced
+all the same and flagged (``hairpin``, ``tight-junction``, ``s-bend``, see :func:`_cause`).
 """
 
 from __future__ import annotations
@@ -21,21 +35,214 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fleet.jit import kernel
 from fleet.path import Path, chain, wrap_angle
+from fleet.speed import DEFAULT_STEER_RATE_MARGIN
 
 DEFAULT_LANE_TOLERANCE = 0.05
 DEFAULT_JUNCTION_TOLERANCE = 2.0
 #: Points this close (along the polyline) to an internal lane get the junction tolerance [m].
 DEFAULT_JUNCTION_MARGIN = 3.0
+GEOMETRIES = ("g2", "g1")
 #: Fillets aim this far inside their allowance, so measured deviations stay inside it.
 _SAFETY = 0.9
 _MIN_CHORD = 0.05  # shorter chords are noise
 _REVERSAL = math.radians(150.0)  # a single vertex turning more than this reverses the line
+_STRAIGHT = 1e-12  # a vertex turning less than this [rad] needs no curve
+_DESIGN_RADII = 64  # radii tried per vertex, geometrically spaced
+_FAMILY_STEP = 1.04  # radius ratio between the full-ramp designs scanned for the least cut
+
+
+@dataclass(frozen=True)
+class Transitions:
+    """How a G2 fit sizes its clothoids: the front wheel (``delta = atan(l*kappa)``) turns
+    no faster than ``steer_rate`` [rad/s] at the speed planned in the curve.
+
+    Attributes:
+        wheelbase: ``l`` [m].
+        steer_rate: the design rate [rad/s], by default the vehicle's steering rate
+            times the planner's default share of it, so that an agent with the
+            default ``steer_rate_margin`` drives the curves without slowing for them.
+        vmax, amaxlat: the speed planned in a curve of radius ``R`` is
+            ``min(vmax, sqrt(amaxlat*R))`` [m/s].
+    """
+
+    wheelbase: float
+    steer_rate: float
+    vmax: float
+    amaxlat: float
+
+    def __post_init__(self):
+        for name in ("wheelbase", "steer_rate", "vmax", "amaxlat"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError(f"transitions {name}={value!r} must be a positive number")
+
+    @classmethod
+    def for_vehicle(cls, car, margin: float = DEFAULT_STEER_RATE_MARGIN) -> Transitions:
+        """Ramps for a :class:`fleet.vehicle.VehiclePreset` at its default limits."""
+        return cls(car.wheelbase, car.max_steer_rate * margin, car.vmax, car.amaxlat)
+
+    def ramp_length(self, radius: float) -> float:
+        """Clothoid length [m] from zero curvature to ``1/radius`` (see :func:`_ramp`)."""
+        return float(_ramp(radius, *self._args))
+
+    @property
+    def _args(self):
+        return self.wheelbase, self.steer_rate, self.vmax, self.amaxlat
+
+
+# ----------------------------------------------------------------------------- curve families
+
+
+@kernel
+def _ramp(radius, wheelbase, rate, vmax, amaxlat):
+    """Clothoid length [m] from zero curvature to ``1/radius``: at speed ``v`` the wheel
+    turns fastest where the curvature is zero, at ``v*l*|c|`` with ``c = 1/(R*Ls)``, so
+    ``Ls = l*v/(R*rate)`` with ``v = min(vmax, sqrt(amaxlat*R))``."""
+    v = min(vmax, math.sqrt(amaxlat * radius))
+    return wheelbase * v / (radius * rate)
+
+
+@kernel
+def _spiral_end(theta):
+    """End point of a unit-length clothoid from zero curvature that turns by ``theta``
+    [rad]: ``int_0^1 (cos, sin)(theta*t^2) dt``, by its power series (exact to rounding
+    for the turns of a vertex, ``theta <= 1.4``)."""
+    x, y = 0.0, 0.0
+    term = 1.0  # theta^m / m!
+    for m in range(30):
+        if m % 2 == 0:
+            x += (1.0 if m % 4 == 0 else -1.0) * term / (2 * m + 1)
+        else:
+            y += (1.0 if m % 4 == 1 else -1.0) * term / (2 * m + 1)
+        term *= theta / (m + 1)
+        if term < 1e-18:
+            break
+    return x, y
+
+
+@kernel
+def _curve(delta, radius, ramp):
+    """Tangent length ``T`` (vertex to where the curve leaves the chord) and cut ``E``
+    (vertex to the curve's middle) [m] of a symmetric clothoid-arc-clothoid turning by
+    ``delta`` [rad] with arc radius ``radius`` and clothoids of length ``ramp``.
+
+    Each clothoid turns ``theta = ramp/(2R)`` and ends at ``(xs, ys)``; the arc's centre
+    is then ``k = xs - R*sin(theta)`` along the chord and ``R + p`` from it, with the
+    shift ``p = ys - R*(1 - cos(theta))``, so ``T = k + (R + p)*tan(delta/2)`` and
+    ``E = (R + p)/cos(delta/2) - R``. ``ramp = 0`` is the arc fillet.
+    """
+    half = 0.5 * delta
+    if ramp <= 0.0:
+        return radius * math.tan(half), radius * (1.0 / math.cos(half) - 1.0)
+    theta = ramp / (2.0 * radius)
+    ux, uy = _spiral_end(theta)
+    k = ramp * ux - radius * math.sin(theta)
+    shift = ramp * uy - radius * (1.0 - math.cos(theta))
+    return k + (radius + shift) * math.tan(half), (radius + shift) / math.cos(half) - radius
+
+
+@kernel
+def _family(delta, min_radius, wheelbase, rate, vmax, amaxlat):
+    """Over the curves with full ramps (``Ls = _ramp(R) <= R*delta``, ``R >= min_radius``):
+    the least cut, the tangent length of that curve, and the least tangent length.
+    Scanned in radius steps of ``_FAMILY_STEP`` until both only grow."""
+    best_cut, reach, least_t = np.inf, 0.0, np.inf
+    radius = min_radius
+    growing = 0
+    last_cut, last_t = np.inf, np.inf
+    for _ in range(2000):
+        ramp = _ramp(radius, wheelbase, rate, vmax, amaxlat)
+        if ramp <= radius * delta:
+            t, cut = _curve(delta, radius, ramp)
+            if cut < best_cut:
+                best_cut, reach = cut, t
+            least_t = min(least_t, t)
+            growing = growing + 1 if (cut >= last_cut and t >= last_t) else 0
+            last_cut, last_t = cut, t
+            if growing >= 8:
+                break
+        radius *= _FAMILY_STEP
+    return best_cut, reach, least_t
+
+
+@kernel
+def _design(delta, room, allow, min_radius, wheelbase, rate, vmax, amaxlat):
+    """The fastest curve for one vertex turning by ``delta`` [rad] that needs at most
+    ``room`` [m] of each chord and cuts it at most ``allow`` [m].
+
+    A curve's speed is the least of ``vmax``, its lateral limit ``sqrt(amaxlat*R)`` and
+    its steering limit ``rate*R*Ls/l`` (the wheel's rate where the clothoid leaves the
+    chord). For each of ``_DESIGN_RADII`` radii from ``min_radius`` up to the largest
+    that could fit, the ramp is the full one (``_ramp``, at most ``R*delta``) if that
+    fits, else the longest that does (bisection: ``T`` and ``E`` grow with the ramp).
+    Curves with full ramps come first: a shortened ramp is taken only where none fits.
+    Of equally fast curves, the gentlest. Returns ``(R, Ls, T, full ramp)``.
+    """
+    tan_half, sec_half = math.tan(0.5 * delta), 1.0 / math.cos(0.5 * delta)
+    top = room / tan_half
+    if sec_half > 1.0:
+        top = min(top, allow / (sec_half - 1.0))
+    top = max(top, min_radius)
+    ratio = (top / min_radius) ** (1.0 / (_DESIGN_RADII - 1))
+    best_speed, best_r, best_ramp, best_full = -1.0, min_radius, 0.0, False
+    for i in range(_DESIGN_RADII):
+        radius = min_radius * ratio**i
+        full = min(_ramp(radius, wheelbase, rate, vmax, amaxlat), radius * delta)
+        t, cut = _curve(delta, radius, full)
+        ramp, is_full = full, True
+        if t > room or cut > allow:
+            if best_full:
+                continue
+            is_full = False
+            t0, cut0 = _curve(delta, radius, 0.0)
+            if t0 > room or cut0 > allow:
+                continue
+            lo, hi = 0.0, full
+            for _ in range(50):
+                mid = 0.5 * (lo + hi)
+                t, cut = _curve(delta, radius, mid)
+                if t <= room and cut <= allow:
+                    lo = mid
+                else:
+                    hi = mid
+            ramp = lo
+        speed = min(vmax, math.sqrt(amaxlat * radius), rate * radius * ramp / wheelbase)
+        faster = speed > best_speed * (1.0 + 1e-9) or (speed >= best_speed * (1.0 - 1e-9) and radius > best_r)
+        if (is_full and not best_full) or (is_full == best_full and faster):
+            best_speed, best_r, best_ramp, best_full = speed, radius, ramp, is_full
+    t, _ = _curve(delta, best_r, best_ramp)
+    return best_r, best_ramp, t, _ramp(best_r, wheelbase, rate, vmax, amaxlat)
+
+
+@kernel
+def _families(turns, min_radius, wheelbase, rate, vmax, amaxlat, cut, reach, least_t):
+    for i in range(turns.size):
+        if turns[i] > _STRAIGHT:
+            cut[i], reach[i], least_t[i] = _family(turns[i], min_radius, wheelbase, rate, vmax, amaxlat)
+        else:
+            cut[i], reach[i], least_t[i] = 0.0, 0.0, 0.0
+
+
+def unavoidable_cuts(turns, min_radius: float, transitions: Transitions | None):
+    """Least cut [m] of a corner turning by each of ``turns`` [rad], the tangent length of
+    that curve [m], and the least tangent length any allowed curve needs [m]: the arc
+    fillet's ``R*(1/cos(d/2) - 1)`` and ``R*tan(d/2)`` at ``min_radius`` for ``g1``, the
+    full-ramp clothoid curves' (:func:`_family`) for ``g2``."""
+    turns = np.ascontiguousarray(np.abs(np.asarray(turns, float)))
+    if transitions is None:
+        half = np.minimum(0.5 * turns, math.radians(89.0))
+        t = min_radius * np.tan(half)
+        return min_radius * (1.0 / np.cos(half) - 1.0), t, t
+    out = [np.empty(turns.shape) for _ in range(3)]
+    _families(turns.reshape(-1), min_radius, *transitions._args, *(o.reshape(-1) for o in out))
+    return tuple(out)
 
 
 @dataclass
 class Flag:
-    """Where a fitted route leaves its allowance, and by how much."""
+    """Where a fitted route leaves its allowance or shortens a ramp, and by how much [m]."""
 
     cause: str
     x: float
@@ -48,15 +255,16 @@ class Fit:
     """A fitted chain and the figures that describe it."""
 
     path: Path
-    pieces: list[tuple[float, float]]  # (length, curvature)
+    pieces: list[tuple]  # (length, curvature) or (length, curvature_start, curvature_end)
     start: tuple[float, float, float]
+    geometry: str = "g2"
     max_lane_deviation: float = 0.0
     max_junction_deviation: float = 0.0
     flags: list[Flag] = field(default_factory=list)
 
     @property
     def max_curvature(self) -> float:
-        return float(np.max(np.abs(self.path.curvatures)))
+        return float(max(np.max(np.abs(self.path.curvatures)), np.max(np.abs(self.path.curvature_ends))))
 
     @property
     def shortest_segment(self) -> float:
@@ -70,7 +278,7 @@ class Fit:
 def point_tolerance(points, junction, lane_tol, junction_tol, margin):
     """Tolerance of each polyline point: junction tolerance on and near internal lanes."""
     tol = np.where(junction, junction_tol, lane_tol).astype(float)
-    if junction.any() and margin > 0:
+    if junction.any() and not junction.all() and margin > 0:
         station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
         js = station[junction]
         idx = np.searchsorted(js, station)
@@ -117,54 +325,164 @@ def _intersection(p0, d0, p1, d1):
     return p0 + a * d0
 
 
-def fillet(points, allowance_tol, min_radius):
-    """Fillet chain through cleaned polyline ``points``: ``(start, pieces)``.
+def _geometry(pts):
+    """Chord lengths [m] and headings [rad] of a polyline, and the turns [rad] at its
+    interior vertices, wrapped to (-pi, pi] (one compiled pass, :func:`_chords`)."""
+    n = len(pts)
+    length, heading, turn = np.empty(n - 1), np.empty(n - 1), np.empty(max(n - 2, 0))
+    _chords(np.ascontiguousarray(pts, dtype=float), length, heading, turn)
+    return length, heading, turn
 
-    ``allowance_tol`` is each point's tolerance. The arc at vertex ``i`` with turn
-    ``d`` and tangent length ``T`` has radius ``T/tan(|d|/2)`` and sits
-    ``T*tan(|d|/4)`` from the vertex; ``T >= min_radius*tan(|d|/2)`` keeps the
-    curvature drivable, and the deviation bound gives the upper end.
+
+@kernel
+def _chords(pts, length, heading, turn):
+    for i in range(pts.shape[0] - 1):
+        dx, dy = pts[i + 1, 0] - pts[i, 0], pts[i + 1, 1] - pts[i, 1]
+        length[i] = math.hypot(dx, dy)
+        heading[i] = math.atan2(dy, dx)
+        if i > 0:
+            t = heading[i] - heading[i - 1]
+            turn[i - 1] = t - 2.0 * math.pi * np.rint(t / (2.0 * math.pi))
+
+
+def fillet(points, allowance_tol, min_radius, transitions: Transitions | None = None):
+    """Fillet chain through cleaned polyline ``points``: ``(start, pieces, flags)``.
+
+    ``allowance_tol`` is each point's tolerance. Each interior vertex turning by ``d``
+    gets a curve whose tangent length ``T`` (how much of each chord it uses) is at least
+    its family's least-cut curve's (:func:`unavoidable_cuts`); neighbours whose curves
+    do not fit on their chord are merged first (:func:`_merge_short_chords`). Each
+    vertex then gets that ``T`` plus a share of each neighbouring chord's slack
+    (:func:`_room`) and may cut the vertex by its tolerance plus its family's
+    unavoidable cut. ``g1``: the arc of radius ``T/tan(|d|/2)`` with the largest ``T``
+    allowed; ``g2``: the fastest clothoid-arc-clothoid (:func:`_design`).
     """
     pts, tol = np.array(points, float), np.array(allowance_tol, float)
-    while True:
-        chords = np.diff(pts, axis=0)
-        length = np.hypot(*chords.T)
-        heading = np.arctan2(chords[:, 1], chords[:, 0])
-        turn = wrap_angle(np.diff(heading))  # at interior vertices 1..n-1
-        half = 0.5 * np.abs(turn)
-        t_min = np.concatenate([[0.0], min_radius * np.tan(half), [0.0]])
-        need = t_min[:-1] + t_min[1:]  # per chord
-        short = np.flatnonzero(need > length * (1 + 1e-12))
-        if short.size == 0 or len(pts) <= 2:
-            break
-        j = int(short[np.argmax(need[short] - length[short])])  # the worst chord, between vertices j, j+1
-        pts, tol = _merge(pts, tol, j, turn, heading)
-    # Tangent lengths: the minimum plus a share of each neighbouring chord's slack.
-    slack = length - need
-    share = slack.copy()
-    share[1:-1] *= 0.5  # interior chords are shared by two arcs; end chords serve one
-    vertex_tol = tol[1:-1] * _SAFETY
-    quarter = np.tan(0.5 * half)
-    with np.errstate(divide="ignore"):
-        t_max = np.where(quarter > 0, vertex_tol / np.where(quarter > 0, quarter, 1.0), np.inf) + t_min[1:-1]
-    t = np.minimum(t_min[1:-1] + np.minimum(share[:-1], share[1:]), t_max)
-    straight = np.abs(turn) <= 1e-12
-    t = np.where(straight, 0.0, t)  # no arc, so no tangent length either
-    pieces = []
-    prev_t = 0.0
+    if len(pts) == 2:  # a straight lane: one line
+        chord = pts[1] - pts[0]
+        heading = math.atan2(chord[1], chord[0])
+        line = (float(max(math.hypot(*chord), 1e-9)), 0.0)
+        return (float(pts[0, 0]), float(pts[0, 1]), heading), [line], []
+    merged = _merge_short_chords(pts, tol, min_radius, transitions)
+    pts, tol, (length, heading, turn), (cut, reach), arcs = merged
+    t_min = np.concatenate([[0.0], reach, [0.0]])
+    room = _room(length, t_min, arcs)
+    allow = tol[1:-1] * _SAFETY + cut
+    curves, flags = [], []
     for i in range(len(turn)):
-        line = length[i] - prev_t - t[i]
+        delta, sign = abs(turn[i]), math.copysign(1.0, turn[i])
+        if delta <= _STRAIGHT:
+            curves.append((0.0, []))
+        elif transitions is None:
+            curves.append(_arc_fillet(delta, room[i], allow[i], min_radius, sign))
+        else:
+            radius, ramp, t, full = _design(delta, room[i], allow[i], min_radius, *transitions._args)
+            curves.append((t, _g2_pieces(delta, radius, ramp, sign)))
+            wanted = min(full, radius * delta)
+            if ramp < wanted * (1 - 1e-6):
+                x, y = pts[i + 1]
+                flags.append(Flag("short-ramp", float(x), float(y), float(wanted - ramp)))
+    start = (float(pts[0, 0]), float(pts[0, 1]), float(heading[0]))
+    return start, _assemble(length, curves), flags
+
+
+def _merge_short_chords(pts, tol, min_radius, transitions):
+    """Merge neighbouring vertices whose curves do not fit on the chord between them,
+    the worst chord first. A merge that only makes room for ramps (two arcs would
+    fit) must keep to the tolerance there, beyond the cut the merged corner's curve
+    takes back; otherwise the two curves keep their vertices and shorten their ramps.
+    Returns the points, their tolerances, ``(length, heading, turn)``, the vertices'
+    ``(cut, tangent length)`` and the chord ends' arc tangent lengths."""
+    while True:
+        geometry = _geometry(pts)
+        length, heading, turn = geometry
+        cut, reach, _ = unavoidable_cuts(turn, min_radius, transitions)
+        t_min = np.concatenate([[0.0], reach, [0.0]])
+        need = t_min[:-1] + t_min[1:]  # per chord
+        arcs = np.concatenate([[0.0], min_radius * np.tan(0.5 * np.abs(turn)), [0.0]])
+        if len(pts) <= 2 or not np.any(need > length * (1 + 1e-12)):
+            return pts, tol, geometry, (cut, reach), arcs
+        must = arcs[:-1] + arcs[1:] > length * (1 + 1e-12)  # not even two arcs fit
+        merged = None
+        for j in np.argsort(-(need - length)):
+            if need[j] <= length[j] * (1 + 1e-12):
+                break
+            j = int(j)
+            candidate = _merge(pts, tol, j, turn, heading)
+            if not must[j]:
+                limit = _SAFETY * min(tol[j], tol[j + 1])
+                moved = _merge_deviation(pts, j, candidate[0])
+                if moved > limit:
+                    corner = _geometry(candidate[0][max(j - 1, 0) : j + 3])[2]
+                    took_back = np.max(unavoidable_cuts(corner, min_radius, transitions)[0], initial=0.0)
+                    if moved > limit + took_back:
+                        continue
+            merged = candidate
+            break
+        if merged is None:
+            return pts, tol, geometry, (cut, reach), arcs
+        pts, tol = merged
+
+
+def _assemble(length, curves):
+    """Pieces of the chain: each chord's line between the curves at its ends (their
+    tangent lengths ``T`` taken off it), then the curve."""
+    pieces, prev_t = [], 0.0
+    for i, (t, curve) in enumerate(curves):
+        line = length[i] - prev_t - t
         if line > 1e-9:
             pieces.append((float(line), 0.0))
-        if not straight[i]:
-            radius = t[i] / math.tan(half[i])
-            pieces.append((float(radius * abs(turn[i])), float(math.copysign(1.0 / radius, turn[i]))))
-        prev_t = t[i]
+        pieces.extend(curve)
+        prev_t = t
     last = length[-1] - prev_t
     if last > 1e-9 or not pieces:
         pieces.append((float(max(last, 1e-9)), 0.0))
-    start = (float(pts[0, 0]), float(pts[0, 1]), float(heading[0]))
-    return start, pieces
+    return pieces
+
+
+def _room(length, wanted, arcs):
+    """How much of each chord a vertex's curve may use [m], the least over its two chords.
+
+    On a chord with room for both curves' least tangent lengths (``wanted``), each gets
+    its own plus a share of the slack (half on an interior chord; an end chord serves
+    one curve). On a chord too short for both (kept because merging would leave the
+    tolerance), each keeps its arc's tangent length (``arcs``, which always fit) and
+    the rest is shared in proportion to what each wanted beyond it.
+    """
+    near, far = wanted[:-1], wanted[1:]  # the curves at the start and the end of each chord
+    need = near + far
+    slack = np.maximum(length - need, 0.0)
+    share = slack.copy()
+    share[1:-1] *= 0.5
+    extra = np.maximum(near - arcs[:-1], 0.0) + np.maximum(far - arcs[1:], 0.0)
+    spare = np.maximum(length - arcs[:-1] - arcs[1:], 0.0)
+    scale = np.where(extra > 0, spare / np.where(extra > 0, extra, 1.0), 0.0)
+    fits = need <= length
+    start_room = np.where(fits, near + share, arcs[:-1] + scale * np.maximum(near - arcs[:-1], 0.0))
+    end_room = np.where(fits, far + share, arcs[1:] + scale * np.maximum(far - arcs[1:], 0.0))
+    return np.minimum(end_room[:-1], start_room[1:])
+
+
+def _arc_fillet(delta, room, allow, min_radius, sign):
+    """The thesis's fillet: an arc tangent to both chords, with the largest tangent
+    length ``T`` the room and the allowance leave (its cut is ``T*tan(|d|/4)``)."""
+    quarter = math.tan(0.25 * delta)
+    t_min = min_radius * math.tan(0.5 * delta)
+    t = min(room, allow / quarter if quarter > 0 else math.inf)
+    t = max(t, t_min)
+    radius = t / math.tan(0.5 * delta)
+    return t, [(float(radius * delta), float(sign / radius))]
+
+
+def _g2_pieces(delta, radius, ramp, sign):
+    """Clothoid, arc (if any turn is left for it), clothoid of one vertex's curve."""
+    k = sign / radius
+    arc = radius * (delta - ramp / radius)
+    pieces = [(float(ramp), 0.0, float(k))]
+    if arc > 1e-9:
+        pieces.append((float(arc), float(k)))
+    pieces.append((float(ramp), float(k), 0.0))
+    return pieces
 
 
 def _merge(pts, tol, j, turn, heading):
@@ -193,6 +511,33 @@ def _merge(pts, tol, j, turn, heading):
     return new, new_tol
 
 
+def _merge_deviation(pts, j, merged) -> float:
+    """How far merging vertices ``j`` and ``j+1`` moves the polyline [m]: both ways between
+    the old stretch around the chord and the new one."""
+    lo, hi = max(j - 1, 0), min(j + 3, len(pts))
+    return float(_stretch_distance(pts[lo:hi], merged[lo : hi - 1]))
+
+
+@kernel
+def _stretch_distance(a, b):
+    """The larger of the two one-way distances between two short polylines [m]: the
+    farthest vertex of either from the other (a polyline's farthest point from another
+    is one of its vertices)."""
+    worst = 0.0
+    for first, second in ((a, b), (b, a)):
+        for p in range(first.shape[0]):
+            best = np.inf
+            for q in range(second.shape[0] - 1):
+                ax, ay = second[q, 0], second[q, 1]
+                bx, by = second[q + 1, 0] - ax, second[q + 1, 1] - ay
+                px, py = first[p, 0] - ax, first[p, 1] - ay
+                span = bx * bx + by * by
+                u = min(max((px * bx + py * by) / span, 0.0), 1.0) if span > 0 else 0.0
+                best = min(best, math.hypot(px - u * bx, py - u * by))
+            worst = max(worst, best)
+    return worst
+
+
 def fit_polyline(
     points,
     junction=None,
@@ -201,8 +546,11 @@ def fit_polyline(
     junction_tol=DEFAULT_JUNCTION_TOLERANCE,
     junction_margin=DEFAULT_JUNCTION_MARGIN,
     measure: bool = True,
+    transitions: Transitions | None = None,
 ) -> Fit:
-    """Fit ``points`` (M, 2) with a G1 line/arc chain of curvature at most ``1/min_radius``.
+    """Fit ``points`` (M, 2) with a tangent chain of curvature at most ``1/min_radius``:
+    clothoid-arc-clothoid curves sized by ``transitions`` (``g2``), or with
+    ``transitions=None`` the thesis's lines and arcs (``g1``).
 
     ``junction`` marks points on internal lanes. With ``measure``, the fit is
     checked against the original polyline and flagged where it leaves the allowance.
@@ -215,21 +563,27 @@ def fit_polyline(
     junction = np.zeros(len(points), bool) if junction is None else np.asarray(junction, bool)
     tol = point_tolerance(points, junction, lane_tol, junction_tol, junction_margin)
     pts, ptol = clean(points, tol)
-    start, pieces = fillet(pts, ptol, min_radius)
-    fit = Fit(chain(*start, pieces), pieces, start)
+    start, pieces, flags = fillet(pts, ptol, min_radius, transitions)
+    fit = Fit(chain(*start, pieces), pieces, start, "g1" if transitions is None else "g2", flags=flags)
     if measure:
-        measure_fit(fit, points, tol, min_radius, lane_tol)
+        measure_fit(fit, points, tol, min_radius, lane_tol, transitions=transitions)
     return fit
 
 
-def allowances(points, tol, min_radius):
+def allowances(points, tol, min_radius, transitions: Transitions | None = None):
     """Allowance at each original point: its tolerance plus the unavoidable cut nearby.
 
-    A corner turning by ``d`` is cut by an arc of radius ``R`` by ``R*(1/cos(d/2) - 1)``,
-    and the arc leaves the chords ``R*tan(d/2)`` from the corner, so every point that
-    close may be that far off. A corner is the signed turn of the vertices within
-    ``R`` of a vertex: a junction drawn as four chords of 2 m turning 22 degrees each
-    is one 90-degree corner for a car, not four gentle ones.
+    A bend turning by ``d`` is cut by at least its curve family's least cut
+    (:func:`unavoidable_cuts`: ``R*(1/cos(d/2) - 1)`` for an arc of radius ``R``, more
+    for clothoids, which shift the arc inward), and that curve leaves the chords its
+    tangent length from the bend, so every point that close may be that far off.
+
+    ``g1``: a bend is the signed turn of the vertices within ``min_radius`` of a vertex:
+    a junction drawn as four chords of 2 m turning 22 degrees each is one 90-degree
+    bend for a car, not four gentle ones. ``g2``: clothoid curves reach further, so a
+    bend is a run of same-direction vertices each closer to the last than the two
+    curves' least tangent lengths (:func:`_bends`), which is what the fit merges into
+    one curve; its allowance spans the run and its tangent length either side.
     Returns ``(allowance, turn)`` with each vertex's own absolute turn.
     """
     chords = np.diff(points, axis=0)
@@ -238,19 +592,47 @@ def allowances(points, tol, min_radius):
     if len(points) > 2:
         signed[1:-1] = wrap_angle(np.diff(heading))
     station = np.concatenate([[0.0], np.cumsum(np.hypot(*chords.T))])
-    cumulative = np.concatenate([[0.0], np.cumsum(signed)])
-    lo = np.searchsorted(station, station - min_radius, side="left")
-    hi = np.searchsorted(station, station + min_radius, side="right")
-    corner = np.abs(cumulative[hi] - cumulative[lo])
-    corner = np.where(np.abs(signed) > 0, np.maximum(corner, np.abs(signed)), 0.0)
-    half = np.minimum(0.5 * corner, math.radians(89.0))
-    cut = min_radius * (1.0 / np.cos(half) - 1.0)
-    reach = min_radius * np.tan(half)
+    if transitions is None:
+        cumulative = np.concatenate([[0.0], np.cumsum(signed)])
+        lo = np.searchsorted(station, station - min_radius, side="left")
+        hi = np.searchsorted(station, station + min_radius, side="right")
+        corner = np.abs(cumulative[hi] - cumulative[lo])
+        corner = np.where(np.abs(signed) > 0, np.maximum(corner, np.abs(signed)), 0.0)
+        cut, reach, _ = unavoidable_cuts(np.minimum(corner, math.radians(178.0)), min_radius, None)
+        first = last = np.arange(len(points))
+    else:
+        first, last, corner = _bends(signed, station, min_radius, transitions)
+        cut, reach, _ = unavoidable_cuts(np.minimum(corner, math.radians(178.0)), min_radius, transitions)
     allow = tol + cut
     for j in np.flatnonzero(cut > 1e-3):
-        a, b = np.searchsorted(station, [station[j] - reach[j], station[j] + reach[j]])
+        a, b = np.searchsorted(station, [station[first[j]] - reach[j], station[last[j]] + reach[j]])
         allow[a:b] = np.maximum(allow[a:b], tol[a:b] + cut[j])
     return allow, np.abs(signed)
+
+
+def _bends(signed, station, min_radius, transitions):
+    """Runs of same-direction vertices that a G2 fit takes as one curve: the next vertex
+    joins a run while the chord to it is shorter than the least tangent lengths of the
+    run's turn and its own. Returns, per vertex, its run's first and last vertex and
+    the run's absolute turn (0 at straight vertices)."""
+    n = signed.size
+    first, last, corner = np.arange(n), np.arange(n), np.zeros(n)
+    _, _, least = unavoidable_cuts(signed, min_radius, transitions)
+    j = 1
+    while j < n - 1:
+        if abs(signed[j]) <= _STRAIGHT:
+            j += 1
+            continue
+        end, total = j, signed[j]
+        while end + 1 < n - 1 and signed[end + 1] * total > 0:
+            _, _, run = unavoidable_cuts([total], min_radius, transitions)
+            if station[end + 1] - station[end] >= run[0] + least[end + 1]:
+                break
+            end += 1
+            total += signed[end]
+        first[j : end + 1], last[j : end + 1], corner[j : end + 1] = j, end, abs(total)
+        j = end + 1
+    return first, last, corner
 
 
 def polyline_distance(points, queries, stations=None, query_stations=None, window=20.0, chunk=1024):
@@ -283,13 +665,20 @@ def polyline_distance(points, queries, stations=None, query_stations=None, windo
 
 
 def measure_fit(
-    fit: Fit, points, tol, min_radius, lane_tol=DEFAULT_LANE_TOLERANCE, spacing: float = 0.25
+    fit: Fit,
+    points,
+    tol,
+    min_radius,
+    lane_tol=DEFAULT_LANE_TOLERANCE,
+    spacing: float = 0.25,
+    transitions: Transitions | None = None,
 ) -> Fit:
-    """Deviations both ways between the fit and the original polyline; sets flags.
+    """Deviations both ways between the fit and the original polyline; adds a flag where
+    the fit leaves its allowance (:func:`allowances`).
 
     A sample counts as in a junction where its tolerance exceeds ``lane_tol``.
     """
-    allow, turn = allowances(points, tol, min_radius)
+    allow, turn = allowances(points, tol, min_radius, transitions)
     seg = np.hypot(*np.diff(points, axis=0).T)
     station = np.concatenate([[0.0], np.cumsum(seg)])
     total = station[-1]
@@ -328,7 +717,6 @@ def measure_fit(
     )
     over = dev - qa
     over_back = back - back_allow
-    fit.flags = []
     worst = int(np.argmax(over))
     worst_back = int(np.argmax(over_back))
     if over[worst] > 1e-6 or over_back[worst_back] > 1e-6:

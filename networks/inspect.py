@@ -40,6 +40,7 @@ class Report:
     network: str
     lanes: int
     min_radius: float
+    geometry: str = "g2"
     results: list[RouteResult] = field(default_factory=list)
     seconds: float = 0.0
 
@@ -49,23 +50,30 @@ class Report:
 
     def summary(self) -> dict:
         fits = [r.fit for r in self.fitted]
-        flagged = Counter(f.flags[0].cause for f in fits if f.flagged)
+        # A route counts once under each cause it has.
+        flagged = Counter(cause for f in fits for cause in sorted({flag.cause for flag in f.flags}))
         failures = Counter(r.failure for r in self.results if r.fit is None)
         total_km = sum(f.path.length for f in fits) / 1000.0
+        shortfalls = [flag.excess_m for f in fits for flag in f.flags if flag.cause == "short-ramp"]
         return {
             "network": self.network,
             "lanes": self.lanes,
             "min_radius_m": self.min_radius,
+            "geometry": self.geometry,
             "routes_tried": len(self.results),
             "routes_fitted": len(fits),
-            "routes_flagged": sum(flagged.values()),
+            "routes_flagged": sum(f.flagged for f in fits),
+            "flagged_share": sum(f.flagged for f in fits) / len(fits) if fits else 0.0,
             "flagged_by_cause": dict(flagged),
+            "short_ramps": len(shortfalls),
+            "max_ramp_shortfall_m": max(shortfalls, default=0.0),
             "failures": dict(failures),
             "max_lane_deviation_m": max((f.max_lane_deviation for f in fits if not f.flagged), default=0.0),
             "max_junction_deviation_m": max(
                 (f.max_junction_deviation for f in fits if not f.flagged), default=0.0
             ),
             "max_heading_jump_rad": max((heading_jump(f) for f in fits), default=0.0),
+            "max_curvature_jump_per_m": max((curvature_jump(f) for f in fits), default=0.0),
             "max_curvature_per_m": max((f.max_curvature for f in fits), default=0.0),
             "shortest_segment_m": min((f.shortest_segment for f in fits), default=0.0),
             "segments_per_km": sum(len(f.path) for f in fits) / total_km if total_km else 0.0,
@@ -80,6 +88,11 @@ def heading_jump(fit: Fit) -> float:
         (abs(float(wrap_angle(b.heading - a.end_pose()[2]))) for a, b in zip(segs[:-1], segs[1:])),
         default=0.0,
     )
+
+
+def curvature_jump(fit: Fit) -> float:
+    """Largest curvature change across a joint of the fitted chain [1/m] (0 for a G2 chain)."""
+    return float(np.max(fit.path.curvature_jumps, initial=0.0))
 
 
 def failure_reason(message: str) -> str:
@@ -114,16 +127,21 @@ def inspect_network(
     lane_tol: float = DEFAULT_LANE_TOLERANCE,
     junction_tol: float = DEFAULT_JUNCTION_TOLERANCE,
     lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH,
+    geometry: str = "g2",
 ) -> Report:
-    """Draw ``routes`` seeded random routes, build and fit each, and report."""
+    """Draw ``routes`` seeded random routes, build and fit each (``geometry`` ``"g2"`` or
+    ``"g1"``), and report."""
     start = time.perf_counter()
     radius = min_radius_for(vehicle, min_radius)
+    car = preset(vehicle or "passenger")
     net = RoadNetwork(path)
-    report = Report(str(path), net.lane_count, radius)
+    report = Report(str(path), net.lane_count, radius, geometry)
     for edges in random_routes(net, routes, seed):
         result = RouteResult(edges)
         try:
-            result.route = build_route(net, edges, radius, lane_tol, junction_tol, lane_change_length)
+            result.route = build_route(
+                net, edges, car, geometry, radius, lane_tol, junction_tol, lane_change_length
+            )
         except NetworkError as exc:
             result.failure = failure_reason(str(exc))
         report.results.append(result)
@@ -143,7 +161,15 @@ def route_records(report: Report) -> list[dict]:
             rec["failure"] = r.failure
         else:
             rec["segments"] = [
-                {"x": s.x, "y": s.y, "heading": s.heading, "length": s.length, "curvature": s.curvature}
+                {
+                    "kind": s.kind,
+                    "x": s.x,
+                    "y": s.y,
+                    "heading": s.heading,
+                    "length": s.length,
+                    "curvature": s.curvature,
+                    "curvature_end": s.curvature_end,
+                }
                 for s in r.fit.path.segments
             ]
             rec["flags"] = [vars(f) for f in r.fit.flags]

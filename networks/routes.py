@@ -8,7 +8,15 @@ from pathlib import Path as FsPath
 
 import numpy as np
 
-from networks.fit import DEFAULT_JUNCTION_TOLERANCE, DEFAULT_LANE_TOLERANCE, Fit, fit_polyline
+from fleet.vehicle import VehiclePreset, preset
+from networks.fit import (
+    DEFAULT_JUNCTION_TOLERANCE,
+    DEFAULT_LANE_TOLERANCE,
+    GEOMETRIES,
+    Fit,
+    Transitions,
+    fit_polyline,
+)
 from networks.sumo import DEFAULT_LANE_CHANGE_LENGTH, NetworkError, RoadNetwork, RoutePolyline
 
 
@@ -103,18 +111,28 @@ class FittedRoute:
 def build_route(
     net: RoadNetwork,
     edges: list[str],
-    min_radius: float,
+    vehicle: VehiclePreset | str = "passenger",
+    geometry: str = "g2",
+    min_radius: float | None = None,
     lane_tol: float = DEFAULT_LANE_TOLERANCE,
     junction_tol: float = DEFAULT_JUNCTION_TOLERANCE,
     lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH,
 ) -> FittedRoute:
     """Lanes, polyline and fit of one edge route; each lane's stretch mapped onto the fit.
 
-    A stretch starts where the first point of its lane projects onto the fitted
-    path (searched near the same share of the route's length).
+    The fit is ``geometry`` (``"g2"``: clothoid transitions sized for the ``vehicle``'s
+    steering rate; ``"g1"``: the thesis's lines and arcs) with curvature at most
+    ``1/min_radius`` (default the vehicle's). A stretch starts where the first point of
+    its lane projects onto the fitted path (searched near the same share of the
+    route's length).
     """
+    car = preset(vehicle) if isinstance(vehicle, str) else vehicle
+    if geometry not in GEOMETRIES:
+        raise ValueError(f"geometry {geometry!r} is unknown; choose one of {list(GEOMETRIES)}")
+    transitions = Transitions.for_vehicle(car) if geometry == "g2" else None
+    radius = car.min_radius if min_radius is None else min_radius
     poly = net.route_polyline(edges, lane_change_length)
-    fit = fit_polyline(poly.points, poly.junction, min_radius, lane_tol, junction_tol)
+    fit = fit_polyline(poly.points, poly.junction, radius, lane_tol, junction_tol, transitions=transitions)
     seg = np.hypot(*np.diff(poly.points, axis=0).T)
     station = np.concatenate([[0.0], np.cumsum(seg)])
     scale = fit.path.length / max(station[-1], 1e-9)

@@ -21,7 +21,7 @@ R_CAR = preset("passenger").min_radius
 def grid():
     net = RoadNetwork(GRID)
     routes = [
-        RouteGeometry.from_route(build_route(net, e, R_CAR), net) for e in random_routes(net, 12, seed=4)
+        RouteGeometry.from_route(build_route(net, e), net) for e in random_routes(net, 12, seed=4)
     ]
     return net, routes
 
@@ -210,7 +210,7 @@ def test_a_lane_change_waits_for_a_fast_car_on_the_target_lane():
 
     net = RoadNetwork(town())
     routes = [
-        RouteGeometry.from_route(build_route(net, e, R_CAR), net) for e in random_routes(net, 40, seed=2)
+        RouteGeometry.from_route(build_route(net, e), net) for e in random_routes(net, 40, seed=2)
     ]
     ri, j, rj, m = _lane_change_in_front_of(routes)
     changer, other = routes[ri], routes[rj]

@@ -8,7 +8,7 @@ from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path, run
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
 from fleet.localizer import GATE_1D, GATE_2D, REACQUIRE, OdometryFilter, ThesisFilter
 from fleet.path import chain, wrap_angle
-from fleet.sensors import SensorModel, Sensors
+from fleet.sensors import IMU_PRESET, SensorModel, Sensors
 
 
 def circle_truth(n, steps, dt=0.1):
@@ -95,37 +95,113 @@ HEADING_AND_LATENCY = SensorModel(
     heading_sigma=0.05,
     seed=12,
 )
+GYRO = SensorModel(
+    gps_sigma=0.05,
+    gps_rate_hz=5.0,
+    encoder_sigma=np.inf,
+    encoder_slots=16,
+    wheel_travel_sigma=0.002,
+    slip_sigma=0.02,
+    gyro_rate_hz=100.0,
+    gyro_sigma=0.01,
+    gyro_bias_sigma=0.02,
+    gyro_bias_walk=1e-3,
+    gyro_latency_s=0.1,
+    seed=13,
+)
 
 
-@pytest.mark.parametrize("model", [MODEL, HEADING_AND_LATENCY], ids=["gps-encoder", "heading-latency"])
+def reference_motion(x, d_left, d_right, kappa, yaw_rate, m, i, floors, dt):
+    """The default filter's model, from the thesis's wheel kinematics, for one agent:
+    ``(f(x), var_d, var_turn, turn)``. Works on complex states (for complex-step slopes).
+
+    The turn of the step is the inverse-variance mean of the wheels' (eq. 12, less the
+    slip state's turn per metre times the travel), the servo's (curvature times travel)
+    and, with a reading, the gyro's (rate less the bias state, times dt); the rear axle
+    moves by the chord of that arc at the mid heading (eqs. 17-20 without their
+    half-angle slip); the speed becomes d/dt; slip and bias persist.
+    """
+    count = np.pi * m.wheel_diameter[i] / m.encoder_slots[i]
+    q_wheel = 2 * count**2 / 12 + 2 * m.wheel_travel_sigma[i] ** 2
+    var_wheel = 2 * q_wheel / m.track[i] ** 2
+    d = 0.5 * (d_left + d_right)
+    var_command = (floors.steering * d) ** 2 + 1e-12
+    sources = [((d_right - d_left) / m.track[i] - x[4] * d, var_wheel), (kappa * d, var_command)]
+    if x.size > 5 and np.isfinite(yaw_rate):
+        sources.append(((yaw_rate - x[5]) * dt, (m.gyro_sigma[i] * dt) ** 2 + 1e-18))
+    info = sum(1 / var for _, var in sources)
+    turn = sum(value / var for value, var in sources) / info
+    var_d = 0.5 * (q_wheel + (m.slip_sigma[i] * d) ** 2)
+    return move(x, d, turn, dt), var_d, 1 / info, turn
+
+
+def move(x, d, turn, dt):
+    chord = d * (np.sin(turn / 2) / (turn / 2) if turn != 0 else 1.0)
+    out = x.copy()
+    out[0] = x[0] + chord * np.cos(x[2] + turn / 2)
+    out[1] = x[1] + chord * np.sin(x[2] + turn / 2)
+    out[2] = x[2] + turn
+    out[3] = d / dt
+    return out
+
+
+def complex_step(f, x, h=1e-30):
+    """Jacobian of ``f`` at ``x`` by complex steps: exact to rounding, no differences."""
+    cols = []
+    for j in range(x.size):
+        step = x.astype(complex)
+        step[j] += 1j * h
+        cols.append(np.imag(f(step)) / h)
+    return np.array(cols).T
+
+
+def reference_predict(x, P, readings, i, kappa, m, floors, dt):
+    args = (readings.d_left[i], readings.d_right[i], kappa[i])
+    yaw = readings.yaw_rate[i] if readings.yaw_rate is not None else np.nan
+    mean, var_d, var_turn, turn = reference_motion(x, *args, yaw, m, i, floors, dt)
+    F = complex_step(lambda z: reference_motion(z, *args, yaw, m, i, floors, dt)[0], x)
+    d = 0.5 * (args[0] + args[1])
+    G = complex_step(lambda u: move(x.astype(complex), u[0], u[1], dt), np.array([d, turn]))
+    Q = G @ np.diag([var_d, var_turn]) @ G.T
+    Q[np.diag_indices(4)] += (floors.position, floors.position, floors.heading, floors.speed)
+    Q[4, 4] += floors.slip_walk
+    if x.size > 5:
+        Q[5, 5] += m.gyro_bias_walk[i] ** 2 * dt
+    return mean, F, Q
+
+
+@pytest.mark.parametrize(
+    "model", [MODEL, HEADING_AND_LATENCY, GYRO], ids=["gps-encoder", "heading-latency", "gyro"]
+)
 def test_default_filter_matches_filterpy_per_agent(model):
-    """The compiled step against filterpy, agent by agent: prediction with the filter's
-    own F and Q, then the gated GPS (latency-compensated, re-acquired after REACQUIRE
-    gated fixes), encoder-position and heading updates."""
+    """The compiled step against filterpy, agent by agent: the prediction from the model
+    written here (its F and Q by complex steps), then the gated GPS (latency-compensated,
+    re-acquired after REACQUIRE gated fixes), encoder-position and heading updates."""
     model, data = recorded(model)
     n = 5
     latency = int(round(model.gps_latency_s / 0.1))
     filt = OdometryFilter(model, 0.1, latency_steps=latency)
     state = filt.initial_state(np.zeros(n), np.zeros(n), np.zeros(n))
+    assert state.x.shape[1] == (6 if model.has_gyro else 5)
     refs, history, in_a_row = [], [], [0] * n
     for i in range(n):
-        kf = KalmanFilter(dim_x=4, dim_z=2)
+        kf = KalmanFilter(dim_x=state.x.shape[1], dim_z=2)
         kf.x = state.x[i].copy()
-        kf.P = state.P[:, :, i].copy()
+        kf.P = state.P[i].copy()
         refs.append(kf)
         history.append([kf.x[:2].copy() for _ in range(latency)])
-    outliers = invalid = reacquired = 0
+    outliers = invalid = reacquired = gyro_steps = 0
     for readings, kappa, ds, _, _ in data:
-        x_pred, _, F, Q = filt.predict(state, readings.d_left, readings.d_right, kappa, jacobians=True)
         new = filt.step(state, readings, kappa, ds)
         for i, kf in enumerate(refs):
+            mean, F, Q = reference_predict(kf.x, kf.P, readings, i, kappa, model, filt.floors, 0.1)
             # filterpy's linear predict reproduces the EKF mean with B*u = f(x) - F*x.
-            Fi, Qi = F[:, :, i], Q[:, :, i]
-            kf.predict(u=np.array([1.0]), B=(x_pred[i] - Fi @ kf.x)[:, None], F=Fi, Q=Qi)
+            kf.predict(u=np.array([1.0]), B=(mean - F @ kf.x)[:, None], F=F, Q=Q)
+            gyro_steps += readings.yaw_rate is not None and np.isfinite(readings.yaw_rate[i])
             gps = np.array([readings.gps_x[i], readings.gps_y[i]])
             if latency:  # the fix is from `latency` steps ago: add the motion estimated since
                 gps = gps + (kf.x[:2] - history[i][0])
-            H = np.eye(4)[:2]
+            H = np.eye(kf.x.size)[:2]
             for z, sigma, valid, is_gps in (
                 (gps, model.gps_sigma[i], readings.gps_valid[i], True),
                 ((readings.encoder_x[i], readings.encoder_y[i]), model.encoder_sigma[i], True, False),
@@ -151,17 +227,59 @@ def test_default_filter_matches_filterpy_per_agent(model):
                 innovation = float(wrap_angle(z - kf.x[2]))
                 r = model.heading_sigma[i] ** 2
                 if innovation**2 / (kf.P[2, 2] + r) < GATE_1D:
-                    kf.update(np.array([kf.x[2] + innovation]), R=np.array([[r]]), H=np.eye(4)[2:3])
+                    kf.update(np.array([kf.x[2] + innovation]), R=np.array([[r]]), H=np.eye(kf.x.size)[2:3])
                 else:
                     outliers += 1
             history[i] = (history[i] + [kf.x[:2].copy()])[1:] if latency else history[i]
             assert np.max(np.abs(new.x[i] - kf.x)) < 1e-9
-            assert np.max(np.abs(new.P[:, :, i] - kf.P)) < 1e-9
+            assert np.max(np.abs(new.P[i] - kf.P)) < 1e-9
         state = new
-    assert outliers > 0 and outliers == int(state.rejected_outlier.sum())
+    assert outliers == int(state.rejected_outlier.sum())
     assert invalid == int(state.rejected_invalid.sum())
+    if np.any(model.gps_outlier > 0):
+        assert outliers > 0
     if model.gps_latency_s > 0:  # the jumps are large enough to gate runs of fixes
         assert reacquired > 0 and invalid > 0
+    if model.has_gyro:
+        assert gyro_steps == n * len(data)  # a 100 Hz gyro has a reading every step
+
+
+def learned(model, steps=600):
+    """Drive the circle truth for a minute; the filter's final state and the sensors'."""
+    n = 5
+    sensors = Sensors(model, np.arange(n), 0.1)
+    truth = sensors.initial_state(np.zeros(n), np.zeros(n))
+    filt = OdometryFilter(sensors.model, 0.1)
+    state = filt.initial_state(np.zeros(n), np.zeros(n), np.zeros(n))
+    for k, (x, y, h, ds, kappa) in enumerate(circle_truth(n, steps)):
+        truth, readings = sensors.read(truth, 0.1 * (k + 1), x, y, h, ds, kappa)
+        state = filt.step(state, readings, kappa, ds)
+    return state, truth
+
+
+def test_the_filter_learns_each_agents_wheel_slip():
+    """A constant slip difference between the wheels turns the wheels' heading at
+    ``(s_r - s_l)/l_t`` per metre; the GPS reveals it, and the slip state converges."""
+    model = SensorModel(
+        gps_sigma=0.05, gps_rate_hz=10.0, encoder_sigma=np.inf, encoder_slots=64, slip_sigma=0.02, seed=3
+    )
+    state, truth = learned(model)
+    slip_turn = (truth.slip[:, 1] - truth.slip[:, 0]) / model.track  # [rad/m]
+    assert np.abs(slip_turn).max() > 0.1  # a real bias: 0.1 rad/m turns a car 1 rad/s at 10 m/s
+    assert np.all(np.abs(state.x[:, 4] - slip_turn) < 0.1 * np.abs(slip_turn).max())
+
+
+def test_the_filter_learns_each_agents_gyro_bias():
+    """The gyro's bias is a state too: two minutes of driving shrink its uncertainty to a
+    third of the prior spread, and every agent's estimate lies within three posterior
+    sigmas of the bias its gyro really has."""
+    model = SensorModel(
+        gps_sigma=0.05, gps_rate_hz=10.0, encoder_sigma=np.inf, encoder_slots=64, seed=4, **IMU_PRESET
+    )
+    state, truth = learned(model, steps=1200)
+    sigma = np.sqrt(state.P[:, 5, 5])
+    assert np.all(sigma < model.gyro_bias_sigma / 3)
+    assert np.all(np.abs(state.x[:, 5] - truth.gyro_bias) < 3 * sigma)
 
 
 def test_each_agent_draws_its_own_stream_whatever_the_batch():

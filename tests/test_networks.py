@@ -72,7 +72,7 @@ def test_every_fitted_route_passes_the_independent_check(name):
     checked = 0
     for edges in random_routes(net, 40, seed=3):
         try:
-            route = build_route(net, edges, R_CAR)
+            route = build_route(net, edges)
         except NetworkError:
             continue
         check_route(route.polyline.points, route.polyline.junction, route.fit, R_CAR, route.fit.flagged)
@@ -147,7 +147,7 @@ def test_lane_changes_become_smooth_s_curves():
     for edges in random_routes(net, 200, seed=5):
         poly = net.route_polyline(edges)
         if poly.lane_changes:
-            changed = build_route(net, edges, R_CAR)
+            changed = build_route(net, edges)
             break
     assert changed is not None
     lanes = [s.lane for s in changed.stretches if not s.internal]
@@ -157,7 +157,7 @@ def test_lane_changes_become_smooth_s_curves():
 
 def test_stretches_map_lanes_and_signals_onto_the_fitted_path():
     net = RoadNetwork(BUNDLED["grid"])
-    route = build_route(net, ["A0A1", "A1A2", "A2A3"], R_CAR)
+    route = build_route(net, ["A0A1", "A1A2", "A2A3"])
     assert route.polyline.lane_changes == 0  # a blend stretch lies between two lanes
     starts = [s.start for s in route.stretches]
     assert starts[0] == 0 and np.all(np.diff(starts) >= 0) and route.stretches[-1].end == route.path.length

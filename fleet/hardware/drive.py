@@ -143,9 +143,9 @@ class Drive:
         ).broadcast(1)
         self.filter = OdometryFilter(self.sensor_model, config.dt)
         self.state = self.batch.initial_state()
-        self.loc = self.filter.initial_state(self.state.x, self.state.y, self.state.heading)
-        self.loc.P[0, 0] = self.loc.P[1, 1] = (0.5 * config.error_bound_m) ** 2  # started on a surveyed mark
-        self.loc.P[2, 2] = 0.01
+        self.loc = self.filter.initial_state(  # started on a surveyed mark
+            self.state.x, self.state.y, self.state.heading, position_sigma=0.5 * config.error_bound_m
+        )
         self.nmea = NmeaReader(config.datum, default_sigma=config.gps_sigma)
         self.encoders = EncoderReader()
         self.faults = {k: 0 for k in FAULTS}
