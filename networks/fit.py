@@ -11,7 +11,9 @@ chords, and the chords between become lines. Two curve families:
   For each vertex the fit picks, among curves that fit in the room on both chords
   and within the allowance, the fastest one (its lateral and steering-rate speed
   limits, :func:`_design`); where no full ramp fits, the ramp is shortened to what
-  does and the route is flagged ``short-ramp`` with where and by how much.
+  does (the speed profile then slows the car there); where even the vehicle's whole
+  steering rate could not follow it at the curve's speed, the route is flagged
+  ``short-ramp`` with where and by how much.
 * ``g1`` (``transitions=None``): the thesis's lines and arcs, a fillet arc per vertex;
   curvature jumps at every joint.
 
@@ -53,6 +55,7 @@ _DESIGN_RADII = 64  # radii tried per vertex, geometrically spaced
 _FAMILY_STEP = 1.04  # radius ratio between the full-ramp designs scanned for the least cut
 
 
+
 @dataclass(frozen=True)
 class Transitions:
     """How a G2 fit sizes its clothoids: the front wheel (``delta = atan(l*kappa)``) turns
@@ -71,17 +74,25 @@ class Transitions:
     steer_rate: float
     vmax: float
     amaxlat: float
+    max_steer_rate: float = 0.0  # the vehicle's own [rad/s]; 0: the design rate
 
     def __post_init__(self):
         for name in ("wheelbase", "steer_rate", "vmax", "amaxlat"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise ValueError(f"transitions {name}={value!r} must be a positive number")
+        if not self.max_steer_rate >= self.steer_rate:
+            object.__setattr__(self, "max_steer_rate", self.steer_rate)
 
     @classmethod
     def for_vehicle(cls, car, margin: float = DEFAULT_STEER_RATE_MARGIN) -> Transitions:
         """Ramps for a :class:`fleet.vehicle.VehiclePreset` at its default limits."""
-        return cls(car.wheelbase, car.max_steer_rate * margin, car.vmax, car.amaxlat)
+        return cls(car.wheelbase, car.max_steer_rate * margin, car.vmax, car.amaxlat, car.max_steer_rate)
+
+    @property
+    def share(self) -> float:
+        """The design rate's share of the vehicle's steering rate."""
+        return self.steer_rate / self.max_steer_rate
 
     def ramp_length(self, radius: float) -> float:
         """Clothoid length [m] from zero curvature to ``1/radius`` (see :func:`_ramp`)."""
@@ -147,24 +158,57 @@ def _curve(delta, radius, ramp):
 def _family(delta, min_radius, wheelbase, rate, vmax, amaxlat):
     """Over the curves with full ramps (``Ls = _ramp(R) <= R*delta``, ``R >= min_radius``):
     the least cut, the tangent length of that curve, and the least tangent length.
-    Scanned in radius steps of ``_FAMILY_STEP`` until both only grow."""
-    best_cut, reach, least_t = np.inf, 0.0, np.inf
-    radius = min_radius
+    Scanned in radius steps of ``_FAMILY_STEP`` until both only grow, then the least cut
+    refined by golden-section search between the scan's neighbours of it."""
+    best_cut, best_r, least_t = np.inf, min_radius, np.inf
+    radius, lowest = min_radius, 0.0
     growing = 0
     last_cut, last_t = np.inf, np.inf
     for _ in range(2000):
         ramp = _ramp(radius, wheelbase, rate, vmax, amaxlat)
         if ramp <= radius * delta:
+            if lowest == 0.0:  # the first feasible radius: bisect to where the ramps just fit
+                lowest = radius
+                if radius > min_radius:
+                    lo, hi = radius / _FAMILY_STEP, radius
+                    for _ in range(60):
+                        mid = 0.5 * (lo + hi)
+                        if _ramp(mid, wheelbase, rate, vmax, amaxlat) <= mid * delta:
+                            hi = mid
+                        else:
+                            lo = mid
+                    lowest = radius = hi
+                    ramp = _ramp(radius, wheelbase, rate, vmax, amaxlat)
             t, cut = _curve(delta, radius, ramp)
             if cut < best_cut:
-                best_cut, reach = cut, t
+                best_cut, best_r = cut, radius
             least_t = min(least_t, t)
             growing = growing + 1 if (cut >= last_cut and t >= last_t) else 0
             last_cut, last_t = cut, t
             if growing >= 8:
                 break
         radius *= _FAMILY_STEP
-    return best_cut, reach, least_t
+    if not math.isfinite(best_cut):
+        return best_cut, 0.0, least_t
+    lo, hi = math.log(max(best_r / _FAMILY_STEP, lowest)), math.log(best_r * _FAMILY_STEP)
+    golden = 0.5 * (math.sqrt(5.0) - 1.0)
+    for _ in range(40):
+        a, b = hi - golden * (hi - lo), lo + golden * (hi - lo)
+        ra, rb = math.exp(a), math.exp(b)
+        ca = _curve(delta, ra, _ramp(ra, wheelbase, rate, vmax, amaxlat))[1]
+        cb = _curve(delta, rb, _ramp(rb, wheelbase, rate, vmax, amaxlat))[1]
+        if ca < cb:
+            hi = b
+        else:
+            lo = a
+    radius = math.exp(0.5 * (lo + hi))
+    ramp = _ramp(radius, wheelbase, rate, vmax, amaxlat)
+    if ramp <= radius * delta:
+        t, cut = _curve(delta, radius, ramp)
+        if cut < best_cut:
+            best_cut, best_r = cut, radius
+            least_t = min(least_t, t)
+    return best_cut, _curve(delta, best_r, _ramp(best_r, wheelbase, rate, vmax, amaxlat))[0], least_t
 
 
 @kernel
@@ -177,8 +221,10 @@ def _design(delta, room, allow, min_radius, wheelbase, rate, vmax, amaxlat):
     chord). For each of ``_DESIGN_RADII`` radii from ``min_radius`` up to the largest
     that could fit, the ramp is the full one (``_ramp``, at most ``R*delta``) if that
     fits, else the longest that does (bisection: ``T`` and ``E`` grow with the ramp).
-    Curves with full ramps come first: a shortened ramp is taken only where none fits.
-    Of equally fast curves, the gentlest. Returns ``(R, Ls, T, full ramp)``.
+    Curves with full ramps come first: a shortened ramp (shorter than the wheel needs,
+    by the room or because two full ramps would turn more than the vertex) is taken
+    only where none fits. Of equally fast curves, the gentlest. Returns
+    ``(R, Ls, T, the ramp the wheel needs at R)``.
     """
     tan_half, sec_half = math.tan(0.5 * delta), 1.0 / math.cos(0.5 * delta)
     top = room / tan_half
@@ -189,9 +235,10 @@ def _design(delta, room, allow, min_radius, wheelbase, rate, vmax, amaxlat):
     best_speed, best_r, best_ramp, best_full = -1.0, min_radius, 0.0, False
     for i in range(_DESIGN_RADII):
         radius = min_radius * ratio**i
-        full = min(_ramp(radius, wheelbase, rate, vmax, amaxlat), radius * delta)
+        wanted = _ramp(radius, wheelbase, rate, vmax, amaxlat)
+        full = min(wanted, radius * delta)  # the two ramps turn at most the vertex's turn
         t, cut = _curve(delta, radius, full)
-        ramp, is_full = full, True
+        ramp, is_full = full, wanted <= radius * delta
         if t > room or cut > allow:
             if best_full:
                 continue
@@ -258,6 +305,7 @@ class Fit:
     pieces: list[tuple]  # (length, curvature) or (length, curvature_start, curvature_end)
     start: tuple[float, float, float]
     geometry: str = "g2"
+    bends: list[tuple[float, int, int]] = field(default_factory=list)  # (turn, first, last point)
     max_lane_deviation: float = 0.0
     max_junction_deviation: float = 0.0
     flags: list[Flag] = field(default_factory=list)
@@ -289,19 +337,30 @@ def point_tolerance(points, junction, lane_tol, junction_tol, margin):
     return tol
 
 
-def clean(points, tol):
-    """Drop duplicate points, noise chords and single-vertex reversals (ends are kept)."""
-    pts, t = [points[0]], [tol[0]]
-    for p, tp in zip(points[1:], tol[1:]):
-        if np.hypot(p[0] - pts[-1][0], p[1] - pts[-1][1]) > _MIN_CHORD:
-            pts.append(p)
-            t.append(tp)
+def clean(points, tol, spans=None):
+    """Drop duplicate points, noise chords and single-vertex reversals (ends are kept).
+
+    With ``spans`` (``(M, 2)`` original point indices each point stands for), also
+    returns the spans of the points kept, a dropped point's joined to its neighbour's.
+    """
+    spans = np.repeat(np.arange(len(points))[:, None], 2, axis=1) if spans is None else spans
+    keep_idx, t = [0], [tol[0]]
+    for i in range(1, len(points)):
+        prev = points[keep_idx[-1]]
+        if np.hypot(points[i][0] - prev[0], points[i][1] - prev[1]) > _MIN_CHORD:
+            keep_idx.append(i)
+            t.append(tol[i])
         else:
-            t[-1] = max(t[-1], tp)
-    if len(pts) == 1:  # everything within _MIN_CHORD: keep the two ends
-        pts.append(points[-1])
+            t[-1] = max(t[-1], tol[i])
+    span = [list(spans[i]) for i in keep_idx]
+    for k in range(1, len(keep_idx)):  # dropped points belong to the kept point before them
+        span[k - 1][1] = max(span[k - 1][1], spans[keep_idx[k] - 1][1])
+    span[-1][1] = spans[-1][1]
+    if len(keep_idx) == 1:  # everything within _MIN_CHORD: keep the two ends
+        keep_idx.append(len(points) - 1)
         t.append(tol[-1])
-    pts, t = np.asarray(pts, float), np.asarray(t, float)
+        span = [list(spans[0]), list(spans[-1])]
+    pts, t, span = np.asarray(points, float)[keep_idx], np.asarray(t, float), np.asarray(span, np.int64)
     while len(pts) > 2:
         heading = np.arctan2(*np.diff(pts, axis=0).T[::-1])
         turn = np.abs(wrap_angle(np.diff(heading)))
@@ -311,8 +370,9 @@ def clean(points, tol):
         keep = np.ones(len(pts), bool)
         keep[worst + 1] = False
         t[worst] = max(t[worst], t[worst + 1])
-        pts, t = pts[keep], t[keep]
-    return pts, t
+        span[worst, 1] = span[worst + 1, 1]
+        pts, t, span = pts[keep], t[keep], span[keep]
+    return (pts, t, span) if spans is not None else (pts, t)
 
 
 def _intersection(p0, d0, p1, d1):
@@ -345,8 +405,8 @@ def _chords(pts, length, heading, turn):
             turn[i - 1] = t - 2.0 * math.pi * np.rint(t / (2.0 * math.pi))
 
 
-def fillet(points, allowance_tol, min_radius, transitions: Transitions | None = None):
-    """Fillet chain through cleaned polyline ``points``: ``(start, pieces, flags)``.
+def fillet(points, allowance_tol, min_radius, transitions: Transitions | None = None, spans=None):
+    """Fillet chain through cleaned polyline ``points``: ``(start, pieces, flags, bends)``.
 
     ``allowance_tol`` is each point's tolerance. Each interior vertex turning by ``d``
     gets a curve whose tangent length ``T`` (how much of each chord it uses) is at least
@@ -355,16 +415,19 @@ def fillet(points, allowance_tol, min_radius, transitions: Transitions | None = 
     vertex then gets that ``T`` plus a share of each neighbouring chord's slack
     (:func:`_room`) and may cut the vertex by its tolerance plus its family's
     unavoidable cut. ``g1``: the arc of radius ``T/tan(|d|/2)`` with the largest ``T``
-    allowed; ``g2``: the fastest clothoid-arc-clothoid (:func:`_design`).
+    allowed; ``g2``: the fastest clothoid-arc-clothoid (:func:`_design`). ``bends`` are
+    the curves' ``(turn, first, last)``: the absolute turn and the span of original
+    points (``spans``, default the points' own indices) each curve stands for.
     """
     pts, tol = np.array(points, float), np.array(allowance_tol, float)
+    spans = np.repeat(np.arange(len(pts))[:, None], 2, axis=1) if spans is None else np.asarray(spans)
     if len(pts) == 2:  # a straight lane: one line
         chord = pts[1] - pts[0]
         heading = math.atan2(chord[1], chord[0])
         line = (float(max(math.hypot(*chord), 1e-9)), 0.0)
-        return (float(pts[0, 0]), float(pts[0, 1]), heading), [line], []
-    merged = _merge_short_chords(pts, tol, min_radius, transitions)
-    pts, tol, (length, heading, turn), (cut, reach), arcs = merged
+        return (float(pts[0, 0]), float(pts[0, 1]), heading), [line], [], []
+    merged = _merge_short_chords(pts, tol, spans, min_radius, transitions)
+    pts, tol, spans, (length, heading, turn), (cut, reach), arcs = merged
     t_min = np.concatenate([[0.0], reach, [0.0]])
     room = _room(length, t_min, arcs)
     allow = tol[1:-1] * _SAFETY + cut
@@ -378,21 +441,25 @@ def fillet(points, allowance_tol, min_radius, transitions: Transitions | None = 
         else:
             radius, ramp, t, full = _design(delta, room[i], allow[i], min_radius, *transitions._args)
             curves.append((t, _g2_pieces(delta, radius, ramp, sign)))
-            wanted = min(full, radius * delta)
-            if ramp < wanted * (1 - 1e-6):
+            # A ramp shorter than the design's is taken slower by the speed profile; one
+            # that even the vehicle's whole steering rate cannot follow at the curve's
+            # speed is a transition the route cannot take: flagged.
+            if ramp < full * transitions.share * (1 - 1e-9):
                 x, y = pts[i + 1]
-                flags.append(Flag("short-ramp", float(x), float(y), float(wanted - ramp)))
+                flags.append(Flag("short-ramp", float(x), float(y), float(full * transitions.share - ramp)))
     start = (float(pts[0, 0]), float(pts[0, 1]), float(heading[0]))
-    return start, _assemble(length, curves), flags
+    bends = [(abs(float(t)), int(a), int(b)) for t, (a, b) in zip(turn, spans[1:-1]) if abs(t) > _STRAIGHT]
+    return start, _assemble(length, curves), flags, bends
 
 
-def _merge_short_chords(pts, tol, min_radius, transitions):
+def _merge_short_chords(pts, tol, span, min_radius, transitions):
     """Merge neighbouring vertices whose curves do not fit on the chord between them,
     the worst chord first. A merge that only makes room for ramps (two arcs would
     fit) must keep to the tolerance there, beyond the cut the merged corner's curve
     takes back; otherwise the two curves keep their vertices and shorten their ramps.
-    Returns the points, their tolerances, ``(length, heading, turn)``, the vertices'
-    ``(cut, tangent length)`` and the chord ends' arc tangent lengths."""
+    Returns the points, their tolerances and original spans, ``(length, heading,
+    turn)``, the vertices' ``(cut, tangent length)`` and the chord ends' arc tangent
+    lengths."""
     while True:
         geometry = _geometry(pts)
         length, heading, turn = geometry
@@ -400,28 +467,32 @@ def _merge_short_chords(pts, tol, min_radius, transitions):
         t_min = np.concatenate([[0.0], reach, [0.0]])
         need = t_min[:-1] + t_min[1:]  # per chord
         arcs = np.concatenate([[0.0], min_radius * np.tan(0.5 * np.abs(turn)), [0.0]])
+        done = (pts, tol, span, geometry, (cut, reach), arcs)
         if len(pts) <= 2 or not np.any(need > length * (1 + 1e-12)):
-            return pts, tol, geometry, (cut, reach), arcs
+            return done
         must = arcs[:-1] + arcs[1:] > length * (1 + 1e-12)  # not even two arcs fit
         merged = None
         for j in np.argsort(-(need - length)):
             if need[j] <= length[j] * (1 + 1e-12):
                 break
             j = int(j)
-            candidate = _merge(pts, tol, j, turn, heading)
+            candidate = _merge(pts, tol, j, turn, heading, span)
             if not must[j]:
                 limit = _SAFETY * min(tol[j], tol[j + 1])
                 moved = _merge_deviation(pts, j, candidate[0])
                 if moved > limit:
-                    corner = _geometry(candidate[0][max(j - 1, 0) : j + 3])[2]
+                    # The vertex that takes the merged turn: j itself, or the one inward
+                    # of a dropped end vertex.
+                    k = 1 if j == 0 else (len(pts) - 3 if j == len(pts) - 2 else j)
+                    corner = _geometry(candidate[0][k - 1 : k + 2])[2]
                     took_back = np.max(unavoidable_cuts(corner, min_radius, transitions)[0], initial=0.0)
                     if moved > limit + took_back:
                         continue
             merged = candidate
             break
         if merged is None:
-            return pts, tol, geometry, (cut, reach), arcs
-        pts, tol = merged
+            return done
+        pts, tol, span = merged
 
 
 def _assemble(length, curves):
@@ -485,8 +556,9 @@ def _g2_pieces(delta, radius, ramp, sign):
     return pieces
 
 
-def _merge(pts, tol, j, turn, heading):
-    """Merge vertices ``j`` and ``j+1`` (chord ``j`` too short for both arcs)."""
+def _merge(pts, tol, j, turn, heading, span):
+    """Merge vertices ``j`` and ``j+1`` (chord ``j`` too short for both curves): the
+    points, their tolerances and the original point spans they stand for."""
     n = len(pts)
     if j == 0 or j == n - 2:  # a chord at an end: drop its interior vertex
         drop = 1 if j == 0 else n - 2
@@ -495,7 +567,12 @@ def _merge(pts, tol, j, turn, heading):
         neighbour = 0 if j == 0 else n - 1
         tol = tol.copy()
         tol[neighbour] = max(tol[neighbour], tol[drop])
-        return pts[keep], tol[keep]
+        span = span.copy()
+        # The dropped vertex's turn goes to the next vertex inward.
+        inward = drop + 1 if j == 0 else drop - 1
+        if 0 < inward < n - 1:
+            span[inward] = (min(span[inward, 0], span[drop, 0]), max(span[inward, 1], span[drop, 1]))
+        return pts[keep], tol[keep], span[keep]
     a, b = pts[j], pts[j + 1]
     merged = None
     if np.sign(turn[j - 1]) == np.sign(turn[j]) and abs(turn[j - 1] + turn[j]) < math.radians(175):
@@ -508,7 +585,8 @@ def _merge(pts, tol, j, turn, heading):
         merged = 0.5 * (a + b)
     new = np.vstack([pts[:j], merged[None, :], pts[j + 2 :]])
     new_tol = np.concatenate([tol[:j], [max(tol[j], tol[j + 1])], tol[j + 2 :]])
-    return new, new_tol
+    new_span = np.vstack([span[:j], [[span[j, 0], span[j + 1, 1]]], span[j + 2 :]])
+    return new, new_tol, new_span
 
 
 def _merge_deviation(pts, j, merged) -> float:
@@ -523,18 +601,24 @@ def _stretch_distance(a, b):
     """The larger of the two one-way distances between two short polylines [m]: the
     farthest vertex of either from the other (a polyline's farthest point from another
     is one of its vertices)."""
+    return max(_one_way(a, b), _one_way(b, a))
+
+
+@kernel
+def _one_way(points, line):
+    """The farthest of ``points`` from the polyline ``line`` [m]."""
     worst = 0.0
-    for first, second in ((a, b), (b, a)):
-        for p in range(first.shape[0]):
-            best = np.inf
-            for q in range(second.shape[0] - 1):
-                ax, ay = second[q, 0], second[q, 1]
-                bx, by = second[q + 1, 0] - ax, second[q + 1, 1] - ay
-                px, py = first[p, 0] - ax, first[p, 1] - ay
-                span = bx * bx + by * by
-                u = min(max((px * bx + py * by) / span, 0.0), 1.0) if span > 0 else 0.0
-                best = min(best, math.hypot(px - u * bx, py - u * by))
-            worst = max(worst, best)
+    for p in range(points.shape[0]):
+        best = np.inf
+        for q in range(max(line.shape[0] - 1, 1)):
+            ax, ay = line[q, 0], line[q, 1]
+            end = min(q + 1, line.shape[0] - 1)
+            bx, by = line[end, 0] - ax, line[end, 1] - ay
+            px, py = points[p, 0] - ax, points[p, 1] - ay
+            span = bx * bx + by * by
+            u = min(max((px * bx + py * by) / span, 0.0), 1.0) if span > 0 else 0.0
+            best = min(best, math.hypot(px - u * bx, py - u * by))
+        worst = max(worst, best)
     return worst
 
 
@@ -562,15 +646,16 @@ def fit_polyline(
         raise ValueError("a polyline needs at least two finite points")
     junction = np.zeros(len(points), bool) if junction is None else np.asarray(junction, bool)
     tol = point_tolerance(points, junction, lane_tol, junction_tol, junction_margin)
-    pts, ptol = clean(points, tol)
-    start, pieces, flags = fillet(pts, ptol, min_radius, transitions)
-    fit = Fit(chain(*start, pieces), pieces, start, "g1" if transitions is None else "g2", flags=flags)
+    pts, ptol, spans = clean(points, tol, spans=np.repeat(np.arange(len(points))[:, None], 2, axis=1))
+    start, pieces, flags, bends = fillet(pts, ptol, min_radius, transitions, spans)
+    geometry = "g1" if transitions is None else "g2"
+    fit = Fit(chain(*start, pieces), pieces, start, geometry, flags=flags, bends=bends)
     if measure:
         measure_fit(fit, points, tol, min_radius, lane_tol, transitions=transitions)
     return fit
 
 
-def allowances(points, tol, min_radius, transitions: Transitions | None = None):
+def allowances(points, tol, min_radius, transitions: Transitions | None = None, bends=None):
     """Allowance at each original point: its tolerance plus the unavoidable cut nearby.
 
     A bend turning by ``d`` is cut by at least its curve family's least cut
@@ -580,10 +665,11 @@ def allowances(points, tol, min_radius, transitions: Transitions | None = None):
 
     ``g1``: a bend is the signed turn of the vertices within ``min_radius`` of a vertex:
     a junction drawn as four chords of 2 m turning 22 degrees each is one 90-degree
-    bend for a car, not four gentle ones. ``g2``: clothoid curves reach further, so a
-    bend is a run of same-direction vertices each closer to the last than the two
-    curves' least tangent lengths (:func:`_bends`), which is what the fit merges into
-    one curve; its allowance spans the run and its tangent length either side.
+    bend for a car, not four gentle ones. ``g2``: clothoid curves reach further, and a
+    bend is what the fit takes as one curve, ``bends`` (``(turn, first, last)``: its
+    turn and the original points it stands for); its allowance spans those points
+    and its tangent length either side. Without ``bends``, the fit's grouping of the
+    polyline is worked out here.
     Returns ``(allowance, turn)`` with each vertex's own absolute turn.
     """
     chords = np.diff(points, axis=0)
@@ -600,39 +686,21 @@ def allowances(points, tol, min_radius, transitions: Transitions | None = None):
         corner = np.where(np.abs(signed) > 0, np.maximum(corner, np.abs(signed)), 0.0)
         cut, reach, _ = unavoidable_cuts(np.minimum(corner, math.radians(178.0)), min_radius, None)
         first = last = np.arange(len(points))
+        allow = tol + cut
     else:
-        first, last, corner = _bends(signed, station, min_radius, transitions)
+        if bends is None:
+            tol_pts = np.asarray(tol, float)
+            spans = np.repeat(np.arange(len(points))[:, None], 2, axis=1)
+            pts, ptol, spans = clean(np.asarray(points, float), tol_pts, spans=spans)
+            bends = fillet(pts, ptol, min_radius, transitions, spans)[3]
+        bends = np.asarray(bends, float).reshape(-1, 3)
+        corner, first, last = bends[:, 0], bends[:, 1].astype(np.int64), bends[:, 2].astype(np.int64)
         cut, reach, _ = unavoidable_cuts(np.minimum(corner, math.radians(178.0)), min_radius, transitions)
-    allow = tol + cut
+        allow = np.array(tol, float)
     for j in np.flatnonzero(cut > 1e-3):
         a, b = np.searchsorted(station, [station[first[j]] - reach[j], station[last[j]] + reach[j]])
         allow[a:b] = np.maximum(allow[a:b], tol[a:b] + cut[j])
     return allow, np.abs(signed)
-
-
-def _bends(signed, station, min_radius, transitions):
-    """Runs of same-direction vertices that a G2 fit takes as one curve: the next vertex
-    joins a run while the chord to it is shorter than the least tangent lengths of the
-    run's turn and its own. Returns, per vertex, its run's first and last vertex and
-    the run's absolute turn (0 at straight vertices)."""
-    n = signed.size
-    first, last, corner = np.arange(n), np.arange(n), np.zeros(n)
-    _, _, least = unavoidable_cuts(signed, min_radius, transitions)
-    j = 1
-    while j < n - 1:
-        if abs(signed[j]) <= _STRAIGHT:
-            j += 1
-            continue
-        end, total = j, signed[j]
-        while end + 1 < n - 1 and signed[end + 1] * total > 0:
-            _, _, run = unavoidable_cuts([total], min_radius, transitions)
-            if station[end + 1] - station[end] >= run[0] + least[end + 1]:
-                break
-            end += 1
-            total += signed[end]
-        first[j : end + 1], last[j : end + 1], corner[j : end + 1] = j, end, abs(total)
-        j = end + 1
-    return first, last, corner
 
 
 def polyline_distance(points, queries, stations=None, query_stations=None, window=20.0, chunk=1024):
@@ -678,7 +746,8 @@ def measure_fit(
 
     A sample counts as in a junction where its tolerance exceeds ``lane_tol``.
     """
-    allow, turn = allowances(points, tol, min_radius, transitions)
+    bends = fit.bends if fit.geometry == "g2" else None
+    allow, turn = allowances(points, tol, min_radius, transitions, bends)
     seg = np.hypot(*np.diff(points, axis=0).T)
     station = np.concatenate([[0.0], np.cumsum(seg)])
     total = station[-1]
