@@ -47,3 +47,36 @@ def test_a_diverged_agent_shows_nan_and_the_others_are_untouched():
     assert np.isnan(m.max_abs_cross_track[1])
     assert m.max_abs_cross_track[0] == 0.3 and m.max_abs_cross_track[2] == 0.2
     assert m.histogram[1, -1] == 1  # the NaN step counts as beyond the last edge
+
+
+def test_every_metric_of_a_real_step_moves():
+    """Each per-agent metric, driven above zero by a run of the follower itself (not by
+    synthetic numbers). The bound counter would stay at zero if the step did not hand
+    the agents' error bound to the metrics (it once did not)."""
+    from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path
+    from fleet.agent import AgentBatch, Controller, simulate
+
+    path = appendix_c_path()
+    # The thesis's loop overshoots vmax and takes the curve above amaxlat (§5).
+    thesis = AgentBatch([path], [0], APPENDIX_C.params(1), Controller.thesis(APPENDIX_C.dt))
+    state, _ = simulate(thesis, thesis.initial_state(), 30.0)
+    m = state.metrics
+    assert m.speed_violations[0] > 0 and m.peak_speed[0] > APPENDIX_C.vmax
+    assert m.lateral_violations[0] > 0 and m.peak_lateral_accel[0] > APPENDIX_C.amaxlat
+    assert m.peak_longitudinal_accel[0] > 0 and m.steps[0] > 0
+    # Both planners accelerate and brake at amaxlon at most (the step floors any cap there).
+    assert m.longitudinal_violations[0] == 0
+    # Started 0.2 m off the path with a 5 cm bound: the steps beyond it count.
+    params = APPENDIX_C.params(2, error_bound=[0.05, np.inf])
+    batch = AgentBatch([path, path], [0, 1], params, Controller(dt=APPENDIX_C.dt))
+    state, _ = simulate(batch, batch.initial_state(lateral_offset=0.2), 30.0)
+    m = state.metrics
+    assert m.bound_violations[0] > 0 and m.bound_violations[1] == 0
+    assert m.max_abs_cross_track[0] >= 0.2 and m.sum_sq_cross_track[0] > 0
+    # With sensors the estimate is off the truth.
+    noisy = AgentBatch(
+        [path], [0], APPENDIX_C.params(1), Controller(dt=APPENDIX_C.dt),
+        sensors=NOISE_CASES["gps4hz"], localizer="default",
+    )  # fmt: skip
+    state, _ = simulate(noisy, noisy.initial_state(), 30.0)
+    assert state.metrics.max_estimate_error[0] > 0.01 and state.metrics.sum_sq_estimate_error[0] > 0
