@@ -161,8 +161,8 @@ NOISE_CASES = {
     "fig20": _truck_sensors(gps_sigma=1.0, gps_rate_hz=10.0, encoder_sigma=0.02),
     "fig21": _truck_sensors(gps_sigma=1.0, gps_rate_hz=10.0, encoder_sigma=0.20),
     # §7: the receivers of §6.2 as the only position source; the encoders give odometry.
-    "gps4hz": _truck_sensors(encoder_sigma=np.inf, **GPS_PRESETS["1m-4hz"]),
-    "gps10hz": _truck_sensors(encoder_sigma=np.inf, **GPS_PRESETS["2cm-10hz"]),
+    "gps4hz": _truck_sensors(encoder_sigma=np.inf, **GPS_PRESETS["gps1m4hz"]),
+    "gps10hz": _truck_sensors(encoder_sigma=np.inf, **GPS_PRESETS["gps10hz"]),
 }
 
 

@@ -126,10 +126,13 @@ class SensorModel:
         return np.pi * self.wheel_diameter / self.encoder_slots
 
 
-#: The two receivers of §6.2: the one used (1 m, 4 Hz) and the one wanted (0.02 m, 10 Hz).
+#: GPS receivers by name. ``gps1m4hz`` and ``gps10hz`` are the two of §6.2: the one the
+#: thesis used (1 m, 4 Hz) and the one it wanted (0.02 m, 10 Hz), an RTK receiver, also
+#: named ``rtk``.
 GPS_PRESETS = {
-    "1m-4hz": {"gps_sigma": 1.0, "gps_rate_hz": 4.0},
-    "2cm-10hz": {"gps_sigma": 0.02, "gps_rate_hz": 10.0},
+    "gps1m4hz": {"gps_sigma": 1.0, "gps_rate_hz": 4.0},
+    "gps10hz": {"gps_sigma": 0.02, "gps_rate_hz": 10.0},
+    "rtk": {"gps_sigma": 0.02, "gps_rate_hz": 10.0},
 }
 #: A MEMS yaw-rate gyro (automotive ESC grade): 100 Hz, 0.005 rad/s noise, a bias of
 #: 0.002 rad/s (about 0.1 deg/s) walking at 1e-4 rad/s per root second.
@@ -139,6 +142,33 @@ IMU_PRESET = {
     "gyro_bias_sigma": 0.002,
     "gyro_bias_walk": 1e-4,
 }
+#: Wheel slip every vehicle's encoders see: each wheel's own fraction, 1 % spread.
+DEFAULT_SLIP = 0.01
+#: Localization grades: ``truth`` (no sensors), a receiver, optionally ``+imu``.
+GRADES = ("truth", *GPS_PRESETS, *(f"{name}+imu" for name in GPS_PRESETS))
+
+
+def localization(grade: str, vehicle, seed: int = 0) -> SensorModel | None:
+    """The sensors of a localization grade on a vehicle (a :class:`fleet.vehicle.VehiclePreset`):
+    its receiver, its own wheel encoders (slots, wheel, track) with :data:`DEFAULT_SLIP`,
+    no encoder position channel (real encoders give odometry), and with ``+imu`` the
+    :data:`IMU_PRESET` gyro. ``None`` for ``truth``: the follower steers on its true pose.
+    """
+    if grade not in GRADES:
+        raise ValueError(f"localization grade {grade!r} is unknown; choose one of {list(GRADES)}")
+    if grade == "truth":
+        return None
+    receiver, _, extra = grade.partition("+")
+    return SensorModel(
+        **GPS_PRESETS[receiver],
+        **(IMU_PRESET if extra == "imu" else {}),
+        encoder_sigma=np.inf,
+        encoder_slots=vehicle.encoder_slots,
+        wheel_diameter=vehicle.wheel_diameter,
+        track=vehicle.track,
+        slip_sigma=DEFAULT_SLIP,
+        seed=seed,
+    )
 
 
 @dataclass(frozen=True)

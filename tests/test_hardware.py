@@ -4,6 +4,7 @@ import time
 
 import numpy as np
 import pandas as pd
+import pytest
 
 from fleet.hardware.drive import example_config
 from fleet.hardware.encoders import EncoderReader, encoder_line
@@ -29,6 +30,27 @@ def test_hil_drives_the_appendix_c_path_within_the_error_bound(tmp_path):
 
     assert len(load(tmp_path)) == len(log)  # the analysis loads a drive like a run
     assert log["s"].iloc[-1] > 23.0
+
+
+def test_a_truck_with_a_gyro_fuses_it_over_the_serial_line():
+    """``gyro = "imu"``: GYR lines on the encoder port reach the filter's bias state."""
+    from dataclasses import replace
+
+    from fleet.hardware.drive import Drive
+
+    config = replace(example_config(), gyro="imu")
+    seen = {}
+
+    def watch(drive: Drive, truck):
+        seen["bias"] = float(drive.loc.x[0, 5])
+        seen["truck"] = truck.gyro_bias
+
+    summary, truck = run_hil(config, time_scale=2.0, max_time=40.0, during=watch)
+    assert summary["completed"] and set(summary["faults"]) <= {"overrun"}, summary
+    assert summary["max_cross_track_m"] <= config.error_bound_m
+    assert seen["bias"] != 0.0  # the gyro's turn entered the prediction, its bias the state
+    with pytest.raises(ValueError, match="gyro = 'imus' is unknown"):
+        Drive(replace(config, gyro="imus"), None, None, None)
 
 
 def test_pulling_the_gps_gives_neutral_within_50_ms():

@@ -31,12 +31,14 @@ from fleet.hardware.nmea import NmeaReader
 from fleet.hardware.servos import EscCalibration, SteeringCalibration, rate_limit
 from fleet.localizer import OdometryFilter
 from fleet.path import Path, chain
-from fleet.sensors import Readings, SensorModel
+from fleet.sensors import DEFAULT_SLIP, IMU_PRESET, Readings, SensorModel
 from fleet.steering import design_gains
 from fleet.vehicle import VehiclePreset, preset
 
 log = logging.getLogger("pathfleet.drive")
 
+#: Gyros a truck may carry, by the name a drive config gives (``gyro = "imu"``).
+GYROS = {"": {}, "imu": IMU_PRESET}
 FAULTS = ("gps-stale", "gps-lost", "no-encoder-ticks", "estimate-uncertain", "overrun", "exception", "signal")
 
 
@@ -68,6 +70,7 @@ class DriveConfig:
     servo_port: str = ""
     servo_backend: str = "maestro"
     encoder_backend: str = "serial"  # or "pigpio": GPIO edges on the truck's computer
+    gyro: str = ""  # "imu": a yaw-rate gyro on the encoder port (GYR lines), fused with its bias
 
 
 def example_config() -> DriveConfig:
@@ -132,6 +135,8 @@ class Drive:
             design_speed=config.vmax,
         )
         self.batch = AgentBatch([config.path], [0], params, Controller(dt=config.dt))
+        if config.gyro not in GYROS:
+            raise ValueError(f"drive config: gyro = {config.gyro!r} is unknown; use one of {sorted(GYROS)}")
         self.sensor_model = SensorModel(
             gps_sigma=config.gps_sigma,
             gps_rate_hz=config.gps_rate_hz,
@@ -139,7 +144,8 @@ class Drive:
             encoder_slots=car.encoder_slots,
             wheel_diameter=car.wheel_diameter,
             track=car.track,
-            slip_sigma=0.01,
+            slip_sigma=DEFAULT_SLIP,
+            **GYROS[config.gyro],
         ).broadcast(1)
         self.filter = OdometryFilter(self.sensor_model, config.dt)
         self.state = self.batch.initial_state()
@@ -153,6 +159,7 @@ class Drive:
         self.last_fix_t = 0.0
         self.last_counts = None
         self.last_tick_t = 0.0
+        self.throttle_since = math.inf  # when the throttle last opened [s]
         self.steer_us = config.steering.neutral
         self.throttle_us = config.esc.neutral_us
         self.integral = 0.0
@@ -219,6 +226,7 @@ class Drive:
             np.array([np.nan]),
             np.array([np.nan]),
             np.array([np.nan]),
+            np.array([self.encoders.take_yaw_rate()]),
         )
         self.loc = self.filter.step(self.loc, readings, np.array([self.curvature]))
         self.speed = 0.7 * self.speed + 0.3 * 0.5 * (d_left + d_right) / dt  # smoothed wheel speed
@@ -246,7 +254,12 @@ class Drive:
         if math.sqrt(float(self.loc.position_variance[0])) > cfg.error_bound_m:
             faults.append("estimate-uncertain")
         throttling = self.throttle_us > cfg.esc.neutral_us + 30.0
-        if throttling and self.t - self.last_tick_t > cfg.no_tick_s:
+        if not throttling:
+            self.throttle_since = math.inf
+        elif self.throttle_since == math.inf:
+            self.throttle_since = self.t
+        # No tick for no_tick_s of throttling (the wheels may rest before the throttle opens).
+        if throttling and self.t - max(self.last_tick_t, self.throttle_since) > cfg.no_tick_s:
             faults.append("no-encoder-ticks")
 
         end = self.batch.end_station[0]

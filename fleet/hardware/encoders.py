@@ -1,14 +1,16 @@
-"""Wheel encoder counts streamed by a microcontroller over serial.
+"""Wheel encoder counts (and a gyro's yaw rate) streamed by a microcontroller over serial.
 
 Two backends. A microcontroller streams, one line per sample, ASCII:
 ``ENC <left> <right>\\n`` with cumulative counts of the rear wheels' slotted encoders
-(Appendix D: 4 slots per revolution); malformed lines are counted and dropped. Or
+(Appendix D: 4 slots per revolution) and, if it carries a yaw-rate gyro,
+``GYR <rad/s>\\n``; malformed lines are counted and dropped. Or
 :class:`PigpioEncoders` counts the photomicrosensors' edges on GPIO pins itself
 through pigpio callbacks (the tests drive it through a thin fake of pigpio).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 
@@ -16,11 +18,17 @@ def encoder_line(left: int, right: int) -> bytes:
     return f"ENC {int(left)} {int(right)}\n".encode()
 
 
+def gyro_line(yaw_rate: float) -> bytes:
+    return f"GYR {yaw_rate:.6f}\n".encode()
+
+
 @dataclass
 class EncoderReader:
     counts: tuple[int, int] | None = None
     stats: dict = field(default_factory=lambda: {"lines": 0, "bad": 0})
     _buffer: bytes = b""
+    _yaw_sum: float = 0.0
+    _yaw_n: int = 0
 
     def feed(self, data: bytes) -> tuple[int, int] | None:
         """The latest cumulative counts after ``data``, or the previous ones."""
@@ -32,12 +40,26 @@ class EncoderReader:
             parts = raw.strip().split()
             self.stats["lines"] += 1
             try:
-                if len(parts) != 3 or parts[0] != b"ENC":
+                if len(parts) == 3 and parts[0] == b"ENC":
+                    self.counts = (int(parts[1]), int(parts[2]))
+                elif len(parts) == 2 and parts[0] == b"GYR":
+                    rate = float(parts[1])
+                    if not math.isfinite(rate):
+                        raise ValueError(raw)
+                    self._yaw_sum, self._yaw_n = self._yaw_sum + rate, self._yaw_n + 1
+                else:
                     raise ValueError(raw)
-                self.counts = (int(parts[1]), int(parts[2]))
             except ValueError:
                 self.stats["bad"] += 1
         return self.counts
+
+    def take_yaw_rate(self) -> float:
+        """The mean yaw rate [rad/s] of the gyro lines since the last call, or NaN."""
+        if not self._yaw_n:
+            return math.nan
+        rate = self._yaw_sum / self._yaw_n
+        self._yaw_sum, self._yaw_n = 0.0, 0
+        return rate
 
 
 class PigpioEncoders:

@@ -16,10 +16,11 @@ import tty
 
 import numpy as np
 
-from fleet.hardware.encoders import encoder_line
+from fleet.hardware.encoders import encoder_line, gyro_line
 from fleet.hardware.nmea import sentences
 from fleet.hardware.servos import STEERING, THROTTLE, MaestroDecoder
 from fleet.path import PackedPaths
+from fleet.sensors import IMU_PRESET
 from fleet.vehicle import bicycle_step, wheel_speeds_from_curvature
 
 
@@ -56,6 +57,7 @@ class SimulatedTruck(threading.Thread):
         self.neutral_at = None  # wall time of the first neutral command after a pull or a fault
         self.watch_from = None
         self.encoders_frozen = False  # tests: a broken encoder wire
+        self.gyro_bias = float(self.rng.normal(0.0, IMU_PRESET["gyro_bias_sigma"]))  # [rad/s], if it has one
         self._halt = threading.Event()
         self.car = car
 
@@ -101,6 +103,7 @@ class SimulatedTruck(threading.Thread):
         gps_every = 1.0 / cfg.gps_rate_hz
         next_gps, next_enc = 0.0, 0.0
         count_length = math.pi * car.wheel_diameter / car.encoder_slots
+        yaw_sum, gyro_bias = 0.0, self.gyro_bias
         start = time.monotonic()
         while not self._halt.is_set():
             self._read_commands()
@@ -144,13 +147,17 @@ class SimulatedTruck(threading.Thread):
                     os.write(self.gps[0], msg)
                 except OSError:
                     pass
+            yaw_sum += ds * float(curvature[0])
             if self.t >= next_enc and not self.encoders_frozen:
                 next_enc += 0.02
+                line = encoder_line(self.travel[0] // count_length, self.travel[1] // count_length)
+                if cfg.gyro:  # the mean yaw rate since the last line, biased and noisy
+                    gyro = IMU_PRESET
+                    rate = yaw_sum / 0.02 + gyro_bias + self.rng.normal(0.0, gyro["gyro_sigma"])
+                    line += gyro_line(rate)
+                yaw_sum = 0.0
                 try:
-                    os.write(
-                        self.enc[0],
-                        encoder_line(self.travel[0] // count_length, self.travel[1] // count_length),
-                    )
+                    os.write(self.enc[0], line)
                 except OSError:
                     pass
             sleep = start + self.t / self.time_scale - time.monotonic()
