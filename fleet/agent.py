@@ -96,7 +96,8 @@ class AgentParams:
         v_start, v_end [m/s]: route start and end speeds.
         friction_circle: the default planner shares braking and cornering grip.
         lateral_margin: share of ``amaxlat`` the default planner leaves unused in
-            curves, so that steering corrections have grip to work with.
+            curves, so that steering corrections have grip to work with (default the
+            vehicle preset's).
         steer_rate_margin: share of ``max_steer_rate`` the default planner may use to
             follow the path's curvature on clothoids (the rest is the feedback terms');
             in (0, 1], default :data:`fleet.speed.DEFAULT_STEER_RATE_MARGIN`.
@@ -145,7 +146,7 @@ class AgentParams:
         v_start=0.0,
         v_end=0.0,
         friction_circle=False,
-        lateral_margin=0.05,
+        lateral_margin=None,
         steer_rate_margin=speed.DEFAULT_STEER_RATE_MARGIN,
         curvature_bias=0.0,
         error_bound=np.inf,
@@ -168,7 +169,7 @@ class AgentParams:
             v_start=v_start,
             v_end=v_end,
             friction_circle=friction_circle,
-            lateral_margin=lateral_margin,
+            lateral_margin=car.lateral_margin if lateral_margin is None else lateral_margin,
             steer_rate_margin=steer_rate_margin,
             curvature_bias=curvature_bias,
             error_bound=error_bound,
