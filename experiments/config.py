@@ -1,15 +1,16 @@
-"""Experiment files (TOML): what to sweep, validated with errors that name file, key and value.
+"""Experiment files (TOML): what to sweep, validated in full before any work.
 
 ```toml
 name = "tradeoff"
 network = "../networks/data/curvy.net.xml"   # relative to this file
+geometry = "g2"     # or "g1", the thesis's lines and arcs
 error_bound_m = 0.5
 seed = 7
 replicates = 1
 max_time_s = 300
 dt = 0.1
 
-[routes]            # a count and a seed, or file = "x.rou.xml"
+[routes]            # a count and a seed, or file = "x.rou.xml" (on_error, allow_turnarounds)
 count = 30
 seed = 1
 
@@ -21,49 +22,151 @@ interactions = true   # false: independent agents (a controller study)
 
 [agent]             # defaults for every run
 vmax = 13.9
-amaxlat = 3.0
-amaxlon = 3.0
 Mp = 0.1            # gains from (Mp, ts), or Kpath and Kheading
 ts = 2.0
 
 [grid]              # every combination is one run
 planner = ["time-optimal", "thesis"]
 design = [{ Mp = 0.1, ts = 2.0 }, { Mp = 0.4, ts = 1.0 }]
-gps_sigma = [0.02, 1.0]
+localization = ["rtk", "gps1m4hz"]
 ```
+
+The rules live in pydantic models (:class:`ExperimentFile`): every table and key known
+(a typo gets "did you mean"), integers whole, numbers finite and in range, sizes
+bounded. Then the files are parsed (the network, a route file's vehicles and edges)
+and the memory a run needs is checked against this machine. Any failure is one
+:class:`ConfigError` line naming the file, the key, the value and what is allowed.
 """
 
 from __future__ import annotations
 
 import itertools
+import os
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Annotated, Literal
 
-#: Parameters a run may set, with their checks.
-AGENT_KEYS = {
-    "vmax": "positive",
-    "amaxlat": "positive",
-    "amaxlon": "positive",
-    "Kpath": "positive",
-    "Kheading": "non-negative",
-    "Mp": "fraction",
-    "ts": "positive",
-    "planner": ("time-optimal", "thesis"),
-    "localizer": ("truth", "thesis", "default"),
-    "gps_sigma": "non-negative",
-    "gps_rate_hz": "positive",
-    "encoder_sigma": "non-negative",
-    "agents": "count",
-    "lateral_margin": "share",
-    "steer_rate_margin": "portion",
-    "geometry": ("g2", "g1"),
-}
-GRID_KEYS = set(AGENT_KEYS) | {"design"}
+from pydantic import Field, ValidationError, model_validator
+
+from fleet.sensors import GRADES
+from fleet.validation import (
+    Flag,
+    InputError,
+    Number,
+    Positive,
+    Strict,
+    Whole,
+    did_you_mean,
+    error_line,
+    known_keys,
+    say,
+)
+from fleet.vehicle import PRESETS
+from networks.fit import GEOMETRIES
+
+#: The most agents one run may have: beyond this no machine here holds the fleet.
+MAX_AGENTS = 2_000_000
+#: The most random routes one experiment may draw.
+MAX_ROUTES = 100_000
+#: Memory one agent's state and step take, with margin [bytes] (measured: about 1.5 kB).
+BYTES_PER_AGENT = 4096
 
 
-class ConfigError(ValueError):
+class ConfigError(InputError):
     """A bad experiment file: names the file, the key, the value and what is allowed."""
+
+
+Grade = Literal[GRADES]
+Vehicle = Literal[tuple(PRESETS)]
+
+
+class AgentSettings(Strict):
+    """What one run sets for its agents; every key may also be swept in ``[grid]``."""
+
+    vmax: Positive | None = None
+    amaxlat: Positive | None = None
+    amaxlon: Positive | None = None
+    Kpath: Positive | None = None
+    Kheading: Number(ge=0) | None = None
+    Mp: Number(gt=0, lt=1) | None = None
+    ts: Positive | None = None
+    planner: Literal["time-optimal", "thesis"] | None = None
+    localizer: Literal["truth", "thesis", "default"] | None = None
+    localization: Grade | None = None
+    gps_sigma: Number(ge=0) | None = None
+    gps_rate_hz: Positive | None = None
+    encoder_sigma: Number(ge=0) | None = None
+    lateral_margin: Number(ge=0, lt=1) | None = None
+    steer_rate_margin: Number(gt=0, le=1) | None = None
+    speed_scale: Number(gt=0, le=1) | None = None
+    geometry: Literal[GEOMETRIES] | None = None
+    agents: Whole(1, MAX_AGENTS) | None = None
+
+
+class GainDesign(Strict):
+    """One entry of ``grid.design``: gains from an overshoot and a settling time (§3.3),
+    or given directly."""
+
+    Mp: Number(gt=0, lt=1) | None = None
+    ts: Positive | None = None
+    Kpath: Positive | None = None
+    Kheading: Number(ge=0) | None = None
+
+    @model_validator(mode="after")
+    def _one_way(self):
+        if (self.Mp is None) != (self.ts is None):
+            raise ValueError("give Mp and ts together (an overshoot needs a settling time)")
+        if (self.Mp is None) == (self.Kpath is None):
+            raise ValueError("give either Mp and ts or Kpath (and Kheading)")
+        return self
+
+
+class Routes(Strict):
+    count: Whole(1, MAX_ROUTES) | None = None
+    seed: Whole(0, 2**63 - 1) = 0
+    file: str | Annotated[list[str], Field(min_length=1, max_length=64)] | None = None
+    on_error: Literal["skip", "fail"] = "skip"
+    allow_turnarounds: Flag = False
+
+    @model_validator(mode="after")
+    def _one_source(self):
+        if self.count is not None and self.file is not None:
+            raise ValueError("give a count (random routes) or a file, not both")
+        if self.file is None and self.count is None:
+            self.count = 20
+        return self
+
+
+class Fleet(Strict):
+    agents: Whole(1, MAX_AGENTS) = 100
+    depart_every_s: Number(ge=0, le=3600) = 0.2
+    vehicle: Vehicle = "passenger"
+    interactions: Flag = True
+
+
+class Report(Strict):
+    bounds: Annotated[list[Positive], Field(min_length=1, max_length=64)] = [0.1, 0.2, 0.5, 1.0]
+    quantile: Number(gt=0, lt=1) = 0.95
+
+
+class ExperimentFile(Strict):
+    """The whole file. ``grid`` is checked key by key against :class:`AgentSettings`."""
+
+    name: str | None = None
+    kind: Literal["fleet", "highway-peer"] = "fleet"
+    network: str | None = None
+    geometry: Literal[GEOMETRIES] = "g2"
+    error_bound_m: Positive = 0.5
+    seed: Whole(0, 2**63 - 1) = 0
+    replicates: Whole(1, 1000) = 1
+    max_time_s: Number(gt=0, le=7 * 86400) = 300.0
+    dt: Number(gt=0, le=10) = 0.1
+    routes: Routes = Routes()
+    fleet: Fleet = Fleet()
+    agent: AgentSettings = AgentSettings()
+    grid: dict[str, Annotated[list, Field(min_length=1, max_length=1000)]] = {}
+    report: Report = Report()
 
 
 @dataclass
@@ -84,6 +187,8 @@ class Experiment:
     grid: dict
     raw: dict = field(repr=False, default_factory=dict)
     kind: str = "fleet"
+    geometry: str = "g2"
+    report: dict = field(default_factory=dict)
 
     def points(self) -> list[dict]:
         """Every grid combination times every replicate, each a dict of settings."""
@@ -105,33 +210,87 @@ class Experiment:
         return out
 
 
-def _fail(file, key, value, allowed):
-    raise ConfigError(f"{file}: {key} = {value!r}: {allowed}")
+def _known_keys() -> dict:
+    tables = {"": ExperimentFile, "routes": Routes, "fleet": Fleet, "agent": AgentSettings, "report": Report}
+    return known_keys(tables)
 
 
-def _check(file, key, value, rule):
-    if isinstance(rule, tuple):
-        if value not in rule:
-            _fail(file, key, value, f"must be one of {list(rule)}")
-        return
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        _fail(file, key, value, "must be a number")
-    if rule == "positive" and not value > 0:
-        _fail(file, key, value, "must be positive")
-    if rule == "non-negative" and not value >= 0:
-        _fail(file, key, value, "must be zero or positive")
-    if rule == "fraction" and not 0 < value < 1:
-        _fail(file, key, value, "must lie strictly between 0 and 1 (0.1 for 10 % overshoot)")
-    if rule == "share" and not 0 <= value < 1:
-        _fail(file, key, value, "must lie in [0, 1)")
-    if rule == "portion" and not 0 < value <= 1:
-        _fail(file, key, value, "must lie in (0, 1]")
-    if rule == "count" and not (int(value) == value and value >= 1):
-        _fail(file, key, value, "must be a whole number of at least 1")
+def parse(file: Path, raw: dict) -> ExperimentFile:
+    """The file's contents against the rules, or the first broken rule as a ConfigError."""
+    known = _known_keys()
+    for table in ("routes", "fleet", "agent", "grid", "report"):
+        if table in raw and not isinstance(raw[table], dict):
+            raise ConfigError(f"{file}: {table} = {say(raw[table])}: must be a table ([{table}])")
+    try:
+        parsed = ExperimentFile.model_validate(raw)
+    except ValidationError as exc:
+        raise ConfigError(error_line(file, exc.errors()[0], known)) from None
+    for key, values in parsed.grid.items():
+        if key == "design":
+            for i, value in enumerate(values):
+                if not isinstance(value, dict):
+                    raise ConfigError(
+                        f"{file}: grid.design[{i}] = {say(value)}: must be a table of Mp and ts"
+                    )
+                try:
+                    GainDesign.model_validate(value)
+                except ValidationError as exc:
+                    err = exc.errors()[0]
+                    err = {**err, "loc": ("grid", f"design[{i}]", *err["loc"])}
+                    choices = {f"grid.design[{i}]": list(GainDesign.model_fields)}
+                    raise ConfigError(error_line(file, err, choices)) from None
+            continue
+        if key not in AgentSettings.model_fields:
+            raise ConfigError(
+                f"{file}: grid.{key} = {say(values)}: cannot be swept; "
+                + did_you_mean(key, [*AgentSettings.model_fields, "design"])
+            )
+        for i, value in enumerate(values):
+            try:
+                AgentSettings.model_validate({key: value})
+            except ValidationError as exc:
+                err = {**exc.errors()[0], "loc": ("grid", f"{key}[{i}]")}
+                raise ConfigError(error_line(file, err, known)) from None
+    return parsed
 
 
-def load_experiment(path) -> Experiment:
-    """Read and validate an experiment file."""
+def _check_gains(file, parsed: ExperimentFile) -> None:
+    agent, grid = parsed.agent, parsed.grid
+    if (agent.Mp is None) != (agent.ts is None) and not ({"Mp", "ts", "design"} & set(grid)):
+        given = "Mp" if agent.Mp is not None else "ts"
+        raise ConfigError(
+            f"{file}: agent.{given}: give Mp and ts together (an overshoot needs a settling time)"
+        )
+    swept = bool({"design", "Mp", "Kpath"} & set(grid))
+    has_gains = agent.Mp is not None or agent.Kpath is not None or swept
+    if parsed.kind == "fleet" and not has_gains:
+        raise ConfigError(f"{file}: agent: give gains: Mp and ts, or Kpath and Kheading (or grid.design)")
+
+
+def _available_memory() -> int:
+    """Bytes this machine can still give [B] (MemAvailable, else the physical memory)."""
+    try:
+        for line in Path("/proc/meminfo").read_text().splitlines():
+            if line.startswith("MemAvailable:"):
+                return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+
+
+def check_memory(file, agents: int, where: str) -> None:
+    """Refuse a run whose agents would not fit in this machine's memory."""
+    need, have = agents * BYTES_PER_AGENT, _available_memory()
+    if need > have:
+        raise ConfigError(
+            f"{file}: {where} = {agents:,}: needs about {need / 2**30:.1f} GiB for the agents' state, "
+            f"this machine has {have / 2**30:.1f} GiB free; run fewer agents"
+        )
+
+
+def load_experiment(path, check_files: bool = True) -> Experiment:
+    """Read and validate an experiment file; with ``check_files`` also parse the network and
+    a route file now, so that a bad edge fails before any run starts."""
     file = Path(path)
     if not file.is_file():
         raise ConfigError(f"{file}: no such experiment file")
@@ -139,94 +298,67 @@ def load_experiment(path) -> Experiment:
         raw = tomllib.loads(file.read_text())
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{file}: not valid TOML ({exc})") from None
-    known = {
-        "name",
-        "network",
-        "error_bound_m",
-        "seed",
-        "replicates",
-        "max_time_s",
-        "dt",
-        "routes",
-        "fleet",
-        "agent",
-        "grid",
-        "kind",
-        "laps",
-    }
-    for key in raw:
-        if key not in known:
-            _fail(file, key, raw[key], f"is not a known key; use one of {sorted(known)}")
-    kind = raw.get("kind", "fleet")
-    if kind not in ("fleet", "highway-peer"):
-        _fail(file, "kind", kind, "must be 'fleet' or 'highway-peer'")
-    network = raw.get("network", "")
-    net_path = (file.parent / network).resolve() if network else Path()
-    if kind == "fleet":
-        if not network:
-            _fail(file, "network", network, "give the path of a SUMO .net.xml (relative to this file)")
+    except UnicodeDecodeError:
+        raise ConfigError(f"{file}: not a text file; an experiment is TOML") from None
+    parsed = parse(file, raw)
+    _check_gains(file, parsed)
+    net_path = (file.parent / parsed.network).resolve() if parsed.network else Path()
+    routes = parsed.routes.model_dump(exclude_none=True)
+    if parsed.kind == "fleet":
+        if not parsed.network:
+            raise ConfigError(f"{file}: network: give the path of a SUMO .net.xml (relative to this file)")
         if not net_path.is_file():
-            _fail(file, "network", network, f"no such file {net_path}")
-    for key, rule in (
-        ("error_bound_m", "positive"),
-        ("max_time_s", "positive"),
-        ("dt", "positive"),
-        ("replicates", "count"),
-        ("seed", "non-negative"),
-    ):
-        if key in raw:
-            _check(file, key, raw[key], rule)
-    agent = raw.get("agent", {})
-    for key, value in agent.items():
-        if key not in AGENT_KEYS:
-            _fail(file, f"agent.{key}", value, f"is not a run parameter; use one of {sorted(AGENT_KEYS)}")
-        _check(file, f"agent.{key}", value, AGENT_KEYS[key])
-    grid = raw.get("grid", {})
-    for key, values in grid.items():
-        if key not in GRID_KEYS:
-            _fail(file, f"grid.{key}", values, f"cannot be swept; use one of {sorted(GRID_KEYS)}")
-        if not isinstance(values, list) or not values:
-            _fail(file, f"grid.{key}", values, "must be a non-empty list of values")
-        for v in values:
-            if key == "design":
-                if not isinstance(v, dict) or not set(v) <= {"Mp", "ts", "Kpath", "Kheading"} or not v:
-                    _fail(
-                        file, "grid.design", v, "each entry is a table of Mp and ts (or Kpath and Kheading)"
-                    )
-                for k2, v2 in v.items():
-                    _check(file, f"grid.design.{k2}", v2, AGENT_KEYS[k2])
-            else:
-                _check(file, f"grid.{key}", v, AGENT_KEYS[key])
-    routes = raw.get("routes", {"count": 20, "seed": 0})
-    if "file" in routes:
-        routes = {**routes, "file": str((file.parent / routes["file"]).resolve())}
-    elif "count" in routes:
-        _check(file, "routes.count", routes["count"], "count")
-    fleet = raw.get("fleet", {})
-    if "agents" in fleet:
-        _check(file, "fleet.agents", fleet["agents"], "count")
-    if "interactions" in fleet and not isinstance(fleet["interactions"], bool):
-        _fail(file, "fleet.interactions", fleet["interactions"], "must be true or false")
-    if "depart_every_s" in fleet:
-        _check(file, "fleet.depart_every_s", fleet["depart_every_s"], "non-negative")
-    has_gains = (
-        any(k in agent for k in ("Mp", "Kpath")) or "design" in grid or "Mp" in grid or "Kpath" in grid
-    )
-    if not has_gains:
-        _fail(file, "agent", agent, "give gains: Mp and ts, or Kpath and Kheading")
+            raise ConfigError(f"{file}: network = {parsed.network!r}: no such file {net_path}")
+        if parsed.routes.file is not None:
+            routes["file"] = _route_files(file, parsed.routes.file)
+        if check_files:
+            _check_files(file, net_path, parsed, routes.get("file"))
+    fleet = parsed.fleet.model_dump()
+    agent = parsed.agent.model_dump(exclude_none=True)
+    most = max([fleet["agents"], agent.get("agents", 0), *parsed.grid.get("agents", [])])
+    check_memory(file, int(most), "fleet.agents" if most == fleet["agents"] else "agents")
     return Experiment(
         file=file,
-        name=raw.get("name", file.stem),
+        name=parsed.name or file.stem,
         network=net_path,
-        error_bound_m=float(raw.get("error_bound_m", 0.5)),
-        seed=int(raw.get("seed", 0)),
-        replicates=int(raw.get("replicates", 1)),
-        max_time_s=float(raw.get("max_time_s", 300.0)),
-        dt=float(raw.get("dt", 0.1)),
+        error_bound_m=parsed.error_bound_m,
+        seed=parsed.seed,
+        replicates=parsed.replicates,
+        max_time_s=parsed.max_time_s,
+        dt=parsed.dt,
         routes=routes,
         fleet=fleet,
         agent=agent,
-        grid=grid,
+        grid={k: list(v) for k, v in parsed.grid.items()},
         raw=raw,
-        kind=kind,
+        kind=parsed.kind,
+        geometry=parsed.geometry,
+        report=parsed.report.model_dump(),
     )
+
+
+def _route_files(file: Path, given: str | list[str]) -> list[str]:
+    """``routes.file`` (one path or a list, relative to the experiment) as absolute paths."""
+    paths = []
+    for name in [given] if isinstance(given, str) else given:
+        path = (file.parent / name).resolve()
+        if not path.is_file():
+            raise ConfigError(f"{file}: routes.file = {name!r}: no such file {path}")
+        paths.append(str(path))
+    return paths
+
+
+def _check_files(file, net_path: Path, parsed: ExperimentFile, route_files: list[str] | None) -> None:
+    """Parse the network and route files now: their errors name the file and element."""
+    from networks.route_files import read_route_file
+    from networks.sumo import NetworkError, RoadNetwork
+
+    try:
+        net = RoadNetwork(net_path, allow_turnarounds=parsed.routes.allow_turnarounds)
+        if route_files is not None:
+            read_route_file(net, route_files, parsed.routes.on_error, parsed.routes.seed)
+    except NetworkError as exc:
+        raise ConfigError(f"{file}: {exc}") from None
+
+
+__all__ = ["ConfigError", "Experiment", "ExperimentFile", "load_experiment"]

@@ -1,10 +1,16 @@
 """Run an experiment: every grid point as a fleet run, one parquet file each, resumable.
 
-Each run point gets a stable id (a hash of its settings) and a seed derived from the
-experiment seed and that id, so the same file gives the same runs, bit for bit, on
-local processes or on Dask. A run's parquet file is written to a temporary name and
-renamed, so a file that exists is complete; rerunning skips those. A run that fails
-writes ``<id>.error.json`` and the sweep goes on.
+A run's id hashes the whole resolved experiment that makes its rows: the network's and
+a route file's contents, the routes, fleet, vehicle, ``dt``, ``max_time_s``, seeds,
+geometry, every agent setting of the point, and the results version of this code.
+Its seed derives from the experiment seed and that id, so the same file gives the
+same runs, bit for bit, on local processes or on Dask. A run's parquet file is
+written to a temporary name and renamed, so a file that exists is complete;
+rerunning skips those. The folder's ``manifest.json`` is written once; a folder that
+holds another experiment's runs is refused, naming what differs. A run that fails
+writes ``<id>.error.json``, its reason reaches the console, and the others land.
+SIGINT and SIGTERM stop the sweep cleanly: completed runs stay, no partial file is
+left, and the command that resumes is printed.
 """
 
 from __future__ import annotations
@@ -13,9 +19,11 @@ import hashlib
 import json
 import os
 import platform
+import signal
 import subprocess
 import time
 import traceback
+from collections import Counter
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from functools import lru_cache
 from importlib import metadata
@@ -23,14 +31,50 @@ from pathlib import Path
 
 import numpy as np
 
-from experiments.config import Experiment
+from experiments.config import ConfigError, Experiment
 
 RUNS = "runs"
+#: Bumped whenever a change to the code changes the rows a run gives.
+RESULTS_VERSION = 2
 
 
-def run_id(point: dict) -> str:
-    """A stable id for a run point: 12 hex digits of the hash of its settings."""
-    blob = json.dumps(point, sort_keys=True, default=float)
+class Interrupted(BaseException):
+    """SIGINT or SIGTERM during a sweep; ``code`` is the exit status (130 or 143). A
+    BaseException, like KeyboardInterrupt, so that a run's failure guard lets it through."""
+
+    def __init__(self, signum: int):
+        super().__init__(signal.Signals(signum).name)
+        self.code = 128 + signum
+
+
+def file_digest(path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def identity(exp: Experiment) -> dict:
+    """Everything besides a point's own settings that decides its rows, normalized."""
+    routes = dict(exp.routes)
+    if "file" in routes:
+        routes["file_sha256"] = [file_digest(f) for f in routes["file"]]
+        routes["file"] = [Path(f).name for f in routes["file"]]
+    return {
+        "network": exp.network.name,
+        "network_sha256": file_digest(exp.network),
+        "routes": routes,
+        "fleet": exp.fleet,
+        "geometry": exp.geometry,
+        "dt": exp.dt,
+        "max_time_s": exp.max_time_s,
+        "seed": exp.seed,
+        "error_bound_m": exp.error_bound_m,
+        "results_version": RESULTS_VERSION,
+        "pathfleet": _version("pathfleet"),
+    }
+
+
+def run_id(point: dict, ident: dict | None = None) -> str:
+    """A stable id for a run point of an experiment: 12 hex digits of the hash of both."""
+    blob = json.dumps({"experiment": ident or {}, "point": point}, sort_keys=True, default=float)
     return hashlib.sha256(blob.encode()).hexdigest()[:12]
 
 
@@ -38,115 +82,194 @@ def run_seed(experiment_seed: int, rid: str) -> int:
     return int(hashlib.sha256(f"{experiment_seed}:{rid}".encode()).hexdigest()[:8], 16)
 
 
+def _version(pkg):
+    try:
+        return metadata.version(pkg)
+    except metadata.PackageNotFoundError:
+        return None
+
+
+# ----------------------------------------------------------------------------- routes
+
+
 @lru_cache(maxsize=8)
-def _network_routes(network: str, routes_key: str, vehicle: str, geometry: str = "g2"):
-    """Fitted routes of a network, cached per worker process."""
+def _route_set(network: str, routes_key: str, vehicle: str, geometry: str):
+    """The routes of an experiment, fitted, cached per worker process: ``(geometries,
+    demands, skipped, signals)``. ``demands`` are a route file's vehicles as
+    ``(id, route index, depart, vtype attributes)`` (``None`` for random routes);
+    ``skipped`` names the trips that could not be routed or fitted, and why. A route
+    shared by many trips is fitted once."""
     from fleet.fleet import RouteGeometry, SignalPlan
     from fleet.vehicle import preset
-    from networks.routes import build_route, random_routes, read_route_file
+    from networks.route_files import read_route_file
+    from networks.routes import build_route, random_routes
     from networks.sumo import NetworkError, RoadNetwork
 
     spec = json.loads(routes_key)
-    net = RoadNetwork(network)
+    net = RoadNetwork(network, allow_turnarounds=spec.get("allow_turnarounds", False))
     car = preset(vehicle)
-    edge_routes = (
-        read_route_file(net, spec["file"])
-        if "file" in spec
-        else random_routes(net, int(spec.get("count", 20)), int(spec.get("seed", 0)))
-    )
-    geometries = []
+    if "file" not in spec:
+        edge_routes, demands, skipped = random_routes(net, spec["count"], spec["seed"]), None, []
+    else:
+        route_file = read_route_file(net, spec["file"], spec.get("on_error", "skip"), spec["seed"])
+        edge_routes, demands, skipped = route_file.routes, route_file.demands, list(route_file.skipped)
+    geometries, index, failed = [], {}, {}
     for edges in edge_routes:
         try:
-            geometries.append(RouteGeometry.from_route(build_route(net, edges, car, geometry), net))
-        except NetworkError:
-            continue  # reported by `pathfleet net inspect`; the sweep uses the routes that fit
-    return geometries, SignalPlan.from_network(net.net)
+            geometry_of = RouteGeometry.from_route(build_route(net, list(edges), car, geometry), net)
+        except NetworkError as exc:
+            failed[tuple(edges)] = str(exc).split(": ", 1)[-1]
+            continue
+        index[tuple(edges)] = len(geometries)
+        geometries.append(geometry_of)
+    if demands is not None:
+        if failed and spec.get("on_error") == "fail":
+            edges, why = next(iter(failed.items()))
+            raise NetworkError(f"{spec['file']}: route {' '.join(edges)} cannot be fitted: {why}")
+        route_file_vtypes = route_file.vtypes
+        kept = []
+        for d in demands:
+            if d.edges in index:
+                kept.append((d.id, index[d.edges], d.depart, route_file_vtypes.get(d.vtype, {})))
+            else:
+                skipped.append((d.id, failed[d.edges]))
+        demands = kept
+    if not geometries:
+        raise NetworkError(f"{network}: none of the routes could be fitted ({len(skipped)} skipped)")
+    return geometries, demands, skipped, SignalPlan.from_network(net.net)
 
 
-def run_point(exp_dict: dict, point: dict):
-    """One fleet run: returns a pandas DataFrame, one row per agent, config columns included."""
+# ----------------------------------------------------------------------------- one run
+
+
+def _gains(point: dict, car, vmax: float):
+    """``(Kpath, Kheading, design speed)``: given, or designed from ``(Mp, ts)`` at ``vmax``
+    (§3.3) and then scheduled with speed."""
+    from fleet.steering import design_gains
+
+    if "Kpath" in point:
+        return float(point["Kpath"]), float(point.get("Kheading", 0.0)), 0.0
+    k_path, k_heading = design_gains(float(point["Mp"]), float(point["ts"]), car.mass, vmax)
+    return k_path, k_heading, vmax
+
+
+def _sensors(point: dict, car, seed: int):
+    """``(SensorModel or None, localizer name)``: a localization grade, or the separate keys."""
+    from fleet.sensors import DEFAULT_SLIP, SensorModel, localization
+
+    if "localization" in point:
+        model = localization(point["localization"], car, seed)
+        return model, (None if model is None else point.get("localizer", "default"))
+    localizer = point.get("localizer", "default")
+    if localizer == "truth":
+        return None, None
+    model = SensorModel(
+        gps_sigma=float(point.get("gps_sigma", 1.0)),
+        gps_rate_hz=float(point.get("gps_rate_hz", 4.0)),
+        encoder_sigma=float(point.get("encoder_sigma", np.inf)),
+        encoder_slots=car.encoder_slots,
+        wheel_diameter=car.wheel_diameter,
+        track=car.track,
+        slip_sigma=DEFAULT_SLIP,
+        seed=seed,
+    )
+    return model, localizer
+
+
+def _agents(exp: dict, point: dict, routes, demands, seed: int, car):
+    """Each agent's route, departure, speed limit and body: a route file's vehicles (its
+    departures, its vTypes' ``maxSpeed``, ``length`` and ``width``), or ``agents`` agents on
+    random routes departing ``depart_every_s`` apart."""
+    vmax = float(point.get("vmax", car.vmax))
+    if demands is None:
+        n = int(point["agents"])
+        route_of = np.random.default_rng(seed).integers(0, len(routes), n)
+        depart = np.arange(n) * float(exp["fleet"]["depart_every_s"])
+        return route_of, depart, np.full(n, vmax), car.length, car.width, [str(i) for i in range(n)]
+    if exp["agents_given"]:
+        demands = demands[: int(point["agents"])]
+    vtype = [d[3] for d in demands]
+    cap = np.array([float(v.get("maxSpeed", np.inf)) for v in vtype])
+    length = np.array([float(v.get("length", car.length)) for v in vtype])
+    width = np.array([float(v.get("width", car.width)) for v in vtype])
+    route_of = np.array([d[1] for d in demands], dtype=np.int64)
+    depart = np.array([d[2] for d in demands])
+    depart -= depart.min()  # a scenario's clock (often hours past midnight) from its first departure
+    return route_of, depart, np.minimum(vmax, cap), length, width, [d[0] for d in demands]
+
+
+def run_point(exp: dict, point: dict):
+    """One fleet run: ``(run id, DataFrame)``, one row per agent, the settings as columns."""
     import pandas as pd
 
     from fleet.agent import AgentParams, Controller
     from fleet.fleet import Fleet
-    from fleet.sensors import SensorModel
-    from fleet.steering import design_gains
     from fleet.vehicle import preset
 
-    rid = run_id(point)
-    seed = run_seed(exp_dict["seed"], rid)
-    vehicle = exp_dict["fleet"].get("vehicle", "passenger")
-    car = preset(vehicle)
-    geometry = point.get("geometry", "g2")
-    routes, signals = _network_routes(
-        exp_dict["network"], json.dumps(exp_dict["routes"], sort_keys=True), vehicle, geometry
+    rid = run_id(point, exp["identity"])
+    seed = run_seed(exp["seed"], rid)
+    car = preset(exp["fleet"]["vehicle"])
+    geometry = point.get("geometry", exp["geometry"])
+    routes, demands, _, signals = _route_set(
+        exp["network"], json.dumps(exp["routes"], sort_keys=True), car.name, geometry
     )
-    n = int(point["agents"])
-    vmax = float(point.get("vmax", 13.9))
-    if "Kpath" in point:
-        k_path, k_heading = float(point["Kpath"]), float(point.get("Kheading", 0.0))
-        design_speed = 0.0
-    else:  # designed at vmax, the heading gain scheduled with speed
-        k_path, k_heading = design_gains(float(point["Mp"]), float(point["ts"]), car.mass, vmax)
-        design_speed = vmax
+    route_of, depart, vmax, length, width, names = _agents(exp, point, routes, demands, seed, car)
+    k_path, k_heading, design_speed = _gains(point, car, float(point.get("vmax", car.vmax)))
     params = AgentParams.broadcast(
-        n,
+        route_of.size,
         vmax=vmax,
-        amaxlat=float(point.get("amaxlat", 3.0)),
-        amaxlon=float(point.get("amaxlon", 3.0)),
+        amaxlat=float(point.get("amaxlat", car.amaxlat)),
+        amaxlon=float(point.get("amaxlon", car.amaxlon)),
         k_path=k_path,
         k_heading=k_heading,
         vehicle_preset=car,
-        error_bound=exp_dict["error_bound_m"],
+        error_bound=exp["error_bound_m"],
         design_speed=design_speed,
-        **{key: float(point[key]) for key in ("lateral_margin", "steer_rate_margin") if key in point},
+        **{k: float(point[k]) for k in ("lateral_margin", "steer_rate_margin", "speed_scale") if k in point},
     )
     planner = point.get("planner", "time-optimal")
-    controller = (
-        Controller(dt=exp_dict["dt"])
-        if planner == "time-optimal"
-        else Controller(dt=exp_dict["dt"], planner="thesis")
-    )
-    localizer = point.get("localizer", "default")
-    sensors = None
-    if localizer != "truth":
-        sensors = SensorModel(
-            gps_sigma=float(point.get("gps_sigma", 1.0)),
-            gps_rate_hz=float(point.get("gps_rate_hz", 4.0)),
-            encoder_sigma=float(point.get("encoder_sigma", np.inf)),
-            encoder_slots=car.encoder_slots,
-            wheel_diameter=car.wheel_diameter,
-            track=car.track,
-            slip_sigma=0.01,
-            seed=seed,
-        )
-    rng = np.random.default_rng(seed)
-    route_of = rng.integers(0, len(routes), n)
-    depart = np.arange(n) * float(exp_dict["fleet"].get("depart_every_s", 0.2))
+    controller = Controller(dt=exp["dt"], planner=planner)
+    sensors, localizer = _sensors(point, car, seed)
     fleet = Fleet(
-        routes,
-        route_of,
-        params,
-        controller,
-        depart=depart,
-        signals=signals,
-        length=car.length,
-        width=car.width,
-        sensors=sensors,
-        localizer=None if localizer == "truth" else localizer,
-        interactions=bool(exp_dict["fleet"].get("interactions", True)),
-    )
+        routes, route_of, params, controller, depart=depart, signals=signals, length=length,
+        width=width, sensors=sensors, localizer=localizer, interactions=exp["fleet"]["interactions"],
+    )  # fmt: skip
     start = time.perf_counter()
-    result = fleet.run(exp_dict["max_time_s"])
+    result = fleet.run(exp["max_time_s"])
     df = pd.DataFrame(result.columns)
+    df["vehicle_id"] = names
     for key, value in sorted(point.items()):
         df[key] = value
     df["Kpath"], df["Kheading"] = k_path, k_heading
-    df["planner"], df["localizer"] = planner, localizer
+    df["planner"], df["localizer"] = planner, localizer or "truth"
+    df["geometry"] = geometry
     df["run_id"], df["seed"] = rid, seed
     df["run_seconds"] = time.perf_counter() - start
     df["collision_events"] = result.collision_events
     return rid, df
+
+
+def _reason(exc: BaseException) -> str:
+    """A failure's reason in one line: its kind and its message's first line."""
+    text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+    return f"{type(exc).__name__}: {text}"[:200]
+
+
+def _guarded(exp: dict, point: dict):
+    """Run a point; on failure return ``(id, (reason, traceback))`` instead of raising."""
+    try:
+        return run_point(exp, point)
+    except Exception as exc:  # one failed run must not lose the others
+        return run_id(point, exp["identity"]), (_reason(exc), traceback.format_exc())
+
+
+def _worker_init():
+    # Workers leave interrupts to the sweep, which stops them.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+# ----------------------------------------------------------------------------- the folder
 
 
 def _write_run(out: Path, rid: str, df) -> None:
@@ -157,31 +280,23 @@ def _write_run(out: Path, rid: str, df) -> None:
     os.replace(tmp, runs / f"{rid}.parquet")  # atomic: a file that exists is complete
 
 
-def _write_error(out: Path, rid: str, point: dict, error: str) -> None:
+def _write_error(out: Path, rid: str, point: dict, reason: str, trace: str) -> None:
     runs = out / RUNS
     runs.mkdir(parents=True, exist_ok=True)
     (runs / f"{rid}.error.json").write_text(
-        json.dumps({"run_id": rid, "point": point, "error": error}, indent=2)
+        json.dumps({"run_id": rid, "point": point, "reason": reason, "error": trace}, indent=2)
     )
 
 
-def _guarded(exp_dict, point):
-    """Run a point; on failure return the traceback instead of raising."""
+def _clean_partial(out: Path) -> None:
+    """Remove temporary files a killed sweep left behind."""
+    for tmp in (out / RUNS).glob(".*.tmp") if (out / RUNS).is_dir() else ():
+        tmp.unlink(missing_ok=True)
+
+
+def _git_revision():
     try:
-        return run_point(exp_dict, point)
-    except Exception:  # one failed run must not lose the others
-        return run_id(point), traceback.format_exc()
-
-
-def manifest(exp: Experiment, points: list[dict]) -> dict:
-    def version(pkg):
-        try:
-            return metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            return None
-
-    try:
-        rev = (
+        return (
             subprocess.run(
                 ["git", "rev-parse", "HEAD"],
                 capture_output=True,
@@ -192,22 +307,82 @@ def manifest(exp: Experiment, points: list[dict]) -> dict:
             or None
         )
     except OSError:
-        rev = None
+        return None
+
+
+def manifest(exp: Experiment, points: list[dict], ident: dict, skipped) -> dict:
     return {
         "experiment": str(exp.file),
+        "identity": ident,
         "config": exp.raw,
+        "points": sorted(json.dumps(p, sort_keys=True, default=float) for p in points),
         "seed": exp.seed,
-        "runs": [{"run_id": run_id(p), "seed": run_seed(exp.seed, run_id(p)), "point": p} for p in points],
+        "runs": [
+            {"run_id": run_id(p, ident), "seed": run_seed(exp.seed, run_id(p, ident)), "point": p}
+            for p in points
+        ],
+        "skipped": [{"vehicle": vid, "reason": why} for vid, why in skipped],
         "packages": {
-            p: version(p)
+            p: _version(p)
             for p in ("pathfleet", "numpy", "pandas", "pyarrow", "sumolib", "filterpy", "dask", "distributed")
         },
         "python": platform.python_version(),
-        "git_revision": rev,
+        "git_revision": _git_revision(),
     }
 
 
-def exp_as_dict(exp: Experiment) -> dict:
+def _differences(old: dict, new: dict, prefix: str = "") -> list[str]:
+    keys = []
+    for key in sorted(set(old) | set(new)):
+        a, b = old.get(key), new.get(key)
+        name = f"{prefix}{key}"
+        if isinstance(a, dict) and isinstance(b, dict):
+            keys += _differences(a, b, name + ".")
+        elif a != b:
+            keys.append(name)
+    return keys
+
+
+def claim_folder(out: Path, exp: Experiment, points, ident: dict, skipped, force_new: bool) -> None:
+    """Write the manifest of a new folder; check an existing one holds this experiment.
+
+    A folder whose manifest describes another experiment is refused (a
+    :class:`ConfigError` naming the differing keys), or with ``force_new`` moved aside
+    to ``replaced-<time>/`` first: nothing is overwritten or lost.
+    """
+    path = out / "manifest.json"
+    fresh = manifest(exp, points, ident, skipped)
+    if path.exists():
+        try:
+            old = json.loads(path.read_text())
+        except (OSError, json.JSONDecodeError):
+            old = {}
+        same = {"identity": old.get("identity"), "points": old.get("points")}
+        differ = _differences(same, {"identity": ident, "points": fresh["points"]})
+        differ = [d.replace("points", "grid/agent settings") for d in differ]
+        if not differ:
+            return
+        if not force_new:
+            raise ConfigError(
+                f"{out}: holds the runs of another experiment (differs in {', '.join(differ[:6])}); "
+                "give a new --out folder, or --force-new to move them aside"
+            )
+        aside = out / f"replaced-{time.strftime('%Y%m%d-%H%M%S')}"
+        aside.mkdir()
+        for item in (path, out / RUNS):
+            if item.exists():
+                item.rename(aside / item.name)
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = out / ".manifest.json.tmp"
+    tmp.write_text(json.dumps(fresh, indent=2, default=str))
+    os.replace(tmp, path)
+
+
+# ----------------------------------------------------------------------------- the sweep
+
+
+def exp_as_dict(exp: Experiment, ident: dict) -> dict:
+    raw_fleet = exp.raw.get("fleet", {}) if isinstance(exp.raw.get("fleet"), dict) else {}
     return {
         "network": str(exp.network),
         "routes": exp.routes,
@@ -216,6 +391,9 @@ def exp_as_dict(exp: Experiment) -> dict:
         "dt": exp.dt,
         "max_time_s": exp.max_time_s,
         "error_bound_m": exp.error_bound_m,
+        "geometry": exp.geometry,
+        "identity": ident,
+        "agents_given": "agents" in raw_fleet or "agents" in exp.agent or "agents" in exp.grid,
     }
 
 
@@ -226,74 +404,107 @@ def run_experiment(
     scheduler: str | None = None,
     dask_local: int | None = None,
     progress: bool = True,
+    force_new: bool = False,
+    say=print,
 ) -> dict:
-    """Run every point not yet done; returns counts ``{"done", "skipped", "failed"}``."""
+    """Run every point not yet done; returns ``{"done", "skipped", "failed", "reasons",
+    "trips_skipped"}`` (``reasons``: failures counted by reason). Raises
+    :class:`Interrupted` on SIGINT or SIGTERM, after the completed runs are saved."""
     out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     points = exp.points()
-    (out / "manifest.json").write_text(json.dumps(manifest(exp, points), indent=2, default=str))
+    ident = identity(exp)
+    exp_dict = exp_as_dict(exp, ident)
+    skipped = []
+    if exp.kind == "fleet":
+        geometry = exp.geometry
+        key = json.dumps(exp.routes, sort_keys=True)
+        skipped = _route_set(str(exp.network), key, exp.fleet["vehicle"], geometry)[2]
+    claim_folder(out, exp, points, ident, skipped, force_new)
+    _clean_partial(out)
+    if skipped:
+        names = ", ".join(vid for vid, _ in skipped[:5]) + (" ..." if len(skipped) > 5 else "")
+        say(f"{exp.name}: {len(skipped)} trips skipped, as SUMO would ({names}); see manifest.json")
     done_ids = {p.stem for p in (out / RUNS).glob("*.parquet")} if (out / RUNS).is_dir() else set()
-    todo = [p for p in points if run_id(p) not in done_ids]
-    counts = {"done": 0, "skipped": len(points) - len(todo), "failed": 0}
-    exp_dict = exp_as_dict(exp)
+    todo = [p for p in points if run_id(p, ident) not in done_ids]
+    counts = {"done": 0, "skipped": len(points) - len(todo), "failed": 0, "reasons": Counter()}
+    counts["trips_skipped"] = len(skipped)
     bar = _progress(len(todo), progress, exp.name)
 
     def settle(rid, outcome, point):
-        if isinstance(outcome, str):
-            _write_error(out, rid, point, outcome)
+        if isinstance(outcome, tuple):
+            reason, trace = outcome
+            _write_error(out, rid, point, reason, trace)
             counts["failed"] += 1
+            counts["reasons"][reason] += 1
+            (bar.write if hasattr(bar, "write") else say)(f"run {rid} failed: {reason}")
         else:
             _write_run(out, rid, outcome)
-            stale = out / RUNS / f"{rid}.error.json"
-            if stale.exists():
-                stale.unlink()
+            (out / RUNS / f"{rid}.error.json").unlink(missing_ok=True)
             counts["done"] += 1
         bar.update(1)
 
+    previous = {}
+
+    def interrupt(signum, _frame):
+        raise Interrupted(signum)
+
+    try:
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            previous[sig] = signal.signal(sig, interrupt)
+    except ValueError:  # not the main thread: the caller handles signals
+        previous = {}
+    try:
+        _execute(exp_dict, todo, settle, workers, scheduler, dask_local)
+    except (Interrupted, KeyboardInterrupt) as exc:
+        _clean_partial(out)
+        raise exc if isinstance(exc, Interrupted) else Interrupted(signal.SIGINT) from None
+    finally:
+        bar.close()
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+    return counts
+
+
+def _execute(exp_dict, todo, settle, workers, scheduler, dask_local) -> None:
     if scheduler or dask_local:
-        from distributed import Client, LocalCluster
-
-        cluster = (
-            LocalCluster(n_workers=dask_local, threads_per_worker=1, processes=True) if dask_local else None
-        )
-        client = Client(cluster if cluster else scheduler)
-        try:
-            futures = {client.submit(_guarded, exp_dict, p, pure=False): p for p in todo}
-            from distributed import as_completed as dask_completed
-
-            for fut in dask_completed(futures):
-                rid, outcome = fut.result()
-                settle(rid, outcome, futures[fut])
-        finally:
-            client.close()
-            if cluster:
-                cluster.close()
+        _execute_dask(exp_dict, todo, settle, scheduler, dask_local)
     elif workers > 1:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=_worker_init)
+        try:
             futures = {pool.submit(_guarded, exp_dict, p): p for p in todo}
             for fut in as_completed(futures):
                 rid, outcome = fut.result()
                 settle(rid, outcome, futures[fut])
+        except BaseException:
+            for process in list(getattr(pool, "_processes", {}).values()):
+                process.terminate()  # running points are lost, completed ones are saved
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        pool.shutdown()
     else:
         for p in todo:
             rid, outcome = _guarded(exp_dict, p)
             settle(rid, outcome, p)
-    bar.close()
-    return counts
+
+
+def _execute_dask(exp_dict, todo, settle, scheduler, dask_local) -> None:
+    from distributed import Client, LocalCluster
+    from distributed import as_completed as dask_completed
+
+    cluster = LocalCluster(n_workers=dask_local, threads_per_worker=1, processes=True) if dask_local else None
+    client = Client(cluster if cluster else scheduler)
+    try:
+        futures = {client.submit(_guarded, exp_dict, p, pure=False): p for p in todo}
+        for fut in dask_completed(futures):
+            rid, outcome = fut.result()
+            settle(rid, outcome, futures[fut])
+    finally:
+        client.close()
+        if cluster:
+            cluster.close()
 
 
 def _progress(total, enabled, name):
-    try:
-        from tqdm import tqdm
+    from tqdm import tqdm
 
-        return tqdm(total=total, desc=name, unit="run", disable=not enabled)
-    except ImportError:  # pragma: no cover - tqdm is a dependency
-
-        class _Null:
-            def update(self, _):
-                pass
-
-            def close(self):
-                pass
-
-        return _Null()
+    return tqdm(total=total, desc=name, unit="run", disable=not enabled)

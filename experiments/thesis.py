@@ -12,18 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from fleet.agent import AgentBatch, AgentParams, Controller, Trace, simulate
-from fleet.path import Path, chain
+from fleet.path import Path, appendix_c_path
 from fleet.sensors import GPS_PRESETS, SensorModel
 from fleet.speed import Limits, time_optimal_time
-
-
-def appendix_c_path() -> Path:
-    """The reference path of Appendix C and Figures 20-21 (THESIS.md §1).
-
-    10 m straight at heading 0, a quarter circle of radius 2 m (curvature 0.5) and
-    10 m straight at heading pi/2, from (0, 0) to (12, 12).
-    """
-    return chain(0.0, 0.0, 0.0, [(10.0, 0.0), (2 * np.pi * 2 / 4, 0.5), (10.0, 0.0)])
 
 
 @dataclass(frozen=True)

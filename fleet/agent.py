@@ -98,6 +98,10 @@ class AgentParams:
         lateral_margin: share of ``amaxlat`` the default planner leaves unused in
             curves, so that steering corrections have grip to work with (default the
             vehicle preset's).
+        speed_scale: the share of ``vmax``, ``amaxlat`` and ``amaxlon`` the planners drive
+            at, in (0, 1] (1: the limits themselves). The limits stay the vehicle's: the
+            metrics, the grip cap and the time-optimal bound use them unscaled, so a
+            slower setting shows its cost.
         steer_rate_margin: share of ``max_steer_rate`` the default planner may use to
             follow the path's curvature on clothoids (the rest is the feedback terms');
             in (0, 1], default :data:`fleet.speed.DEFAULT_STEER_RATE_MARGIN`.
@@ -125,6 +129,7 @@ class AgentParams:
     v_end: np.ndarray
     friction_circle: np.ndarray
     lateral_margin: np.ndarray
+    speed_scale: np.ndarray
     steer_rate_margin: np.ndarray
     curvature_bias: np.ndarray
     error_bound: np.ndarray
@@ -147,6 +152,7 @@ class AgentParams:
         v_end=0.0,
         friction_circle=False,
         lateral_margin=None,
+        speed_scale=1.0,
         steer_rate_margin=speed.DEFAULT_STEER_RATE_MARGIN,
         curvature_bias=0.0,
         error_bound=np.inf,
@@ -170,6 +176,7 @@ class AgentParams:
             v_end=v_end,
             friction_circle=friction_circle,
             lateral_margin=car.lateral_margin if lateral_margin is None else lateral_margin,
+            speed_scale=speed_scale,
             steer_rate_margin=steer_rate_margin,
             curvature_bias=curvature_bias,
             error_bound=error_bound,
@@ -194,8 +201,9 @@ class AgentParams:
                 raise ValueError(f"agent parameter {name}={bad!r} must be positive")
         if np.any((out["lateral_margin"] < 0) | (out["lateral_margin"] >= 1)):
             raise ValueError("agent parameter lateral_margin must lie in [0, 1)")
-        if np.any((out["steer_rate_margin"] <= 0) | (out["steer_rate_margin"] > 1)):
-            raise ValueError("agent parameter steer_rate_margin must lie in (0, 1]")
+        for name in ("steer_rate_margin", "speed_scale"):
+            if np.any((out[name] <= 0) | (out[name] > 1)):
+                raise ValueError(f"agent parameter {name} must lie in (0, 1]")
         return cls(**out)
 
 
@@ -312,9 +320,12 @@ class AgentBatch:
         ):
             raise ValueError(f"path_of_agent must index the {len(self.paths)} paths given")
         self.params, self.controller = params, controller
-        # The thesis planner has no margin; the default profile plans below amaxlat.
+        # The planners drive at the speed scale's share of the limits; the default profile
+        # also keeps a lateral margin below amaxlat (the thesis planner has none).
         margin = 0.0 if controller.planner == "thesis" else params.lateral_margin
-        self.planned_amaxlat = params.amaxlat * (1.0 - margin)
+        scale = params.speed_scale
+        self.planned_vmax, self.planned_amaxlon = params.vmax * scale, params.amaxlon * scale
+        self.planned_amaxlat = params.amaxlat * scale * (1.0 - margin)
         # The default planner keeps the bicycle's wheel within its share of the steering rate.
         steering_rate = (
             params.max_steer_rate * params.steer_rate_margin
@@ -325,9 +336,9 @@ class AgentBatch:
             self.paths,
             self.packed,
             self.path_of_agent,
-            params.vmax,
+            self.planned_vmax,
             self.planned_amaxlat,
-            params.amaxlon,
+            self.planned_amaxlon,
             params.v_start,
             params.v_end,
             params.friction_circle,
@@ -428,14 +439,14 @@ class AgentBatch:
 
     def _segment_top_speed(self, seg):
         """The thesis planner's segment top speed (§2.3); a clothoid counts at its tightest."""
-        p, packed = self.params, self.packed
+        packed = self.packed
         end = packed.s0[seg] + packed.length[seg]
         tightest = np.maximum(np.abs(packed.curvature[seg]), np.abs(packed.curvature_at(seg, end)))
-        return speed.segment_top_speed(tightest, p.vmax, p.amaxlat)
+        return speed.segment_top_speed(tightest, self.planned_vmax, self.planned_amaxlat)
 
     def speed_command(self, state: AgentState):
         """End speed [m/s], distance [m] and moving time [s] of this step (steps 6-10)."""
-        p, dt = self.params, self.controller.dt
+        dt = self.controller.dt
         nav = state.nav
         if self.controller.planner == "thesis":
             seg = nav.seg
@@ -443,9 +454,10 @@ class AgentBatch:
             v1 = self._segment_top_speed(seg)
             nxt = np.minimum(seg + 1, self.last_seg)
             v3 = np.where(seg < self.last_seg, self._segment_top_speed(nxt), 0.0)
-            u = speed.thesis_command(state.v, d3, v1, v3, p.amaxlon)
+            a = self.planned_amaxlon
+            u = speed.thesis_command(state.v, d3, v1, v3, a)
             # The thesis lets the speed go negative; it is held at zero here.
-            v_new = np.maximum(state.v + p.amaxlon * u * dt, 0.0)
+            v_new = np.maximum(state.v + a * u * dt, 0.0)
             return v_new, v_new * dt, np.full(self.n, dt)  # Appendix C: ds = velocity*dt after the update
         packed, profiles = self.packed, self.profiles
 
@@ -453,7 +465,7 @@ class AgentBatch:
             seg = packed.locate(nav.seg, station)
             return profiles.speed2(packed, seg, station)
 
-        return speed.track_profile(state.v, nav.s, dt, p.amaxlon, profile_at)
+        return speed.track_profile(state.v, nav.s, dt, self.planned_amaxlon, profile_at)
 
     def feedforward_curvature(self, state: AgentState, ds):
         """The nominal term's path curvature [1/m] (step 14), per :class:`Controller`."""

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 
 from experiments.tables import format_table
@@ -105,7 +106,7 @@ def cmd_net(args) -> int:
 
 def cmd_run(args) -> int:
     from experiments.config import load_experiment
-    from experiments.runner import run_experiment
+    from experiments.runner import Interrupted, run_experiment
 
     exp = load_experiment(args.experiment)
     out = args.out or f"results/{exp.name}"
@@ -115,19 +116,35 @@ def cmd_run(args) -> int:
         rows = run_highway_peer(exp, out)
         print(format_table(rows, HIGHWAY_COLUMNS))
         return 0
-    counts = run_experiment(
-        exp,
-        out,
-        workers=args.workers,
-        scheduler=args.scheduler,
-        dask_local=args.dask_local,
-        progress=not args.quiet,
-    )
-    print(
-        f"{exp.name}: {counts['done']} runs done, {counts['skipped']} already complete, "
-        f"{counts['failed']} failed -> {out}"
-    )
+    try:
+        counts = run_experiment(
+            exp,
+            out,
+            workers=args.workers,
+            scheduler=args.scheduler,
+            dask_local=args.dask_local,
+            progress=not args.quiet,
+            force_new=args.force_new,
+        )
+    except Interrupted as stop:
+        resume = " ".join(["pathfleet", "run", args.experiment, "--out", out, *_pool_flags(args)])
+        print(f"pathfleet: interrupted ({stop}); completed runs are kept in {out}; resume with: {resume}")
+        return stop.code
+    failed = f"{counts['failed']} failed"
+    if counts["reasons"]:
+        failed += " (" + "; ".join(f"{n}x {why}" for why, n in counts["reasons"].most_common()) + ")"
+    trips = f", {counts['trips_skipped']} trips skipped (manifest.json)" if counts["trips_skipped"] else ""
+    done = f"{counts['done']} runs done, {counts['skipped']} already complete"
+    print(f"{exp.name}: {done}, {failed}{trips} -> {out}")
     return 1 if counts["failed"] else 0
+
+
+def _pool_flags(args) -> list[str]:
+    if args.scheduler:
+        return ["--scheduler", args.scheduler]
+    if args.dask_local:
+        return ["--dask-local", str(args.dask_local)]
+    return ["--workers", str(args.workers)] if args.workers != 1 else []
 
 
 def cmd_report(args) -> int:
@@ -172,8 +189,38 @@ def cmd_drive(args) -> int:
     return 0 if summary["completed"] else 1
 
 
+def count(lo: int, hi: int):
+    """An argparse type: a whole number in ``[lo, hi]``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"{value} is out of range; give {lo} to {hi:,}")
+        return value
+
+    return parse
+
+
+def positive(hi: float):
+    """An argparse type: a finite number in ``(0, hi]``."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+        if not (math.isfinite(value) and 0 < value <= hi):
+            raise argparse.ArgumentTypeError(f"{value!r} is out of range; give a number in (0, {hi:g}]")
+        return value
+
+    return parse
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="pathfleet",
         description="Midha's path-following controller (MIT 2001), batched from one truck to a fleet.",
     )
@@ -191,11 +238,16 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run an experiment file: a sweep of fleet runs to parquet")
     run.add_argument("experiment", metavar="EXP.toml")
     run.add_argument("--out", metavar="DIR", help="results directory (default results/<name>)")
-    run.add_argument("--workers", type=int, default=1, help="local processes (default 1)")
+    run.add_argument("--workers", type=count(1, 256), default=1, help="local processes (default 1)")
     where = run.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask scheduler")
-    where.add_argument("--dask-local", type=int, metavar="N", help="run on a Dask LocalCluster of N workers")
+    where.add_argument(
+        "--dask-local", type=count(1, 256), metavar="N", help="run on a Dask LocalCluster of N workers"
+    )
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument(
+        "--force-new", action="store_true", help="move another experiment's runs in --out aside first"
+    )
     run.set_defaults(func=cmd_run)
 
     drive = sub.add_parser("drive", help="drive the RC truck (or a simulated one with --hil)")
@@ -203,15 +255,17 @@ def build_parser() -> argparse.ArgumentParser:
     drive.add_argument("--hil", action="store_true", help="a simulated truck behind pseudo-terminals")
     drive.add_argument("--json", action="store_true", help="print the summary as JSON")
     drive.add_argument(
-        "--time-scale", type=float, default=1.0, help="HIL clock speed-up (default 1: real time)"
+        "--time-scale", type=positive(1000.0), default=1.0, help="HIL clock speed-up (1: real time)"
     )
-    drive.add_argument("--max-time", type=float, default=120.0, help="stop after this many seconds")
+    drive.add_argument(
+        "--max-time", type=positive(86400.0), default=120.0, help="stop after this many seconds"
+    )
     drive.add_argument("--log", metavar="FILE.parquet", help="write every cycle here")
     drive.set_defaults(func=cmd_drive)
 
     report = sub.add_parser("report", help="write summary.md and plots for an experiment directory")
     report.add_argument("dir", metavar="DIR")
-    report.add_argument("--bound", type=float, help="error bound [m] (default: the experiment's)")
+    report.add_argument("--bound", type=positive(1e3), help="error bound [m] (default: the experiment's)")
     report.set_defaults(func=cmd_report)
 
     net = sub.add_parser("net", help="SUMO networks as drivable line/arc routes")
@@ -223,15 +277,19 @@ def build_parser() -> argparse.ArgumentParser:
     ):
         a = net_sub.add_parser(action, help=helptext)
         a.add_argument("net", metavar="NET.xml", help="a SUMO .net.xml")
-        a.add_argument("--routes", type=int, default=100, help="random routes to try (default 100)")
-        a.add_argument("--seed", type=int, default=0)
+        a.add_argument(
+            "--routes", type=count(1, 100_000), default=100, help="random routes to try (default 100)"
+        )
+        a.add_argument("--seed", type=count(0, 2**63 - 1), default=0)
         radius = a.add_mutually_exclusive_group()
         radius.add_argument(
             "--vehicle",
             default="passenger",
             help="preset giving the min radius and the steering rate (default passenger)",
         )
-        radius.add_argument("--min-radius", type=float, help="min turning radius [m] instead of a preset")
+        radius.add_argument(
+            "--min-radius", type=positive(1e4), help="min turning radius [m] instead of a preset"
+        )
         a.add_argument(
             "--geometry",
             choices=GEOMETRIES,
@@ -246,13 +304,26 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, with its usage errors as one line and exit 2."""
+
+    def error(self, message):
+        command = self.prog.split(" ", 1)[-1]
+        print(f"pathfleet: error: {message}; see pathfleet {command} --help", file=sys.stderr)
+        raise SystemExit(2)
+
+
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ValueError, OSError) as exc:  # NetworkError and PathError are ValueErrors
-        print(f"pathfleet: error: {exc}", file=sys.stderr)
+    except (ValueError, OSError) as exc:  # NetworkError, PathError and ConfigError are ValueErrors
+        text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        print(f"pathfleet: error: {text}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("pathfleet: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -340,6 +340,15 @@ def chain(x: float, y: float, heading: float, pieces: Sequence[tuple]) -> Path:
     return Path(segments)
 
 
+def appendix_c_path() -> Path:
+    """The reference path of Appendix C and Figures 20-21 (THESIS.md §1).
+
+    10 m straight at heading 0, a quarter circle of radius 2 m (curvature 0.5) and
+    10 m straight at heading pi/2, from (0, 0) to (12, 12).
+    """
+    return chain(0.0, 0.0, 0.0, [(10.0, 0.0), (2 * math.pi * 2 / 4, 0.5), (10.0, 0.0)])
+
+
 class Path:
     """A tangent chain of segments with exact station geometry.
 
@@ -558,7 +567,6 @@ class PackedPaths:
         if not self.any_clothoid:
             return self.curvature[seg]
         return self.curvature[seg] + self.sharpness[seg] * (s - self.s0[seg])
-
 
     def project_span(self, x, y, first, last):
         """Exact closest point over global segments ``first..last`` of each agent.

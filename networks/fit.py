@@ -55,7 +55,6 @@ _DESIGN_RADII = 64  # radii tried per vertex, geometrically spaced
 _FAMILY_STEP = 1.04  # radius ratio between the full-ramp designs scanned for the least cut
 
 
-
 @dataclass(frozen=True)
 class Transitions:
     """How a G2 fit sizes its clothoids: the front wheel (``delta = atan(l*kappa)``) turns

@@ -1,10 +1,10 @@
-"""Routes: seeded random routes on the mutually reachable part of a network, SUMO route
-files, and :func:`build_route`, which turns an edge route into a fitted, annotated path."""
+"""Routes: seeded random routes on the mutually reachable part of a network, and
+:func:`build_route`, which turns an edge route into a fitted, annotated path. Route
+files are read by :mod:`networks.route_files`."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path as FsPath
 
 import numpy as np
 
@@ -49,31 +49,6 @@ def random_routes(net: RoadNetwork, count: int, seed: int = 0) -> list[list[str]
     for _ in range(count):
         o, d = rng.choice(len(core), 2, replace=False)
         routes.append(net.shortest_route(core[o], core[d]))
-    return routes
-
-
-def read_route_file(net: RoadNetwork, path) -> list[list[str]]:
-    """Edge routes of a SUMO route file: ``<route edges=...>``, vehicles with routes, and
-    ``<trip from= to=>`` (routed here, avoiding turnarounds unless allowed)."""
-    import sumolib
-
-    file = FsPath(path)
-    if not file.is_file():
-        raise NetworkError(f"{file}: no such route file")
-    routes = []
-    try:
-        # sumolib yields a vehicle's nested <route> as a <route> of its own.
-        for elem in sumolib.xml.parse(str(file), ["route", "trip"]):
-            if elem.name == "route" and elem.hasAttribute("edges"):
-                routes.append(elem.edges.split())
-            elif elem.name == "trip":
-                routes.append(net.shortest_route(elem.getAttribute("attr_from"), elem.getAttribute("to")))
-    except NetworkError:
-        raise
-    except Exception as exc:
-        raise NetworkError(f"{file}: not a readable SUMO route file ({exc})") from None
-    if not routes:
-        raise NetworkError(f"{file}: no <route edges=...>, vehicle routes or <trip> elements")
     return routes
 
 

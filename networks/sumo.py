@@ -50,6 +50,11 @@ def load(path, with_internal: bool = True):
             f"{file}: malformed XML at line {exc.getLineNumber()}, column {exc.getColumnNumber()}: "
             f"{exc.getMessage()}; regenerate it with netconvert"
         ) from None
+    except KeyError as exc:  # sumolib reads attributes by key
+        raise NetworkError(
+            f"{file}: not a SUMO network: an element lacks the attribute {exc}; "
+            "give a .net.xml written by netconvert or netgenerate"
+        ) from None
     except Exception as exc:  # sumolib raises plain exceptions for broken content
         raise NetworkError(f"{file}: not a readable SUMO network ({exc})") from None
     if not net.getEdges(withInternal=False):

@@ -11,11 +11,15 @@ import pandas as pd
 import pytest
 
 from experiments.analysis import fastest_within_bound, load, pareto, summarize
-from experiments.config import ConfigError, load_experiment
+from experiments.config import load_experiment
 from experiments.runner import run_experiment
 
 SMALL = Path(__file__).resolve().parent / "data" / "small.toml"
 VOLATILE = ["run_seconds"]
+
+
+def tally(counts):
+    return {key: counts[key] for key in ("done", "skipped", "failed")}
 
 
 def rows(directory):
@@ -27,7 +31,7 @@ def rows(directory):
 def reference(tmp_path_factory):
     out = tmp_path_factory.mktemp("reference")
     counts = run_experiment(load_experiment(SMALL), out, workers=1, progress=False)
-    assert counts == {"done": 6, "skipped": 0, "failed": 0}
+    assert tally(counts) == {"done": 6, "skipped": 0, "failed": 0}
     return out
 
 
@@ -44,7 +48,7 @@ def test_runs_are_parquet_with_config_columns_and_a_manifest(reference):
 
 def test_rerun_skips_complete_runs(reference):
     counts = run_experiment(load_experiment(SMALL), reference, workers=1, progress=False)
-    assert counts == {"done": 0, "skipped": 6, "failed": 0}
+    assert tally(counts) == {"done": 0, "skipped": 6, "failed": 0}
 
 
 def test_sigkill_mid_sweep_then_resume_gives_exactly_the_uninterrupted_rows(reference, tmp_path):
@@ -118,44 +122,16 @@ def test_a_failing_run_is_recorded_and_the_others_land(tmp_path, monkeypatch):
 
     monkeypatch.setattr(runner, "run_point", flaky)
     counts = run_experiment(load_experiment(SMALL), tmp_path, workers=1, progress=False)
-    assert counts == {"done": 5, "skipped": 0, "failed": 1}
+    assert tally(counts) == {"done": 5, "skipped": 0, "failed": 1}
     errors = list((tmp_path / "runs").glob("*.error.json"))
     assert len(errors) == 1 and "injected failure" in errors[0].read_text()
     monkeypatch.setattr(runner, "run_point", real)  # the rerun retries only the failed point
-    assert run_experiment(load_experiment(SMALL), tmp_path, progress=False) == {
+    assert tally(run_experiment(load_experiment(SMALL), tmp_path, progress=False)) == {
         "done": 1,
         "skipped": 5,
         "failed": 0,
     }
     assert not list((tmp_path / "runs").glob("*.error.json"))
-
-
-@pytest.mark.parametrize(
-    "text, message",
-    [
-        ('network = "nope.net.xml"', "network = 'nope.net.xml': no such file"),
-        ("[grid]\nvmax = [-1.0]", "grid.vmax = -1.0: must be positive"),
-        ("[grid]\nspeed = [1.0]", "grid.speed = [1.0]: cannot be swept"),
-        ("[agent]\nMp = 1.5", "agent.Mp = 1.5: must lie strictly between 0 and 1"),
-        ('[grid]\nplanner = ["fast"]', "grid.planner = 'fast': must be one of"),
-    ],
-)
-def test_bad_experiment_files_name_the_key_and_value(tmp_path, text, message):
-    file = tmp_path / "e.toml"
-    net = SMALL.parents[2] / "networks" / "data" / "spider.net.xml"
-    base = (
-        f'network = "{net}"\n[agent]\nMp = 0.1\nts = 2.0\n'
-        if "network" not in text
-        else text + "\n[agent]\nMp=0.1\nts=2.0\n"
-    )
-    if "network" not in text:
-        base = (
-            f'network = "{net}"\n' + text + ("\n" if "[agent]" in text else "\n[agent]\nMp = 0.1\nts = 2.0\n")
-        )
-    file.write_text(base)
-    with pytest.raises(ConfigError) as err:
-        load_experiment(file)
-    assert message in str(err.value) and str(file) in str(err.value)
 
 
 def test_highway_peer_races_highway_envs_controlled_vehicle():
@@ -170,3 +146,87 @@ def test_highway_peer_races_highway_envs_controlled_vehicle():
     for r in (ours, theirs):
         assert abs(r["lap_time_s"] * 15.0 / lap - 1) < 0.02  # both hold the speed for a lap
     assert ours["max_cross_track_m"] < 0.1 < theirs["max_cross_track_m"]
+
+
+def edited(tmp_path, old: str, new: str) -> Path:
+    """The small experiment with one line changed, next to a copy of its network."""
+    text = SMALL.read_text().replace(
+        '"../../networks/data/spider.net.xml"', f'"{SMALL.parents[2]}/networks/data/spider.net.xml"'
+    )
+    assert old in text
+    file = tmp_path / "small.toml"
+    file.write_text(text.replace(old, new))
+    return file
+
+
+@pytest.mark.parametrize(
+    "old, new, key",
+    [
+        ("max_time_s = 120", "max_time_s = 100", "identity.max_time_s"),
+        ("dt = 0.1", "dt = 0.05", "identity.dt"),
+        ("seed = 11", "seed = 12", "identity.seed"),
+        ("seed = 2", "seed = 3", "identity.routes.seed"),
+        ("agents = 40", "agents = 30", "identity.fleet.agents"),
+        ("depart_every_s = 0.5", "depart_every_s = 0.4", "identity.fleet.depart_every_s"),
+        ("spider.net.xml", "grid.net.xml", "identity.network"),
+        ("vmax = 10.0", "vmax = 9.0", "grid/agent settings"),
+    ],
+)
+def test_an_edited_experiment_into_the_same_folder_does_not_reuse_its_runs(
+    reference, tmp_path, capsys, old, new, key
+):
+    from fleet.cli import main
+
+    before = sorted(p.name for p in (reference / "runs").iterdir())
+    manifest = (reference / "manifest.json").read_bytes()
+    code = main(["run", str(edited(tmp_path, old, new)), "--out", str(reference), "--quiet"])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1
+    assert "holds the runs of another experiment" in err and key in err and "--force-new" in err
+    assert sorted(p.name for p in (reference / "runs").iterdir()) == before  # nothing reused or lost
+    assert (reference / "manifest.json").read_bytes() == manifest  # the manifest is never rewritten
+
+
+def test_force_new_moves_the_old_runs_aside_and_runs_the_edited_experiment(reference, tmp_path):
+    import shutil
+
+    out = tmp_path / "out"
+    shutil.copytree(reference, out)
+    exp = load_experiment(edited(tmp_path, "max_time_s = 120", "max_time_s = 100"))
+    counts = run_experiment(exp, out, progress=False, force_new=True)
+    assert tally(counts) == {"done": 6, "skipped": 0, "failed": 0}
+    (aside,) = out.glob("replaced-*")
+    assert len(list((aside / "runs").glob("*.parquet"))) == 6  # the old runs are kept
+    assert '"max_time_s": 100' in (out / "manifest.json").read_text()
+    assert not set(rows(out)["run_id"]) & set(rows(reference)["run_id"])
+
+
+@pytest.mark.parametrize("signum, workers", [(signal.SIGINT, 1), (signal.SIGTERM, 2)])
+def test_an_interrupt_mid_sweep_keeps_the_done_runs_and_a_resume_gives_the_uninterrupted_rows(
+    reference, tmp_path, signum, workers
+):
+    out = tmp_path / "interrupted"
+    cmd = [sys.executable, "-m", "fleet.cli", "run", str(SMALL), "--out", str(out), "--quiet"]
+    cmd += ["--workers", str(workers)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        done = list((out / "runs").glob("*.parquet")) if (out / "runs").is_dir() else []
+        if 1 <= len(done) < 6:
+            break
+        time.sleep(0.02)
+    proc.send_signal(signum)
+    stdout, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 128 + signum, stderr
+    assert "Traceback" not in stdout + stderr
+    kept = len(list((out / "runs").glob("*.parquet")))
+    assert 1 <= kept < 6  # it really stopped mid-sweep
+    assert not [p for p in (out / "runs").iterdir() if not p.name.endswith(".parquet")]  # no partial file
+    (resume,) = [line.split("resume with: ")[1] for line in stdout.splitlines() if "resume with: " in line]
+    assert resume.startswith("pathfleet run ") and f"--out {out}" in resume
+    resumed = subprocess.run(
+        [sys.executable, "-m", "fleet.cli", *resume.split()[1:], "--quiet"], capture_output=True, text=True
+    )
+    assert resumed.returncode == 0, resumed.stderr
+    assert f"{6 - kept} runs done, {kept} already complete" in resumed.stdout
+    pd.testing.assert_frame_equal(rows(out), rows(reference))

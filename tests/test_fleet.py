@@ -20,9 +20,7 @@ R_CAR = preset("passenger").min_radius
 @pytest.fixture(scope="module")
 def grid():
     net = RoadNetwork(GRID)
-    routes = [
-        RouteGeometry.from_route(build_route(net, e), net) for e in random_routes(net, 12, seed=4)
-    ]
+    routes = [RouteGeometry.from_route(build_route(net, e), net) for e in random_routes(net, 12, seed=4)]
     return net, routes
 
 
@@ -209,9 +207,7 @@ def test_a_lane_change_waits_for_a_fast_car_on_the_target_lane():
     from networks.data.make_networks import town
 
     net = RoadNetwork(town())
-    routes = [
-        RouteGeometry.from_route(build_route(net, e), net) for e in random_routes(net, 40, seed=2)
-    ]
+    routes = [RouteGeometry.from_route(build_route(net, e), net) for e in random_routes(net, 40, seed=2)]
     ri, j, rj, m = _lane_change_in_front_of(routes)
     changer, other = routes[ri], routes[rj]
     fleet = Fleet([changer, other], [0, 1], car_params(2), Controller(dt=0.1))

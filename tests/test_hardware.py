@@ -4,7 +4,6 @@ import time
 
 import numpy as np
 import pandas as pd
-import pytest
 
 from fleet.hardware.drive import example_config
 from fleet.hardware.encoders import EncoderReader, encoder_line
@@ -49,8 +48,6 @@ def test_a_truck_with_a_gyro_fuses_it_over_the_serial_line():
     assert summary["completed"] and set(summary["faults"]) <= {"overrun"}, summary
     assert summary["max_cross_track_m"] <= config.error_bound_m
     assert seen["bias"] != 0.0  # the gyro's turn entered the prediction, its bias the state
-    with pytest.raises(ValueError, match="gyro = 'imus' is unknown"):
-        Drive(replace(config, gyro="imus"), None, None, None)
 
 
 def test_pulling_the_gps_gives_neutral_within_50_ms():

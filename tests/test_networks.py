@@ -16,7 +16,8 @@ from fleet.path import wrap_angle
 from fleet.vehicle import preset
 from networks.fit import Transitions, allowances, fit_polyline, point_tolerance
 from networks.inspect import inspect_network
-from networks.routes import build_route, random_routes, read_route_file
+from networks.route_files import read_route_file
+from networks.routes import build_route, random_routes
 from networks.sumo import NetworkError, RoadNetwork
 
 DATA = Path(__file__).resolve().parents[1] / "networks" / "data"
@@ -323,9 +324,10 @@ def test_route_files_routes_vehicles_and_trips(tmp_path):
         '<vehicle id="v" depart="0"><route edges="B0B1 B1B2"/></vehicle>'
         '<trip id="t" depart="0" from="A0A1" to="C3C2"/></routes>'
     )
-    routes = read_route_file(net, file)
-    assert routes[0] == ["A0A1", "A1A2"] and routes[1] == ["B0B1", "B1B2"]
-    assert routes[2][0] == "A0A1" and routes[2][-1] == "C3C2"
+    routes = read_route_file(net, file).routes
+    assert routes[0] == ("B0B1", "B1B2")  # the vehicle's own route
+    assert routes[1][0] == "A0A1" and routes[1][-1] == "C3C2"  # the trip, routed
+    assert len(routes) == 2  # a <route> no vehicle uses is not driven
 
 
 def pathfleet(*args):

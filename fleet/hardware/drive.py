@@ -19,97 +19,25 @@ import logging
 import math
 import signal
 import time
-import tomllib
-from dataclasses import dataclass, field, replace
-from pathlib import Path as FsPath
+from dataclasses import replace
 
 import numpy as np
 
 from fleet.agent import AgentBatch, AgentParams, Controller
+from fleet.hardware.config import DriveConfig, example_config, load_config
 from fleet.hardware.encoders import EncoderReader
 from fleet.hardware.nmea import NmeaReader
-from fleet.hardware.servos import EscCalibration, SteeringCalibration, rate_limit
+from fleet.hardware.servos import rate_limit
 from fleet.localizer import OdometryFilter
-from fleet.path import Path, chain
 from fleet.sensors import DEFAULT_SLIP, IMU_PRESET, Readings, SensorModel
 from fleet.steering import design_gains
-from fleet.vehicle import VehiclePreset, preset
 
 log = logging.getLogger("pathfleet.drive")
 
-#: Gyros a truck may carry, by the name a drive config gives (``gyro = "imu"``).
+#: A gyro's sensor settings, by the name a drive config gives (``gyro = "imu"``).
 GYROS = {"": {}, "imu": IMU_PRESET}
+__all__ = ["Drive", "DriveConfig", "drive_hardware", "example_config", "load_config"]
 FAULTS = ("gps-stale", "gps-lost", "no-encoder-ticks", "estimate-uncertain", "overrun", "exception", "signal")
-
-
-@dataclass
-class DriveConfig:
-    path: Path
-    vehicle: VehiclePreset
-    vmax: float = 3.0
-    amaxlat: float = 3.0
-    amaxlon: float = 2.0
-    overshoot: float = 0.1
-    settling_s: float = 1.0
-    dt: float = 0.05
-    gps_sigma: float = 0.02
-    gps_rate_hz: float = 10.0
-    error_bound_m: float = 0.25
-    gps_stale_s: float = 0.35
-    no_tick_s: float = 0.5
-    max_speed: float = 3.0
-    datum: tuple[float, float, float] = (42.3601, -71.0942, 10.0)  # MIT, Cambridge MA
-    steering: SteeringCalibration = field(default_factory=SteeringCalibration)
-    esc: EscCalibration = field(default_factory=EscCalibration)
-    wheel_kp_us: float = 40.0  # us per m/s of speed error
-    wheel_ki_us: float = 10.0  # us per m of integrated speed error
-    log_file: str | None = None
-    gps_port: str = ""
-    gps_baud: int = 115200
-    encoder_port: str = ""
-    servo_port: str = ""
-    servo_backend: str = "maestro"
-    encoder_backend: str = "serial"  # or "pigpio": GPIO edges on the truck's computer
-    gyro: str = ""  # "imu": a yaw-rate gyro on the encoder port (GYR lines), fused with its bias
-
-
-def example_config() -> DriveConfig:
-    """The built-in HIL example: the RC10T3 on the Appendix C path, 0.02 m / 10 Hz receiver, 0.25 m bound."""
-    from experiments.thesis import appendix_c_path
-
-    return DriveConfig(path=appendix_c_path(), vehicle=preset("rc10t3"))
-
-
-def load_config(file) -> DriveConfig:
-    """A drive config (TOML): ``[path] pieces = [[length, curvature], ...]``, ``vehicle``, limits, ports."""
-    file = FsPath(file)
-    try:
-        raw = tomllib.loads(file.read_text())
-    except FileNotFoundError:
-        raise ValueError(f"{file}: no such drive config") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ValueError(f"{file}: not valid TOML ({exc})") from None
-    base = example_config()
-    path = base.path
-    if "path" in raw:
-        pieces = raw["path"].get("pieces")
-        if not pieces:
-            raise ValueError(f"{file}: path.pieces must list [length, curvature] pairs")
-        path = chain(*raw["path"].get("start", [0.0, 0.0, 0.0]), [tuple(p) for p in pieces])
-    known = {f for f in DriveConfig.__dataclass_fields__}
-    values = {}
-    for key, value in raw.items():
-        if key in ("path", "steering", "esc"):
-            continue
-        if key == "vehicle":
-            values["vehicle"] = preset(value)
-            continue
-        if key not in known:
-            raise ValueError(f"{file}: {key} = {value!r} is not a drive setting; use one of {sorted(known)}")
-        values[key] = tuple(value) if key == "datum" else value
-    steering = SteeringCalibration(**raw.get("steering", {}))
-    esc = EscCalibration(**raw.get("esc", {}))
-    return replace(base, path=path, steering=steering, esc=esc, **values)
 
 
 class Stop(Exception):
@@ -135,8 +63,6 @@ class Drive:
             design_speed=config.vmax,
         )
         self.batch = AgentBatch([config.path], [0], params, Controller(dt=config.dt))
-        if config.gyro not in GYROS:
-            raise ValueError(f"drive config: gyro = {config.gyro!r} is unknown; use one of {sorted(GYROS)}")
         self.sensor_model = SensorModel(
             gps_sigma=config.gps_sigma,
             gps_rate_hz=config.gps_rate_hz,
@@ -152,7 +78,7 @@ class Drive:
         self.loc = self.filter.initial_state(  # started on a surveyed mark
             self.state.x, self.state.y, self.state.heading, position_sigma=0.5 * config.error_bound_m
         )
-        self.nmea = NmeaReader(config.datum, default_sigma=config.gps_sigma)
+        self.nmea = NmeaReader(config.datum, uere=config.gps_sigma)
         self.encoders = EncoderReader()
         self.faults = {k: 0 for k in FAULTS}
         self.t = 0.0

@@ -1,0 +1,232 @@
+"""SUMO route files as the vehicles pathfleet drives: ids, departures, vTypes and edge
+routes, with the trips that cannot be driven skipped, named and counted.
+
+Read, as SUMO reads them (several files in order, like ``--route-files``; an
+additional file of ``<vType>`` elements may be among them):
+
+* ``<vType>``: kept by id with its attributes (``maxSpeed``, ``length``, ``width``);
+* ``<route id= edges=>``, and a vehicle's own nested ``<route>``;
+* ``<vehicle>`` with a route of its own or a ``route=`` reference;
+* ``<trip from= to=>``, routed here without turnarounds unless the network allows them;
+* ``<flow>`` of either kind, with ``period`` (also SUMO's ``exp(rate)``, seeded),
+  ``number``, ``vehsPerHour`` or ``probability``.
+
+Skipped, as SUMO would skip or pathfleet cannot drive: a trip with no route between
+its edges, a trip without ``from``/``to`` (a taxi or a trip by its stops), a vehicle of
+a class that is not a road vehicle (pedestrian, bicycle, rail, ship), a departure that
+is not a time (``triggered``). Errors (:class:`NetworkError`, naming the file and the
+element): an edge not in the network, an undefined route or vType, a malformed file.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path as FsPath
+
+import numpy as np
+
+from networks.sumo import NetworkError, RoadNetwork
+
+#: Elements of a SUMO route file that pathfleet reads.
+DEMAND_ELEMENTS = ("vType", "route", "vehicle", "trip", "flow")
+#: More vehicles than this in one experiment is not a sweep this machine can run.
+MAX_DEMANDS = 1_000_000
+#: vClasses that are not road vehicles: their trips are skipped.
+NOT_DRIVEN = ("pedestrian", "bicycle", "rail", "rail_urban", "rail_electric", "rail_fast", "tram", "ship")
+DEFAULT_VTYPE = "DEFAULT_VEHTYPE"
+
+
+@dataclass
+class Demand:
+    """One vehicle of a route file: id, departure [s], vType id, and its edges (given, or
+    routed from a trip's ``from``/``to``)."""
+
+    id: str
+    depart: float
+    vtype: str
+    edges: tuple[str, ...]
+
+
+@dataclass
+class RouteFile:
+    """Route files as pathfleet drives them: the vehicles in order of departure, the
+    vTypes, and the vehicles skipped (id and why)."""
+
+    files: list[FsPath]
+    demands: list[Demand]
+    vtypes: dict[str, dict]
+    skipped: list[tuple[str, str]]
+
+    @property
+    def routes(self) -> list[tuple[str, ...]]:
+        """The distinct edge routes, in order of first use: each is fitted once."""
+        return list(dict.fromkeys(d.edges for d in self.demands))
+
+
+def read_route_file(net: RoadNetwork, paths, on_error: str = "skip", seed: int = 0) -> RouteFile:
+    """The vehicles of one SUMO route file or several (a path or a list of paths).
+
+    A trip that cannot be driven is skipped and named unless ``on_error`` is ``"fail"``.
+    """
+    files = [FsPath(p) for p in ([paths] if isinstance(paths, (str, FsPath)) else paths)]
+    reader = _Reader(net, on_error, np.random.default_rng(seed))
+    for file in files:
+        reader.read(file)
+    if not reader.demands and not reader.skipped:
+        names = ", ".join(str(f) for f in files)
+        raise NetworkError(f"{names}: no <vehicle>, <trip> or <flow> elements; nothing to drive")
+    reader.demands.sort(key=lambda d: d.depart)
+    return RouteFile(files, reader.demands, reader.vtypes, reader.skipped)
+
+
+class _Reader:
+    """Route files' elements, one at a time, into demands and skips."""
+
+    def __init__(self, net: RoadNetwork, on_error: str, rng):
+        self.net, self.on_error, self.rng = net, on_error, rng
+        self.vtypes: dict[str, dict] = {DEFAULT_VTYPE: {}}
+        self.named: dict[str, tuple[str, ...]] = {}
+        self.demands: list[Demand] = []
+        self.skipped: list[tuple[str, str]] = []
+        self.anonymous = None  # a vehicle's own <route>, which sumolib yields just before it
+        self.file = FsPath()
+
+    def read(self, file: FsPath) -> None:
+        import sumolib
+
+        self.file = file
+        if not file.is_file():
+            raise NetworkError(f"{file}: no such route file; give the path of a SUMO .rou.xml")
+        try:
+            for elem in sumolib.xml.parse(str(file), list(DEMAND_ELEMENTS)):
+                get = _getter(elem)
+                if elem.name == "vType":
+                    self.vtypes[get("id")] = dict(elem.getAttributes())
+                elif elem.name == "route":
+                    self._route(get)
+                else:
+                    self._vehicle(elem.name, get)
+        except NetworkError:
+            raise
+        except Exception as exc:
+            raise NetworkError(f"{file}: not a readable SUMO route file ({exc})") from None
+
+    def _route(self, get) -> None:
+        edges = self._edges(get("edges", "").split(), f"route {get('id', '(a vehicle)')!r}")
+        if get("id") is None:
+            self.anonymous = edges
+        else:
+            self.named[get("id")] = edges
+
+    def _vehicle(self, kind: str, get) -> None:
+        """A ``<vehicle>``, ``<trip>`` or ``<flow>``: its route (or trip ends), then each
+        departure it makes."""
+        vid, vtype = get("id"), get("type", DEFAULT_VTYPE)
+        if vtype not in self.vtypes:
+            raise NetworkError(
+                f"{self.file}: {vid!r} has type {vtype!r}, which the file does not define; "
+                "list the file that defines it first in routes.file"
+            )
+        edges, self.anonymous = self._route_of(kind, vid, get), None
+        departs = self._flow_departs(get) if kind == "flow" else [get("depart", "0")]
+        for k, depart in enumerate(departs):
+            name = f"{vid}.{k}" if kind == "flow" else vid
+            self._add(name, depart, vtype, edges, get)
+
+    def _route_of(self, kind: str, vid: str, get):
+        """The edges a vehicle drives; ``None`` for trip ends to route."""
+        if get("route") is not None:
+            if get("route") not in self.named:
+                raise NetworkError(
+                    f"{self.file}: {vid!r} uses route {get('route')!r}, which the file does not define"
+                )
+            return self.named[get("route")]
+        if kind == "trip" or (kind == "flow" and get("attr_from") is not None):
+            return None
+        if self.anonymous is None and kind == "vehicle":
+            raise NetworkError(f"{self.file}: vehicle {vid!r} has no route; give route= or a <route>")
+        return self.anonymous
+
+    def _add(self, name: str, depart, vtype: str, edges, get) -> None:
+        vclass = self.vtypes[vtype].get("vClass", "passenger")
+        reason = None
+        if vclass in NOT_DRIVEN:
+            reason = f"vClass {vclass} is not a road vehicle"
+        elif not _is_time(depart):
+            reason = f"depart {depart!r} is not a time"
+        elif edges is None and (get("attr_from") is None or get("to") is None):
+            reason = "no from/to edges (a taxi, or a trip by its stops); give from= and to="
+        elif edges is None:
+            origin, destination = self._edges([get("attr_from"), get("to")], f"trip {name!r}")
+            try:
+                edges = tuple(self.net.shortest_route(origin, destination))
+            except NetworkError as exc:
+                reason = str(exc).split(": ", 1)[-1]
+        if reason is not None:
+            if self.on_error == "fail":
+                raise NetworkError(f"{self.file}: {name!r} cannot be driven: {reason}")
+            self.skipped.append((name, reason))
+            return
+        self.demands.append(Demand(name, float(depart), vtype, edges))
+        if len(self.demands) > MAX_DEMANDS:
+            raise NetworkError(f"{self.file}: more than {MAX_DEMANDS:,} vehicles; split the demand")
+
+    def _edges(self, edges, what: str) -> tuple[str, ...]:
+        for eid in edges:
+            if not self.net.net.hasEdge(eid):
+                raise NetworkError(
+                    f"{self.file}: {what} names edge {eid!r}, which is not in {self.net.path.name}"
+                )
+        return tuple(edges)
+
+    def _flow_departs(self, get) -> list[float]:
+        """Departures of a ``<flow>`` between ``begin`` and ``end``."""
+        begin, end = float(get("begin", 0.0)), float(get("end", 3600.0))
+        period = get("period")
+        if period is not None and (rate := re.fullmatch(r"\s*exp\(\s*([^)]+)\)\s*", period)):
+            return self._poisson(begin, end, float(rate.group(1)), get("id"))
+        if period is not None:
+            step = float(period)
+        elif get("number") is not None:
+            count = int(get("number"))
+            return [begin + (end - begin) * k / count for k in range(count)]
+        elif get("vehsPerHour") is not None:
+            step = 3600.0 / float(get("vehsPerHour"))
+        elif get("probability") is not None:
+            p = float(get("probability"))
+            return [float(t) for t in np.arange(begin, end) if self.rng.random() < p]
+        else:
+            raise NetworkError(
+                f"{self.file}: flow {get('id')!r}: give period, number, vehsPerHour or probability"
+            )
+        if not step > 0:
+            raise NetworkError(f"{self.file}: flow {get('id')!r}: period must be positive")
+        count = min(int(np.ceil((end - begin) / step - 1e-9)), MAX_DEMANDS + 1)
+        return [begin + k * step for k in range(count)]
+
+    def _poisson(self, begin: float, end: float, rate: float, fid) -> list[float]:
+        """SUMO's ``period="exp(rate)"``: exponential gaps of mean ``1/rate`` [s]."""
+        if not rate > 0:
+            raise NetworkError(f"{self.file}: flow {fid!r}: exp(rate) needs a positive rate")
+        times, t = [], begin
+        while len(times) <= MAX_DEMANDS:
+            gaps = self.rng.exponential(1.0 / rate, int(rate * (end - begin)) + 16)
+            arrivals = t + np.cumsum(gaps)
+            times += [float(x) for x in arrivals[arrivals < end]]
+            if arrivals[-1] >= end:
+                return times
+            t = float(arrivals[-1])
+        return times
+
+
+def _is_time(depart) -> bool:
+    try:
+        return bool(np.isfinite(float(depart)))
+    except (TypeError, ValueError):
+        return False
+
+
+def _getter(elem):
+    """``get(key, default)`` for a sumolib element's attribute."""
+    return lambda key, default=None: elem.getAttribute(key) if elem.hasAttribute(key) else default
