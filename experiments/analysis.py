@@ -6,6 +6,7 @@ run's settings as columns. Everything else here is plain pandas on that frame.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,8 @@ import pandas as pd
 
 #: Columns that identify a configuration (a grid point, replicates pooled).
 CONFIG_COLUMNS = (
+    "localization",
+    "speed_scale",
     "planner",
     "localizer",
     "Mp",
@@ -25,8 +28,14 @@ CONFIG_COLUMNS = (
     "gps_sigma",
     "gps_rate_hz",
     "encoder_sigma",
+    "lateral_margin",
+    "steer_rate_margin",
+    "geometry",
     "agents",
 )
+#: Error bounds [m] and the quantile of agents the frontier holds them at, by default.
+DEFAULT_BOUNDS = (0.1, 0.2, 0.5, 1.0)
+DEFAULT_QUANTILE = 0.95
 
 
 def load(directory) -> pd.DataFrame:
@@ -52,7 +61,7 @@ def summarize(df: pd.DataFrame, quantile: float = 0.95, bound: float | None = No
             "agents_completed": g.size(),
             "time_ratio_mean": g["time_ratio"].mean(),
             "max_error_mean_m": g["max_cross_track_m"].mean(),
-            f"max_error_q{int(quantile * 100)}_m": g["max_cross_track_m"].quantile(quantile),
+            f"max_error_q{int(quantile * 100)}_m": g["max_cross_track_m"].agg(held_error, quantile),
             "rms_error_mean_m": g["rms_cross_track_m"].mean(),
         }
     )
@@ -75,11 +84,122 @@ def pareto(summary: pd.DataFrame, x: str = "time_ratio_mean", y: str = "max_erro
     return summary[np.array(keep)].sort_values(x)
 
 
-def fastest_within_bound(df: pd.DataFrame, bound: float, quantile: float = 0.95) -> pd.Series | None:
-    """The fastest configuration whose ``quantile`` of max cross-track error stays within ``bound`` [m]."""
-    summary = summarize(df, quantile)
-    col = f"max_error_q{int(quantile * 100)}_m"
-    ok = summary[summary[col] <= bound]
-    if ok.empty:
-        return None
-    return ok.sort_values("time_ratio_mean").iloc[0]
+def grade_of(df: pd.DataFrame) -> pd.Series:
+    """Each row's localization grade: the ``localization`` column, or a name made of the
+    separate sensor keys (``truth``, ``gps_sigma=0.5``) for experiments without grades."""
+    if "localization" in df.columns:
+        return df["localization"].astype(str)
+    if "gps_sigma" in df.columns:
+        named = "gps_sigma=" + df["gps_sigma"].map("{:g}".format)
+        return named.where(df.get("localizer", "default") != "truth", "truth")
+    return pd.Series("truth", index=df.index) if df.get("localizer") is None else df["localizer"].astype(str)
+
+
+def held_error(errors, quantile: float) -> float:
+    """The smallest error that at least ``quantile`` of the agents are within: the
+    ``ceil(quantile*n)``-th smallest (an agent that did not complete has error inf)."""
+    e = np.sort(np.asarray(errors, dtype=float))
+    if e.size == 0:
+        return math.inf
+    return float(e[max(math.ceil(quantile * e.size - 1e-9), 1) - 1])
+
+
+def setting_keys(df: pd.DataFrame) -> list[str]:
+    """The columns that tell one setting of a grade from another; gains designed from
+    ``(Mp, ts)`` are named by the design, not by the gains it gave."""
+    keys = [c for c in config_columns(df) if c not in ("localization", "run_id")]
+    if "Mp" in keys or "ts" in keys:
+        keys = [c for c in keys if c not in ("Kpath", "Kheading")]
+    return keys
+
+
+def frontier(df: pd.DataFrame, bounds=DEFAULT_BOUNDS, quantile: float = DEFAULT_QUANTILE) -> pd.DataFrame:
+    """For each localization grade and error bound, the fastest setting that holds it.
+
+    A setting (one configuration, replicates pooled) holds bound ``B`` at quantile ``Q``
+    when the ``Q`` quantile of its agents' max cross-track error is at most ``B``; an
+    agent that did not complete counts as exceeding every bound. Of the settings that
+    hold it, the frontier takes the one with the smallest ``time_ratio``: the mean over
+    completed agents of traversal time over the time-optimal bound at speed scale 1
+    (the vehicle's own limits). A bound no setting holds gets an empty ``time_ratio``
+    and a ``reason``. Looser bounds admit every setting a tighter one does, so the time
+    ratio never rises along a grade's rows. Grades come best first (by the smallest
+    error any of their settings holds).
+
+    >>> from experiments.analysis import frontier, load
+    >>> df = load("results/tradeoff")                   # one row per agent run
+    >>> table = frontier(df, bounds=[0.1, 0.2, 0.5], quantile=0.95)
+    >>> rtk = table[table.localization == "rtk"]
+    >>> rtk[["bound_m", "time_ratio", "speed_scale", "quantile_error_m"]]
+    """
+    if not 0 < quantile < 1:
+        raise ValueError(f"quantile = {quantile!r}: must lie strictly between 0 and 1")
+    if any(not b > 0 for b in bounds):
+        raise ValueError(f"bounds = {list(bounds)!r}: every bound must be positive [m]")
+    df = df.assign(localization=grade_of(df))
+    keys = setting_keys(df)
+    settings = _settings(df, keys, quantile)
+    rows = []
+    best_first = settings.groupby("localization")["quantile_error_m"].min().sort_values().index
+    for grade in best_first:
+        part = settings[settings["localization"] == grade]
+        for bound in sorted(bounds):
+            rows.append(_fastest(grade, part, float(bound), quantile, keys))
+    return pd.DataFrame(rows, columns=["localization", "bound_m", "quantile", "time_ratio",
+                                       "quantile_error_m", "agents", *keys, "reason"])  # fmt: skip
+
+
+def _settings(df: pd.DataFrame, keys: list[str], quantile: float) -> pd.DataFrame:
+    """One row per grade and setting: agents, completed share, error quantile, time ratio."""
+    error = df["max_cross_track_m"].where(df["completed"], np.inf)
+    ratio = df["time_ratio"].where(df["completed"])  # the mean skips agents that did not complete
+    g = df.assign(error=error, ratio=ratio).groupby(["localization", *keys], dropna=False, sort=False)
+    return pd.DataFrame(
+        {
+            "agents": g.size(),
+            "completed": g["completed"].mean(),
+            "quantile_error_m": g["error"].agg(held_error, quantile),
+            "time_ratio": g["ratio"].mean(),
+        }
+    ).reset_index()
+
+
+def _fastest(grade: str, part: pd.DataFrame, bound: float, quantile: float, keys: list[str]) -> dict:
+    row = {"localization": grade, "bound_m": bound, "quantile": quantile}
+    held = part[part["quantile_error_m"] <= bound]
+    if held.empty:
+        best = part.loc[part["quantile_error_m"].idxmin()]
+        setting = ", ".join(f"{k}={best[k]}" for k in keys)
+        if np.isfinite(best["quantile_error_m"]):
+            why = f"the tightest setting ({setting}) holds {best['quantile_error_m']:.3g} m"
+        else:
+            why = f"under {quantile:.0%} of agents complete in any setting (best {best['completed']:.0%})"
+        return {**row, "time_ratio": np.nan, "quantile_error_m": np.nan, "agents": 0,
+                **dict.fromkeys(keys), "reason": why}  # fmt: skip
+    best = held.loc[held["time_ratio"].idxmin()]
+    return {
+        **row,
+        "time_ratio": float(best["time_ratio"]),
+        "quantile_error_m": float(best["quantile_error_m"]),
+        "agents": int(best["agents"]),
+        **{k: best[k] for k in keys},
+        "reason": "",
+    }
+
+
+def frontier_grid(table: pd.DataFrame) -> pd.DataFrame:
+    """The frontier as one row per grade and one column per bound: ``time ratio (speed
+    scale)``, or ``-`` where no setting holds the bound."""
+
+    def cell(row):
+        if pd.isna(row["time_ratio"]):
+            return "-"
+        scale = row.get("speed_scale")
+        return f"{row['time_ratio']:.3f}" + ("" if scale is None or pd.isna(scale) else f" ({scale:g})")
+
+    grid = table.assign(cell=table.apply(cell, axis=1)).pivot(
+        index="localization", columns="bound_m", values="cell"
+    )
+    grid = grid.reindex(table["localization"].drop_duplicates())
+    grid.columns = [f"{b:g} m" for b in grid.columns]
+    return grid.reset_index()

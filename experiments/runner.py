@@ -25,6 +25,7 @@ import time
 import traceback
 from collections import Counter
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
 from functools import lru_cache
 from importlib import metadata
 from pathlib import Path
@@ -410,59 +411,90 @@ def run_experiment(
     """Run every point not yet done; returns ``{"done", "skipped", "failed", "reasons",
     "trips_skipped"}`` (``reasons``: failures counted by reason). Raises
     :class:`Interrupted` on SIGINT or SIGTERM, after the completed runs are saved."""
-    out = Path(out)
-    points = exp.points()
-    ident = identity(exp)
-    exp_dict = exp_as_dict(exp, ident)
-    skipped = []
-    if exp.kind == "fleet":
-        geometry = exp.geometry
-        key = json.dumps(exp.routes, sort_keys=True)
-        skipped = _route_set(str(exp.network), key, exp.fleet["vehicle"], geometry)[2]
-    claim_folder(out, exp, points, ident, skipped, force_new)
-    _clean_partial(out)
-    if skipped:
-        names = ", ".join(vid for vid, _ in skipped[:5]) + (" ..." if len(skipped) > 5 else "")
-        say(f"{exp.name}: {len(skipped)} trips skipped, as SUMO would ({names}); see manifest.json")
-    done_ids = {p.stem for p in (out / RUNS).glob("*.parquet")} if (out / RUNS).is_dir() else set()
-    todo = [p for p in points if run_id(p, ident) not in done_ids]
-    counts = {"done": 0, "skipped": len(points) - len(todo), "failed": 0, "reasons": Counter()}
-    counts["trips_skipped"] = len(skipped)
-    bar = _progress(len(todo), progress, exp.name)
+    sweep = Sweep.open(exp, out, exp.points(), force_new, say)
+    return sweep.run(exp.points(), workers, scheduler, dask_local, progress)
 
-    def settle(rid, outcome, point):
-        if isinstance(outcome, tuple):
-            reason, trace = outcome
-            _write_error(out, rid, point, reason, trace)
-            counts["failed"] += 1
-            counts["reasons"][reason] += 1
-            (bar.write if hasattr(bar, "write") else say)(f"run {rid} failed: {reason}")
-        else:
-            _write_run(out, rid, outcome)
-            (out / RUNS / f"{rid}.error.json").unlink(missing_ok=True)
-            counts["done"] += 1
-        bar.update(1)
 
-    previous = {}
+class Sweep:
+    """An experiment's results folder, claimed for it: run points into it, resumably."""
+
+    def __init__(self, exp: Experiment, out: Path, ident: dict, skipped: list, say):
+        self.exp, self.out, self.ident, self.skipped, self.say = exp, out, ident, skipped, say
+        self.exp_dict = exp_as_dict(exp, ident)
+
+    @classmethod
+    def open(cls, exp: Experiment, out, points: list[dict], force_new: bool = False, say=print, extra=None):
+        """Fit the routes, claim ``out`` for the experiment (``extra``: more identity, such as
+        a tune's bound) and report the trips skipped."""
+        out, ident = Path(out), {**identity(exp), **(extra or {})}
+        skipped = []
+        if exp.kind == "fleet":
+            key = json.dumps(exp.routes, sort_keys=True)
+            skipped = _route_set(str(exp.network), key, exp.fleet["vehicle"], exp.geometry)[2]
+        claim_folder(out, exp, points, ident, skipped, force_new)
+        _clean_partial(out)
+        if skipped:
+            names = ", ".join(vid for vid, _ in skipped[:5]) + (" ..." if len(skipped) > 5 else "")
+            say(f"{exp.name}: {len(skipped)} trips skipped, as SUMO would ({names}); see manifest.json")
+        return cls(exp, out, ident, skipped, say)
+
+    def run_id(self, point: dict) -> str:
+        return run_id(point, self.ident)
+
+    def done_ids(self) -> set[str]:
+        runs = self.out / RUNS
+        return {p.stem for p in runs.glob("*.parquet")} if runs.is_dir() else set()
+
+    def run(self, points, workers=1, scheduler=None, dask_local=None, progress=True) -> dict:
+        """Run the points not yet done, each into its own parquet file."""
+        done_ids = self.done_ids()
+        todo = [p for p in points if self.run_id(p) not in done_ids]
+        counts = {"done": 0, "skipped": len(points) - len(todo), "failed": 0, "reasons": Counter()}
+        counts["trips_skipped"] = len(self.skipped)
+        bar = _progress(len(todo), progress, self.exp.name)
+
+        def settle(rid, outcome, point):
+            if isinstance(outcome, tuple):
+                reason, trace = outcome
+                _write_error(self.out, rid, point, reason, trace)
+                counts["failed"] += 1
+                counts["reasons"][reason] += 1
+                (bar.write if hasattr(bar, "write") else self.say)(f"run {rid} failed: {reason}")
+            else:
+                _write_run(self.out, rid, outcome)
+                (self.out / RUNS / f"{rid}.error.json").unlink(missing_ok=True)
+                counts["done"] += 1
+            bar.update(1)
+
+        try:
+            with _signals_raise_interrupted():
+                _execute(self.exp_dict, todo, settle, workers, scheduler, dask_local)
+        except (Interrupted, KeyboardInterrupt) as exc:
+            _clean_partial(self.out)
+            raise exc if isinstance(exc, Interrupted) else Interrupted(signal.SIGINT) from None
+        finally:
+            bar.close()
+        return counts
+
+
+@contextmanager
+def _signals_raise_interrupted():
+    """SIGINT and SIGTERM raise :class:`Interrupted` inside the block (main thread only)."""
 
     def interrupt(signum, _frame):
         raise Interrupted(signum)
 
+    previous = {}
     try:
         for sig in (signal.SIGINT, signal.SIGTERM):
             previous[sig] = signal.signal(sig, interrupt)
     except ValueError:  # not the main thread: the caller handles signals
         previous = {}
     try:
-        _execute(exp_dict, todo, settle, workers, scheduler, dask_local)
-    except (Interrupted, KeyboardInterrupt) as exc:
-        _clean_partial(out)
-        raise exc if isinstance(exc, Interrupted) else Interrupted(signal.SIGINT) from None
+        yield
     finally:
-        bar.close()
         for sig, handler in previous.items():
             signal.signal(sig, handler)
-    return counts
 
 
 def _execute(exp_dict, todo, settle, workers, scheduler, dask_local) -> None:

@@ -10,14 +10,21 @@ from pathlib import Path
 
 
 def format_table(rows: list[dict], columns: list[tuple[str, str, str]]) -> str:
-    """Rows as an aligned text table; ``columns`` are ``(key, header, format)``."""
+    """Rows as an aligned text table; ``columns`` are ``(key, header, format)``. A missing
+    value (``None``) shows as ``-``."""
     cells = [[h for _, h, _ in columns]]
     for row in rows:
-        cells.append([format(row[k], f) if f else str(row[k]) for k, _, f in columns])
+        cells.append([_cell(row[k], f) for k, _, f in columns])
     widths = [max(len(r[i]) for r in cells) for i in range(len(columns))]
     lines = ["  ".join(c.rjust(w) for c, w in zip(r, widths)) for r in cells]
     lines.insert(1, "  ".join("-" * w for w in widths))
     return "\n".join(lines)
+
+
+def _cell(value, spec: str) -> str:
+    if value is None:
+        return "-"
+    return format(value, spec) if spec else str(value)
 
 
 def emit(rows: list[dict], columns, as_json: bool, notes=()) -> None:

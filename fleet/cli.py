@@ -150,8 +150,48 @@ def _pool_flags(args) -> list[str]:
 def cmd_report(args) -> int:
     from experiments.report import write_report
 
-    print(f"wrote {write_report(args.dir, args.bound)}")
+    print(f"wrote {write_report(args.dir, args.bounds, args.quantile)}")
     return 0
+
+
+TUNE_COLUMNS = [
+    ("speed_scale", "speed_scale", ".2f"),
+    ("time_ratio", "time_ratio", ".3f"),
+    ("quantile_error_m", "quantile_error_m", ".4f"),
+    ("agents", "agents", ""),
+    ("runs", "runs", ""),
+]
+
+
+def cmd_tune(args) -> int:
+    from experiments.config import load_experiment
+    from experiments.runner import Interrupted
+    from experiments.tune import tune
+
+    exp = load_experiment(args.experiment)
+    out = args.out or f"results/{exp.name}-tune"
+    try:
+        tuned = tune(exp, out, args.bound, args.quantile, args.tolerance, args.workers, not args.quiet)
+    except Interrupted as stop:
+        flags = ["--bound", str(args.bound), "--quantile", str(args.quantile), "--out", out]
+        resume = " ".join(["pathfleet", "tune", args.experiment, *flags])
+        print(f"pathfleet: interrupted ({stop}); probes done are kept in {out}; resume with: {resume}")
+        return stop.code
+    rows = [t.row(args.quantile) for t in tuned]
+    if args.json:
+        print(json.dumps(rows, indent=2, default=str))
+    else:
+        keys = [k for k in rows[0] if k not in {c[0] for c in TUNE_COLUMNS} | {"quantile", "reason"}]
+        varying = [k for k in keys if len({json.dumps(r[k], default=str) for r in rows}) > 1]
+        columns = [(k, k, "") for k in varying] + TUNE_COLUMNS
+        held = f"{args.bound:g} m at p{args.quantile * 100:g}"
+        print(f"{exp.name}: the largest speed scale holding {held} -> {out}")
+        print(format_table(rows, columns))
+        for r in rows:
+            if r["reason"]:
+                label = ", ".join(f"{k}={r[k]}" for k in varying) or exp.name
+                print(f"{label}: no scale holds the bound: {r['reason']}")
+    return 0 if any(t.lo is not None for t in tuned) else 1
 
 
 HIGHWAY_COLUMNS = [
@@ -219,6 +259,17 @@ def positive(hi: float):
     return parse
 
 
+def share(text: str) -> float:
+    """An argparse type: a number strictly between 0 and 1."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not 0 < value < 1:
+        raise argparse.ArgumentTypeError(f"{value!r} is out of range; give a share strictly between 0 and 1")
+    return value
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(
         prog="pathfleet",
@@ -263,10 +314,30 @@ def build_parser() -> argparse.ArgumentParser:
     drive.add_argument("--log", metavar="FILE.parquet", help="write every cycle here")
     drive.set_defaults(func=cmd_drive)
 
-    report = sub.add_parser("report", help="write summary.md and plots for an experiment directory")
+    report = sub.add_parser(
+        "report", help="write frontier.csv, summary.md and plots for an experiment directory"
+    )
     report.add_argument("dir", metavar="DIR")
-    report.add_argument("--bound", type=positive(1e3), help="error bound [m] (default: the experiment's)")
+    report.add_argument(
+        "--bounds", type=positive(1e3), nargs="+", metavar="B", help="error bounds [m] (default: [report])"
+    )
+    report.add_argument(
+        "--quantile", type=share, help="share of agents that must hold a bound (default: [report], 0.95)"
+    )
     report.set_defaults(func=cmd_report)
+
+    tune = sub.add_parser("tune", help="the largest speed scale whose agents hold an error bound")
+    tune.add_argument("experiment", metavar="EXP.toml")
+    tune.add_argument("--bound", type=positive(1e3), required=True, metavar="B", help="error bound [m]")
+    tune.add_argument("--quantile", type=share, default=0.95, help="share of agents within B (default 0.95)")
+    tune.add_argument(
+        "--tolerance", type=positive(0.5), default=0.01, help="bisection stops within this scale (0.01)"
+    )
+    tune.add_argument("--out", metavar="DIR", help="results directory (default results/<name>-tune)")
+    tune.add_argument("--workers", type=count(1, 256), default=1, help="local processes (default 1)")
+    tune.add_argument("--json", action="store_true", help="print the answers as JSON")
+    tune.add_argument("--quiet", action="store_true", help="no progress bar")
+    tune.set_defaults(func=cmd_tune)
 
     net = sub.add_parser("net", help="SUMO networks as drivable line/arc routes")
     net_sub = net.add_subparsers(dest="action", required=True)

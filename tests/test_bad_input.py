@@ -217,7 +217,24 @@ CLI = [
         "argument --time-scale: 0.0 is out of range",
     ),
     ("max-time-nan", ["drive", "--hil", "--max-time", "nan"], "argument --max-time: nan is out of range"),
-    ("bound-zero", ["report", ".", "--bound", "0"], "argument --bound: 0.0 is out of range"),
+    ("bounds-zero", ["report", ".", "--bounds", "0.5", "0"], "argument --bounds: 0.0 is out of range"),
+    ("report-quantile", ["report", ".", "--quantile", "1.5"], "argument --quantile: 1.5 is out of range"),
+    ("tune-no-bound", ["tune", "tests/data/small.toml"], "the following arguments are required: --bound"),
+    (
+        "tune-bound-negative",
+        ["tune", "tests/data/small.toml", "--bound", "-0.2"],
+        "argument --bound: -0.2 is out of range",
+    ),
+    (
+        "tune-quantile-zero",
+        ["tune", "tests/data/small.toml", "--bound", "0.2", "--quantile", "0"],
+        "argument --quantile: 0.0 is out of range",
+    ),
+    (
+        "tune-tolerance",
+        ["tune", "tests/data/small.toml", "--bound", "0.2", "--tolerance", "2"],
+        "argument --tolerance: 2.0 is out of range",
+    ),
     ("unknown-command", ["fly"], "invalid choice: 'fly'"),
     ("unknown-flag", ["thesis", "--fast"], "unrecognized arguments: --fast"),
     ("experiment-missing", ["run", "nope.toml"], "nope.toml: no such experiment file"),
@@ -298,3 +315,23 @@ def _fails(capsys, argv) -> str:
     assert len(lines) == 1, err
     assert lines[0].startswith("pathfleet: error: ")
     return lines[0]
+
+
+def test_the_shipped_drive_example_is_valid():
+    from math import pi
+
+    from fleet.hardware.config import load_config
+
+    config = load_config(ROOT / "experiments" / "drive_example.toml")
+    assert abs(config.path.length - (20.0 + pi)) < 1e-9 and config.vehicle.name == "rc10t3"
+
+
+def test_report_on_a_folder_where_no_agent_completed(tmp_path, capsys):
+    from experiments.config import load_experiment
+    from experiments.runner import run_experiment
+
+    exp = load_experiment(ROOT / "tests" / "data" / "small.toml")
+    exp.max_time_s, exp.grid = 1.0, {}
+    run_experiment(exp, tmp_path, progress=False)
+    err = _fails(capsys, ["report", str(tmp_path)])
+    assert "none of the 40 agents completed its route" in err and "raise max_time_s" in err

@@ -7,10 +7,11 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
-from experiments.analysis import fastest_within_bound, load, pareto, summarize
+from experiments.analysis import frontier, load, pareto, summarize
 from experiments.config import load_experiment
 from experiments.runner import run_experiment
 
@@ -81,7 +82,7 @@ def test_local_processes_give_the_same_rows(reference, tmp_path):
     pd.testing.assert_frame_equal(rows(tmp_path), rows(reference))
 
 
-def test_analysis_frontier_and_fastest_within_bound(reference):
+def test_pareto_and_frontier_on_real_runs(reference):
     df = load(reference)
     summary = summarize(df, 0.95, bound=1.0)
     assert len(summary) == 6
@@ -92,21 +93,36 @@ def test_analysis_frontier_and_fastest_within_bound(reference):
             (summary.time_ratio_mean < f.time_ratio_mean) & (summary.max_error_q95_m < f.max_error_q95_m)
         ]
         assert better.empty
-    best = fastest_within_bound(df, bound=5.0)
-    assert best is None or best["max_error_q95_m"] <= 5.0
+    table = frontier(df, bounds=[0.5, 1.0, 2.0, 5.0], quantile=0.95)
+    assert set(table.localization) == {"gps_sigma=0.05", "gps_sigma=0.5", "gps_sigma=1"}
+    for row in table.itertuples():
+        grade = df[df.gps_sigma == float(row.localization.split("=")[1])]
+        share = grade.assign(ok=grade.completed & (grade.max_cross_track_m <= row.bound_m))
+        held = share.groupby("planner")["ok"].mean() >= 0.95  # checked here without the module
+        if np.isnan(row.time_ratio):
+            assert not held.any()
+            continue
+        assert held[row.planner]
+        ratio = grade[grade.completed].groupby("planner")["time_ratio"].mean()
+        assert ratio[row.planner] == pytest.approx(row.time_ratio)
+        assert all(ratio[p] >= row.time_ratio - 1e-12 for p in held.index[held])
 
 
-def test_report_writes_summary_and_plots(reference):
+def test_report_writes_the_frontier_summary_and_plots(reference):
     out = subprocess.run(
-        [sys.executable, "-m", "fleet.cli", "report", str(reference)],
+        [sys.executable, "-m", "fleet.cli", "report", str(reference), "--bounds", "0.5", "2"],
         capture_output=True,
         text=True,
         check=True,
     )
     assert "summary.md" in out.stdout
     text = (reference / "summary.md").read_text()
-    assert "Pareto frontier" in text
-    for png in ("pareto.png", "error_cdf.png", "time_vs_gains.png"):
+    assert "## Frontier" in text and "| 0.5 m" in text and "| 2 m" in text
+    table = pd.read_csv(reference / "frontier.csv")  # plain pandas
+    assert len(table) == 3 * 2 and list(table.columns[:6]) == [
+        "localization", "bound_m", "quantile", "time_ratio", "quantile_error_m", "agents"
+    ]  # fmt: skip
+    for png in ("frontier.png", "pareto.png", "error_cdf.png"):
         assert (reference / png).read_bytes()[:4] == b"\x89PNG"
 
 

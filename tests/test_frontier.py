@@ -1,0 +1,118 @@
+"""The frontier (fastest setting per grade and bound) and the error-bounded speed tune."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from experiments.analysis import frontier, frontier_grid, load
+from experiments.config import load_experiment
+from experiments.runner import run_experiment
+
+TUNE = Path(__file__).resolve().parent / "data" / "tune.toml"
+
+
+def agents(grade, scale, errors, ratio, completed=None):
+    n = len(errors)
+    return pd.DataFrame(
+        {
+            "localization": grade,
+            "speed_scale": scale,
+            "max_cross_track_m": errors,
+            "time_ratio": ratio,
+            "completed": [True] * n if completed is None else completed,
+            "run_id": f"{grade}-{scale}",
+        }
+    )
+
+
+def test_frontier_of_a_hand_made_frame():
+    """Two grades, three scales, 20 agents each: at p95, one agent of 20 may exceed a
+    bound and two may not."""
+    low = np.full(20, 0.05)
+    df = pd.concat(
+        [
+            agents("rtk", 0.5, low, 2.0),
+            agents("rtk", 0.8, np.r_[np.full(19, 0.15), 9.0], 1.25),  # one outlier: p95 is 0.15
+            agents("rtk", 1.0, np.r_[np.full(18, 0.15), 0.4, 0.4], 1.0),  # two at 0.4: p95 is 0.4
+            agents("gps", 0.5, np.full(20, 1.5), 2.0),
+            agents("gps", 0.8, np.full(20, 0.3), 1.25, completed=[True] * 18 + [False] * 2),
+            agents("gps", 1.0, np.full(20, 3.0), 1.0),
+        ]
+    )
+    table = frontier(df, bounds=[0.1, 0.2, 0.5, 2.0, 5.0], quantile=0.95)
+    got = {(r.localization, r.bound_m): (r.time_ratio, r.speed_scale) for r in table.itertuples()}
+    assert got[("rtk", 0.1)] == (2.0, 0.5)
+    assert got[("rtk", 0.2)] == (1.25, 0.8)  # the outlier is within the 5 %
+    assert got[("rtk", 0.5)] == (1.0, 1.0)
+    assert got[("gps", 2.0)] == (2.0, 0.5)  # 0.8 has 10 % incomplete: they count as failing
+    assert got[("gps", 5.0)] == (1.0, 1.0)
+    assert list(table.localization.drop_duplicates()) == ["rtk", "gps"]  # best grade first
+    miss = table[(table.localization == "gps") & (table.bound_m == 0.5)].iloc[0]
+    assert np.isnan(miss.time_ratio) and "speed_scale=0.5" in miss.reason and "1.5 m" in miss.reason
+    for _, part in table.groupby("localization"):
+        ratios = part.sort_values("bound_m").time_ratio.fillna(1e9).to_numpy()  # unreachable: slowest
+        assert np.all(np.diff(ratios) <= 0)  # monotone: never slower for a looser bound
+    grid = frontier_grid(table)
+    assert grid.loc[grid.localization == "rtk", "0.2 m"].item() == "1.250 (0.8)"
+    assert grid.loc[grid.localization == "gps", "0.1 m"].item() == "-"
+
+
+@pytest.mark.parametrize("bounds, quantile", [([0.0], 0.95), ([0.1], 1.0), ([0.1], 0.0)])
+def test_frontier_refuses_bad_bounds_and_quantiles(bounds, quantile):
+    with pytest.raises(ValueError):
+        frontier(agents("rtk", 1.0, [0.1], 1.0), bounds, quantile)
+
+
+@pytest.fixture(scope="module")
+def tuned(tmp_path_factory):
+    out = tmp_path_factory.mktemp("tune")
+    cmd = [sys.executable, "-m", "fleet.cli", "tune", str(TUNE), "--bound", "0.003", "--out", str(out)]
+    done = subprocess.run([*cmd, "--json", "--quiet"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    (row,) = json.loads(done.stdout)
+    return out, row, cmd
+
+
+def holds(df, bound, share=0.95):
+    """At least ``share`` of the agents completed within ``bound``."""
+    return ((df["max_cross_track_m"] <= bound) & df["completed"]).mean() >= share
+
+
+def test_tune_finds_a_scale_that_holds_the_bound_and_10_percent_more_does_not(tuned, tmp_path):
+    _, row, _ = tuned
+    scale = row["speed_scale"]
+    assert 0.1 < scale < 0.9 and row["quantile_error_m"] <= 0.003 and row["agents"] == 40
+    assert row["runs"] <= 2 + int(np.ceil(np.log2(1 / 0.01)))  # bisection, not a scan
+    exp = load_experiment(TUNE)
+    exp.grid["speed_scale"] = [scale, round(1.1 * scale, 4)]
+    run_experiment(exp, tmp_path, progress=False)  # a plain run at the scale and at 1.1x
+    df = load(tmp_path)
+    at, above = (df[df.speed_scale == s] for s in exp.grid["speed_scale"])
+    assert holds(at, 0.003) and not holds(above, 0.003)
+    assert abs(at["time_ratio"].mean() - row["time_ratio"]) < 1e-12  # the same run as the probe
+
+
+def test_a_tune_resumes_from_its_probes(tuned):
+    out, row, cmd = tuned
+    again = subprocess.run([*cmd, "--json", "--quiet"], capture_output=True, text=True)
+    assert json.loads(again.stdout) == [row]
+    assert len(list((out / "runs").glob("*.parquet"))) == row["runs"]  # no new probe ran
+
+
+def test_a_tune_whose_every_agent_fails_says_why_and_exits_1(tmp_path):
+    exp = tmp_path / "short.toml"
+    text = TUNE.read_text().replace("max_time_s = 400", "max_time_s = 2")
+    exp.write_text(text.replace("../../networks", str(TUNE.parents[2] / "networks")))
+    done = subprocess.run(
+        [sys.executable, "-m", "fleet.cli", "tune", str(exp), "--bound", "0.1", "--out", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 1
+    assert "no scale holds the bound: no scale tried lets 95% of agents finish" in done.stdout
+    assert "raise max_time_s" in done.stdout
