@@ -15,14 +15,11 @@ import argparse
 import sys
 from pathlib import Path
 
-# benchmarks/fleet.py would shadow the fleet package: keep this folder off the path.
-sys.path = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
+import numpy as np
 
-import numpy as np  # noqa: E402
-
-from experiments.tables import best_rate, emit, load_script, single_core  # noqa: E402
-from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path  # noqa: E402
-from fleet.agent import AgentBatch, Controller  # noqa: E402
+from experiments.tables import best_rate, emit, load_script, single_core
+from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path
+from fleet.agent import AgentBatch, Controller
 
 single_core()
 thesis_loop = load_script(Path(__file__).resolve().parent / "thesis_loop.py")

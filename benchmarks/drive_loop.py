@@ -18,14 +18,11 @@ import sys
 import time
 from pathlib import Path
 
-# benchmarks/fleet.py would shadow the fleet package: keep this folder off the path.
-sys.path = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
+import numpy as np
 
-import numpy as np  # noqa: E402
-
-import fleet.hardware.drive as drive_module  # noqa: E402
-from experiments.tables import emit, load_script  # noqa: E402
-from fleet.hardware.hil import run_hil  # noqa: E402
+import fleet.hardware.drive as drive_module
+from experiments.tables import emit, load_script
+from fleet.hardware.hil import run_hil
 
 thesis_loop = load_script(Path(__file__).resolve().parent / "thesis_loop.py")
 

@@ -18,15 +18,12 @@ import sys
 import time
 from pathlib import Path
 
-# benchmarks/fleet.py would shadow the fleet package: keep this folder off the path.
-sys.path = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
+import numpy as np
 
-import numpy as np  # noqa: E402
-
-from experiments.tables import emit, single_core  # noqa: E402
-from fleet.vehicle import preset  # noqa: E402
-from networks.fit import Transitions, fit_polyline  # noqa: E402
-from networks.sumo import load  # noqa: E402
+from experiments.tables import emit, single_core
+from fleet.vehicle import preset
+from networks.fit import Transitions, fit_polyline
+from networks.sumo import load
 
 single_core()
 

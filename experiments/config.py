@@ -142,7 +142,15 @@ class Fleet(Strict):
     agents: Whole(1, MAX_AGENTS) = 100
     depart_every_s: Number(ge=0, le=3600) = 0.2
     vehicle: Vehicle = "passenger"
-    interactions: Flag = True
+    interactions: Flag = True  # SUMO's traffic; false: independent agents, no traffic
+    agent_share: Number(ge=0, le=1) = 1.0  # of a route file's or scenario's vehicles
+
+
+class Output(Strict):
+    """Files a run with traffic writes beside its parquet."""
+
+    fcd: Flag = False  # runs/<id>.fcd.xml.gz: every vehicle each step, agents at their true poses
+    tripinfo: Flag = False  # runs/<id>.tripinfo.xml: SUMO's tripinfo
 
 
 class Report(Strict):
@@ -156,6 +164,7 @@ class ExperimentFile(Strict):
     name: str | None = None
     kind: Literal["fleet", "highway-peer"] = "fleet"
     network: str | None = None
+    scenario: str | None = None  # a SUMO .sumocfg, in place of network and [routes]
     geometry: Literal[GEOMETRIES] = "g2"
     error_bound_m: Positive = 0.5
     seed: Whole(0, 2**63 - 1) = 0
@@ -167,6 +176,7 @@ class ExperimentFile(Strict):
     agent: AgentSettings = AgentSettings()
     grid: dict[str, Annotated[list, Field(min_length=1, max_length=1000)]] = {}
     report: Report = Report()
+    output: Output = Output()
 
 
 @dataclass
@@ -189,6 +199,8 @@ class Experiment:
     kind: str = "fleet"
     geometry: str = "g2"
     report: dict = field(default_factory=dict)
+    scenario: Path | None = None
+    output: dict = field(default_factory=dict)
 
     def points(self) -> list[dict]:
         """Every grid combination times every replicate, each a dict of settings."""
@@ -212,13 +224,14 @@ class Experiment:
 
 def _known_keys() -> dict:
     tables = {"": ExperimentFile, "routes": Routes, "fleet": Fleet, "agent": AgentSettings, "report": Report}
+    tables["output"] = Output
     return known_keys(tables)
 
 
 def parse(file: Path, raw: dict) -> ExperimentFile:
     """The file's contents against the rules, or the first broken rule as a ConfigError."""
     known = _known_keys()
-    for table in ("routes", "fleet", "agent", "grid", "report"):
+    for table in ("routes", "fleet", "agent", "grid", "report", "output"):
         if table in raw and not isinstance(raw[table], dict):
             raise ConfigError(f"{file}: {table} = {say(raw[table])}: must be a table ([{table}])")
     try:
@@ -304,15 +317,21 @@ def load_experiment(path, check_files: bool = True) -> Experiment:
     _check_gains(file, parsed)
     net_path = (file.parent / parsed.network).resolve() if parsed.network else Path()
     routes = parsed.routes.model_dump(exclude_none=True)
-    if parsed.kind == "fleet":
+    scenario = _scenario(file, raw, parsed) if parsed.scenario else None
+    if scenario is not None:
+        net_path = scenario.net_file
+    if parsed.kind == "fleet" and scenario is None:
         if not parsed.network:
-            raise ConfigError(f"{file}: network: give the path of a SUMO .net.xml (relative to this file)")
+            raise ConfigError(
+                f"{file}: network: give the path of a SUMO .net.xml, or scenario = a .sumocfg "
+                "(relative to this file)"
+            )
         if not net_path.is_file():
             raise ConfigError(f"{file}: network = {parsed.network!r}: no such file {net_path}")
         if parsed.routes.file is not None:
             routes["file"] = _route_files(file, parsed.routes.file)
-        if check_files:
-            _check_files(file, net_path, parsed, routes.get("file"))
+    if parsed.kind == "fleet" and check_files:
+        _check_files(file, net_path, parsed, routes.get("file"))
     fleet = parsed.fleet.model_dump()
     agent = parsed.agent.model_dump(exclude_none=True)
     most = max([fleet["agents"], agent.get("agents", 0), *parsed.grid.get("agents", [])])
@@ -334,7 +353,45 @@ def load_experiment(path, check_files: bool = True) -> Experiment:
         kind=parsed.kind,
         geometry=parsed.geometry,
         report=parsed.report.model_dump(),
+        scenario=scenario.file if scenario else None,
+        output=parsed.output.model_dump(),
     )
+
+
+#: A scenario named ``sumo:tools/game/cross.sumocfg`` is one shipped in the eclipse-sumo
+#: wheel (under ``SUMO_HOME``), wherever pip put it.
+SUMO_PREFIX = "sumo:"
+
+
+def scenario_path(file: Path, name: str) -> Path:
+    """A ``scenario`` value as a path: relative to the experiment, or in the SUMO wheel."""
+    if name.startswith(SUMO_PREFIX):
+        import sumo
+
+        return (Path(sumo.SUMO_HOME) / name.removeprefix(SUMO_PREFIX)).resolve()
+    return (file.parent / name).resolve()
+
+
+def _scenario(file: Path, raw: dict, parsed: ExperimentFile):
+    """A ``scenario`` (a .sumocfg, relative to the experiment) read and checked: it stands
+    in for ``network`` and ``[routes]`` and needs SUMO's traffic."""
+    from networks.scenario import check_with_sumo, read_sumocfg
+    from networks.sumo import NetworkError
+
+    if parsed.network:
+        raise ConfigError(f"{file}: scenario and network: give one; a scenario names its own network")
+    if "routes" in raw:
+        raise ConfigError(
+            f"{file}: scenario and [routes]: a scenario brings its own route files; drop [routes]"
+        )
+    if not parsed.fleet.interactions:
+        raise ConfigError(f"{file}: scenario with fleet.interactions = false: a scenario is SUMO's traffic")
+    try:
+        config = read_sumocfg(scenario_path(file, parsed.scenario))
+        check_with_sumo(config)
+        return config
+    except NetworkError as exc:
+        raise ConfigError(f"{file}: scenario = {parsed.scenario!r}: {exc}") from None
 
 
 def _route_files(file: Path, given: str | list[str]) -> list[str]:

@@ -26,11 +26,8 @@ import traceback
 from collections import Counter
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from contextlib import contextmanager
-from functools import lru_cache
 from importlib import metadata
 from pathlib import Path
-
-import numpy as np
 
 from experiments.config import ConfigError, Experiment
 
@@ -58,9 +55,18 @@ def identity(exp: Experiment) -> dict:
     if "file" in routes:
         routes["file_sha256"] = [file_digest(f) for f in routes["file"]]
         routes["file"] = [Path(f).name for f in routes["file"]]
+    scenario = None
+    if exp.scenario:
+        from networks.scenario import read_sumocfg
+
+        cfg = read_sumocfg(exp.scenario)
+        files = [cfg.file, *cfg.route_files, *cfg.additional_files]
+        scenario = {"file": cfg.file.name, "sha256": [file_digest(f) for f in files]}
     return {
         "network": exp.network.name,
         "network_sha256": file_digest(exp.network),
+        "scenario": scenario,
+        "output": exp.output,
         "routes": routes,
         "fleet": exp.fleet,
         "geometry": exp.geometry,
@@ -90,120 +96,22 @@ def _version(pkg):
         return None
 
 
-# ----------------------------------------------------------------------------- routes
-
-
-@lru_cache(maxsize=8)
-def _route_set(network: str, routes_key: str, vehicle: str, geometry: str):
-    """The routes of an experiment, fitted, cached per worker process: ``(geometries,
-    demands, skipped, signals)``. ``demands`` are a route file's vehicles as
-    ``(id, route index, depart, vtype attributes)`` (``None`` for random routes);
-    ``skipped`` names the trips that could not be routed or fitted, and why. A route
-    shared by many trips is fitted once."""
-    from fleet.fleet import RouteGeometry, SignalPlan
-    from fleet.vehicle import preset
-    from networks.route_files import read_route_file
-    from networks.routes import build_route, random_routes
-    from networks.sumo import NetworkError, RoadNetwork
-
-    spec = json.loads(routes_key)
-    net = RoadNetwork(network, allow_turnarounds=spec.get("allow_turnarounds", False))
-    car = preset(vehicle)
-    if "file" not in spec:
-        edge_routes, demands, skipped = random_routes(net, spec["count"], spec["seed"]), None, []
-    else:
-        route_file = read_route_file(net, spec["file"], spec.get("on_error", "skip"), spec["seed"])
-        edge_routes, demands, skipped = route_file.routes, route_file.demands, list(route_file.skipped)
-    geometries, index, failed = [], {}, {}
-    for edges in edge_routes:
-        try:
-            geometry_of = RouteGeometry.from_route(build_route(net, list(edges), car, geometry), net)
-        except NetworkError as exc:
-            failed[tuple(edges)] = str(exc).split(": ", 1)[-1]
-            continue
-        index[tuple(edges)] = len(geometries)
-        geometries.append(geometry_of)
-    if demands is not None:
-        if failed and spec.get("on_error") == "fail":
-            edges, why = next(iter(failed.items()))
-            raise NetworkError(f"{spec['file']}: route {' '.join(edges)} cannot be fitted: {why}")
-        route_file_vtypes = route_file.vtypes
-        kept = []
-        for d in demands:
-            if d.edges in index:
-                kept.append((d.id, index[d.edges], d.depart, route_file_vtypes.get(d.vtype, {})))
-            else:
-                skipped.append((d.id, failed[d.edges]))
-        demands = kept
-    if not geometries:
-        raise NetworkError(f"{network}: none of the routes could be fitted ({len(skipped)} skipped)")
-    return geometries, demands, skipped, SignalPlan.from_network(net.net)
-
-
 # ----------------------------------------------------------------------------- one run
 
 
-def _gains(point: dict, car, vmax: float):
-    """``(Kpath, Kheading, design speed)``: given, or designed from ``(Mp, ts)`` at ``vmax``
-    (§3.3) and then scheduled with speed."""
-    from fleet.steering import design_gains
-
-    if "Kpath" in point:
-        return float(point["Kpath"]), float(point.get("Kheading", 0.0)), 0.0
-    k_path, k_heading = design_gains(float(point["Mp"]), float(point["ts"]), car.mass, vmax)
-    return k_path, k_heading, vmax
-
-
-def _sensors(point: dict, car, seed: int):
-    """``(SensorModel or None, localizer name)``: a localization grade, or the separate keys."""
-    from fleet.sensors import DEFAULT_SLIP, SensorModel, localization
-
-    if "localization" in point:
-        model = localization(point["localization"], car, seed)
-        return model, (None if model is None else point.get("localizer", "default"))
-    localizer = point.get("localizer", "default")
-    if localizer == "truth":
-        return None, None
-    model = SensorModel(
-        gps_sigma=float(point.get("gps_sigma", 1.0)),
-        gps_rate_hz=float(point.get("gps_rate_hz", 4.0)),
-        encoder_sigma=float(point.get("encoder_sigma", np.inf)),
-        encoder_slots=car.encoder_slots,
-        wheel_diameter=car.wheel_diameter,
-        track=car.track,
-        slip_sigma=DEFAULT_SLIP,
-        seed=seed,
-    )
-    return model, localizer
-
-
-def _agents(exp: dict, point: dict, routes, demands, seed: int, car):
-    """Each agent's route, departure, speed limit and body: a route file's vehicles (its
-    departures, its vTypes' ``maxSpeed``, ``length`` and ``width``), or ``agents`` agents on
-    random routes departing ``depart_every_s`` apart."""
-    vmax = float(point.get("vmax", car.vmax))
-    if demands is None:
-        n = int(point["agents"])
-        route_of = np.random.default_rng(seed).integers(0, len(routes), n)
-        depart = np.arange(n) * float(exp["fleet"]["depart_every_s"])
-        return route_of, depart, np.full(n, vmax), car.length, car.width, [str(i) for i in range(n)]
-    if exp["agents_given"]:
-        demands = demands[: int(point["agents"])]
-    vtype = [d[3] for d in demands]
-    cap = np.array([float(v.get("maxSpeed", np.inf)) for v in vtype])
-    length = np.array([float(v.get("length", car.length)) for v in vtype])
-    width = np.array([float(v.get("width", car.width)) for v in vtype])
-    route_of = np.array([d[1] for d in demands], dtype=np.int64)
-    depart = np.array([d[2] for d in demands])
-    depart -= depart.min()  # a scenario's clock (often hours past midnight) from its first departure
-    return route_of, depart, np.minimum(vmax, cap), length, width, [d[0] for d in demands]
+def routes_key(exp: dict) -> str:
+    """What fixes an experiment's vehicles and routes, as the cache key of ``route_set``."""
+    spec = {**exp["routes"], "network": exp["network"], "scenario": exp.get("scenario")}
+    spec["agent_share"], spec["agent_seed"] = exp["fleet"].get("agent_share", 1.0), exp["seed"]
+    return json.dumps(spec, sort_keys=True)
 
 
 def run_point(exp: dict, point: dict):
     """One fleet run: ``(run id, DataFrame)``, one row per agent, the settings as columns."""
     import pandas as pd
 
-    from fleet.agent import AgentParams, Controller
+    from experiments import fleets
+    from fleet.agent import Controller
     from fleet.fleet import Fleet
     from fleet.vehicle import preset
 
@@ -211,43 +119,59 @@ def run_point(exp: dict, point: dict):
     seed = run_seed(exp["seed"], rid)
     car = preset(exp["fleet"]["vehicle"])
     geometry = point.get("geometry", exp["geometry"])
-    routes, demands, _, signals = _route_set(
-        exp["network"], json.dumps(exp["routes"], sort_keys=True), car.name, geometry
-    )
-    route_of, depart, vmax, length, width, names = _agents(exp, point, routes, demands, seed, car)
-    k_path, k_heading, design_speed = _gains(point, car, float(point.get("vmax", car.vmax)))
-    params = AgentParams.broadcast(
-        route_of.size,
-        vmax=vmax,
-        amaxlat=float(point.get("amaxlat", car.amaxlat)),
-        amaxlon=float(point.get("amaxlon", car.amaxlon)),
-        k_path=k_path,
-        k_heading=k_heading,
-        vehicle_preset=car,
-        error_bound=exp["error_bound_m"],
-        design_speed=design_speed,
-        **{k: float(point[k]) for k in ("lateral_margin", "steer_rate_margin", "speed_scale") if k in point},
-    )
+    coupled = bool(exp["fleet"]["interactions"])
+    routes = fleets.route_set(routes_key(exp), car.name, geometry, coupled)
+    crowd = fleets.agents(exp, point, routes, seed, car)
+    params = fleets.agent_params(point, car, crowd, exp["error_bound_m"], coupled)
     planner = point.get("planner", "time-optimal")
     controller = Controller(dt=exp["dt"], planner=planner)
-    sensors, localizer = _sensors(point, car, seed)
-    fleet = Fleet(
-        routes, route_of, params, controller, depart=depart, signals=signals, length=length,
-        width=width, sensors=sensors, localizer=localizer, interactions=exp["fleet"]["interactions"],
-    )  # fmt: skip
+    model, localizer = fleets.sensors(point, car, seed)
+    fleet = Fleet(routes.geometries, crowd.route_of, params, controller, depart=crowd.depart,
+                  sensors=model, localizer=localizer)  # fmt: skip
     start = time.perf_counter()
-    result = fleet.run(exp["max_time_s"])
+    if coupled:
+        result = _run_coupled(exp, point, routes, crowd, fleet, car, seed, rid)
+    else:
+        result = fleet.run(exp["max_time_s"])
     df = pd.DataFrame(result.columns)
-    df["vehicle_id"] = names
+    df["vehicle_id"] = crowd.ids
     for key, value in sorted(point.items()):
         df[key] = value
-    df["Kpath"], df["Kheading"] = k_path, k_heading
+    df["Kpath"], df["Kheading"] = params.k_path, params.k_heading
     df["planner"], df["localizer"] = planner, localizer or "truth"
     df["geometry"] = geometry
     df["run_id"], df["seed"] = rid, seed
     df["run_seconds"] = time.perf_counter() - start
     df["collision_events"] = result.collision_events
+    for key, value in result.meta.items():
+        df[key] = value
     return rid, df
+
+
+def _run_coupled(exp, point, routes, crowd, fleet, car, seed, rid):
+    """A run in SUMO's traffic; its outputs (FCD, tripinfo) go beside the run's parquet."""
+    import shutil
+
+    from experiments import fleets
+
+    runs = Path(exp["out"]) / RUNS
+    outputs = {}
+    if exp.get("output", {}).get("fcd"):
+        outputs["fcd"] = runs / f".{rid}.fcd.xml.gz"
+    if exp.get("output", {}).get("tripinfo"):
+        outputs["tripinfo"] = runs / f".{rid}.tripinfo.xml"
+    if outputs:
+        runs.mkdir(parents=True, exist_ok=True)
+    fleet.traffic, work = fleets.traffic_for(exp, point, routes, crowd, fleet, car, seed, outputs)
+    try:
+        result = fleet.run(
+            exp["max_time_s"], state=fleet.initial_state(station=0.5 * (crowd.length - car.wheelbase))
+        )
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    for tmp in outputs.values():  # complete files only, as the parquet
+        os.replace(tmp, runs / tmp.name[1:])
+    return result
 
 
 def _reason(exc: BaseException) -> str:
@@ -382,7 +306,7 @@ def claim_folder(out: Path, exp: Experiment, points, ident: dict, skipped, force
 # ----------------------------------------------------------------------------- the sweep
 
 
-def exp_as_dict(exp: Experiment, ident: dict) -> dict:
+def exp_as_dict(exp: Experiment, ident: dict, out) -> dict:
     raw_fleet = exp.raw.get("fleet", {}) if isinstance(exp.raw.get("fleet"), dict) else {}
     return {
         "network": str(exp.network),
@@ -393,7 +317,10 @@ def exp_as_dict(exp: Experiment, ident: dict) -> dict:
         "max_time_s": exp.max_time_s,
         "error_bound_m": exp.error_bound_m,
         "geometry": exp.geometry,
+        "scenario": str(exp.scenario) if exp.scenario else None,
+        "output": exp.output,
         "identity": ident,
+        "out": str(out),
         "agents_given": "agents" in raw_fleet or "agents" in exp.agent or "agents" in exp.grid,
     }
 
@@ -420,7 +347,7 @@ class Sweep:
 
     def __init__(self, exp: Experiment, out: Path, ident: dict, skipped: list, say):
         self.exp, self.out, self.ident, self.skipped, self.say = exp, out, ident, skipped, say
-        self.exp_dict = exp_as_dict(exp, ident)
+        self.exp_dict = exp_as_dict(exp, ident, out)
 
     @classmethod
     def open(cls, exp: Experiment, out, points: list[dict], force_new: bool = False, say=print, extra=None):
@@ -429,8 +356,12 @@ class Sweep:
         out, ident = Path(out), {**identity(exp), **(extra or {})}
         skipped = []
         if exp.kind == "fleet":
-            key = json.dumps(exp.routes, sort_keys=True)
-            skipped = _route_set(str(exp.network), key, exp.fleet["vehicle"], exp.geometry)[2]
+            from experiments.fleets import route_set
+
+            key = routes_key(exp_as_dict(exp, ident, out))
+            skipped = route_set(
+                key, exp.fleet["vehicle"], exp.geometry, bool(exp.fleet["interactions"])
+            ).skipped
         claim_folder(out, exp, points, ident, skipped, force_new)
         _clean_partial(out)
         if skipped:

@@ -67,7 +67,7 @@ def fitted_routes(net: RoadNetwork, edges, geometry: str):
     out = []
     for route in edges:
         try:
-            out.append(RouteGeometry.from_route(build_route(net, route, "passenger", geometry), net))
+            out.append(RouteGeometry.from_route(build_route(net, route, "passenger", geometry)))
         except NetworkError:
             out.append(None)  # kept in place, so both geometries drive the same routes
     return out
@@ -97,7 +97,6 @@ def drive(routes, grade: str, margin: float, seed: int = 2001) -> dict:
         Controller(dt=0.1),
         sensors=sensors,
         localizer=None if sensors is None else "default",
-        interactions=False,
     )
     cols = fleet.run(600.0).columns
     done = cols["completed"]

@@ -502,19 +502,21 @@ class AgentBatch:
         e = nav.e + half * np.sin(nav.heading_error) + 0.5 * half * half * rel * np.cos(nav.heading_error)
         return e, nav.heading_error + half * rel
 
-    def control(self, state: AgentState, speed_cap=None) -> Command:
+    def control(self, state: AgentState, speed_cap=None, cap_brake=None) -> Command:
         """The control law alone (Appendix B steps 4-15): speed and steering commands.
 
         This is what the truck runs (``fleet.hardware``); :meth:`step` adds the plant.
         ``speed_cap`` [m/s] (optional) caps each agent's end-of-step speed, for gaps
-        and signals; a cap below what braking at ``amaxlon`` can reach is met as
-        closely as that allows.
+        and signals; a cap below what braking at ``cap_brake`` [m/s^2] (default
+        ``amaxlon``) can reach is met as closely as that allows. Traffic gives its
+        vehicles' emergency deceleration: the car brakes as hard as the car it is.
         """
         p, c = self.params, self.controller
         dt = c.dt
         v_new, ds, moving_time = self.speed_command(state)
         if speed_cap is not None:
-            floor = np.maximum(state.v - p.amaxlon * dt, 0.0)
+            brake = p.amaxlon if cap_brake is None else cap_brake
+            floor = np.maximum(state.v - brake * dt, 0.0)
             capped = np.maximum(np.minimum(v_new, speed_cap), floor)
             limited = capped < v_new
             v_new = np.where(limited, capped, v_new)
@@ -542,7 +544,9 @@ class AgentBatch:
             curvature_cmd = np.clip(curvature_cmd, -grip, grip)
         return Command(v_new, ds, moving_time, curvature_cmd)
 
-    def step(self, state: AgentState, active=None, speed_cap=None) -> tuple[AgentState, StepInfo]:
+    def step(
+        self, state: AgentState, active=None, speed_cap=None, cap_brake=None
+    ) -> tuple[AgentState, StepInfo]:
         """Advance every agent by one control period: :meth:`control`, then the plant.
 
         ``active`` (optional mask) holds back agents that have not departed.
@@ -550,7 +554,7 @@ class AgentBatch:
         p, c = self.params, self.controller
         dt = c.dt
         active = ~state.arrived if active is None else active & ~state.arrived
-        cmd = self.control(state, speed_cap)
+        cmd = self.control(state, speed_cap, cap_brake)
         v_new, ds, moving_time, curvature_cmd = cmd.v, cmd.ds, cmd.moving_time, cmd.curvature
         accel = (v_new - state.v) / moving_time
         v_peak = np.maximum(state.v, v_new)

@@ -45,3 +45,32 @@ def write_fcd(path, trace: dict, fleet, vehicle_type: str = "passenger") -> int:
             fh.write("    </timestep>\n")
         fh.write("</fcd-export>\n")
     return rows
+
+
+class FcdStream:
+    """FCD written step by step (``.gz`` compressed), as SUMO writes ``--fcd-output``:
+    each vehicle's front-bumper position, navigational angle and speed."""
+
+    def __init__(self, path):
+        import gzip
+
+        self.path = str(path)
+        opener = gzip.open if self.path.endswith(".gz") else open
+        self.fh = opener(self.path, "wt", encoding="utf-8")
+        self.fh.write('<?xml version="1.0" encoding="UTF-8"?>\n<fcd-export>\n')
+        self.rows = 0
+
+    def step(self, time: float, ids, x, y, heading, speed) -> None:
+        angle = sumo_angle(np.asarray(heading, float))
+        lines = [f'    <timestep time="{time:.2f}">\n']
+        for vid, px, py, a, v in zip(ids, np.asarray(x).tolist(), np.asarray(y).tolist(), angle.tolist(),
+                                     np.asarray(speed).tolist()):  # fmt: skip
+            where = f'x="{px:.2f}" y="{py:.2f}" angle="{a:.2f}" speed="{v:.2f}"'
+            lines.append(f"        <vehicle id={quoteattr(str(vid))} {where}/>\n")
+        lines.append("    </timestep>\n")
+        self.fh.write("".join(lines))
+        self.rows += len(ids)
+
+    def close(self) -> None:
+        self.fh.write("</fcd-export>\n")
+        self.fh.close()

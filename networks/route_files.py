@@ -21,7 +21,8 @@ element): an edge not in the network, an undefined route or vType, a malformed f
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path as FsPath
 
 import numpy as np
@@ -46,6 +47,7 @@ class Demand:
     depart: float
     vtype: str
     edges: tuple[str, ...]
+    attributes: dict = field(default_factory=dict, repr=False)  # the element's other attributes
 
 
 @dataclass
@@ -64,13 +66,29 @@ class RouteFile:
         return list(dict.fromkeys(d.edges for d in self.demands))
 
 
-def read_route_file(net: RoadNetwork, paths, on_error: str = "skip", seed: int = 0) -> RouteFile:
-    """The vehicles of one SUMO route file or several (a path or a list of paths).
+#: Routes a trip: ``router(origin, destination, vtype)`` gives its edges, or raises a
+#: NetworkError saying why there is no route.
+Router = Callable[[str, str, str], tuple]
 
-    A trip that cannot be driven is skipped and named unless ``on_error`` is ``"fail"``.
+
+def read_route_file(
+    net: RoadNetwork,
+    paths,
+    on_error: str = "skip",
+    seed: int = 0,
+    router: Router | None = None,
+    until: float = np.inf,
+) -> RouteFile:
+    """The vehicles of one SUMO route file or several (a path or a list of paths) that
+    depart before ``until`` [s] (a scenario's end).
+
+    Trips are routed by ``router`` (default the network's shortest route without
+    turnarounds). A trip that cannot be driven is skipped and named unless ``on_error``
+    is ``"fail"``.
     """
     files = [FsPath(p) for p in ([paths] if isinstance(paths, (str, FsPath)) else paths)]
-    reader = _Reader(net, on_error, np.random.default_rng(seed))
+    router = router or (lambda origin, destination, vtype: net.shortest_route(origin, destination))
+    reader = _Reader(net, on_error, np.random.default_rng(seed), router, until)
     for file in files:
         reader.read(file)
     if not reader.demands and not reader.skipped:
@@ -83,13 +101,15 @@ def read_route_file(net: RoadNetwork, paths, on_error: str = "skip", seed: int =
 class _Reader:
     """Route files' elements, one at a time, into demands and skips."""
 
-    def __init__(self, net: RoadNetwork, on_error: str, rng):
+    def __init__(self, net: RoadNetwork, on_error: str, rng, router: Router, until: float):
         self.net, self.on_error, self.rng = net, on_error, rng
+        self.router, self.until = router, until
         self.vtypes: dict[str, dict] = {DEFAULT_VTYPE: {}}
         self.named: dict[str, tuple[str, ...]] = {}
         self.demands: list[Demand] = []
         self.skipped: list[tuple[str, str]] = []
         self.anonymous = None  # a vehicle's own <route>, which sumolib yields just before it
+        self.routed: dict = {}
         self.file = FsPath()
 
     def read(self, file: FsPath) -> None:
@@ -130,9 +150,12 @@ class _Reader:
             )
         edges, self.anonymous = self._route_of(kind, vid, get), None
         departs = self._flow_departs(get) if kind == "flow" else [get("depart", "0")]
+        attributes = dict(elem_attributes(get))
         for k, depart in enumerate(departs):
+            if _is_time(depart) and float(depart) >= self.until:
+                break
             name = f"{vid}.{k}" if kind == "flow" else vid
-            self._add(name, depart, vtype, edges, get)
+            self._add(name, depart, vtype, edges, get, attributes)
 
     def _route_of(self, kind: str, vid: str, get):
         """The edges a vehicle drives; ``None`` for trip ends to route."""
@@ -148,7 +171,7 @@ class _Reader:
             raise NetworkError(f"{self.file}: vehicle {vid!r} has no route; give route= or a <route>")
         return self.anonymous
 
-    def _add(self, name: str, depart, vtype: str, edges, get) -> None:
+    def _add(self, name: str, depart, vtype: str, edges, get, attributes: dict) -> None:
         vclass = self.vtypes[vtype].get("vClass", "passenger")
         reason = None
         if vclass in NOT_DRIVEN:
@@ -160,7 +183,7 @@ class _Reader:
         elif edges is None:
             origin, destination = self._edges([get("attr_from"), get("to")], f"trip {name!r}")
             try:
-                edges = tuple(self.net.shortest_route(origin, destination))
+                edges = tuple(self._trip_route(origin, destination, vtype))
             except NetworkError as exc:
                 reason = str(exc).split(": ", 1)[-1]
         if reason is not None:
@@ -168,9 +191,22 @@ class _Reader:
                 raise NetworkError(f"{self.file}: {name!r} cannot be driven: {reason}")
             self.skipped.append((name, reason))
             return
-        self.demands.append(Demand(name, float(depart), vtype, edges))
+        self.demands.append(Demand(name, float(depart), vtype, edges, attributes))
         if len(self.demands) > MAX_DEMANDS:
             raise NetworkError(f"{self.file}: more than {MAX_DEMANDS:,} vehicles; split the demand")
+
+    def _trip_route(self, origin: str, destination: str, vtype: str) -> tuple[str, ...]:
+        """A trip's route, once per origin, destination and vType."""
+        key = (origin, destination, vtype)
+        if key not in self.routed:
+            try:
+                self.routed[key] = tuple(self.router(origin, destination, vtype))
+            except NetworkError as exc:
+                self.routed[key] = exc
+        found = self.routed[key]
+        if isinstance(found, NetworkError):
+            raise found
+        return found
 
     def _edges(self, edges, what: str) -> tuple[str, ...]:
         for eid in edges:
@@ -228,5 +264,15 @@ def _is_time(depart) -> bool:
 
 
 def _getter(elem):
-    """``get(key, default)`` for a sumolib element's attribute."""
-    return lambda key, default=None: elem.getAttribute(key) if elem.hasAttribute(key) else default
+    """``get(key, default)`` for a sumolib element's attribute; ``get.element`` is the element."""
+
+    def get(key, default=None):
+        return elem.getAttribute(key) if elem.hasAttribute(key) else default
+
+    get.element = elem
+    return get
+
+
+def elem_attributes(get) -> dict:
+    """A sumolib element's attributes by their SUMO names (``from``, not ``attr_from``)."""
+    return {k.removeprefix("attr_"): v for k, v in get.element.getAttributes()}

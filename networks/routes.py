@@ -52,6 +52,24 @@ def random_routes(net: RoadNetwork, count: int, seed: int = 0) -> list[list[str]
     return routes
 
 
+def lane_positions(points, shape, lane_length: float) -> np.ndarray:
+    """SUMO lane positions [m] of points: each projected onto the nearest segment of the
+    lane's shape, its distance along the shape scaled to the lane's length, as SUMO's
+    own positions are."""
+    pts = np.asarray(points, float)
+    poly = np.asarray(shape, float)[:, :2]
+    a, d = poly[:-1], np.diff(poly, axis=0)
+    seg_len = np.hypot(d[:, 0], d[:, 1])
+    cum = np.concatenate([[0.0], np.cumsum(seg_len)])
+    rel = pts[:, None, :] - a[None, :, :]
+    u = np.clip((rel * d[None]).sum(axis=2) / np.maximum(seg_len**2, 1e-12), 0.0, 1.0)
+    nearest = a[None] + u[..., None] * d[None]
+    dist = np.hypot(*(pts[:, None, :] - nearest).transpose(2, 0, 1))
+    best = dist.argmin(axis=1)
+    along = cum[best] + u[np.arange(len(pts)), best] * seg_len[best]
+    return along * (lane_length / max(cum[-1], 1e-9))
+
+
 @dataclass
 class LaneStretch:
     """Stations ``[start, end)`` [m] of a fitted path that follow one SUMO lane.
@@ -67,6 +85,8 @@ class LaneStretch:
     tl: str = ""
     link: int = -1
     from_lane: str = ""
+    lane_pos: float = 0.0  # the lane position [m] where the stretch starts
+    lane_map: tuple = ()  # (path stations, SUMO lane positions) at the stretch's ends [m]
 
 
 @dataclass
@@ -117,8 +137,21 @@ def build_route(
     starts[0] = 0.0
     starts = np.maximum.accumulate(starts)
     ends = np.append(starts[1:], fit.path.length)
-    stretches = [
-        LaneStretch(float(a), float(b), s.lane, s.internal, s.tl, s.link, s.from_lane)
-        for a, b, s in zip(starts, ends, poly.stretches)
-    ]
+    stretches = []
+    edge_of = [st.lane.rsplit("_", 1)[0] for st in poly.stretches]
+    for j, (a, b, st) in enumerate(zip(starts, ends, poly.stretches)):
+        lane = net.net.getLane(st.lane)
+        x, y = fit.path.position(np.array([a, b]))
+        ends_pos = lane_positions(np.column_stack([x, y]), lane.getShape(), lane.getLength())
+        # A stretch entered from another edge starts at its lane's start, and one that
+        # leaves for another edge ends at its lane's end, exactly: the fit's corners cut
+        # a junction, SUMO's lanes do not. Only a lane change's pieces end mid-lane.
+        if j == 0 or edge_of[j - 1] != edge_of[j]:
+            ends_pos[0] = 0.0
+        if j == len(poly.stretches) - 1 or edge_of[j + 1] != edge_of[j]:
+            ends_pos[1] = lane.getLength()
+        stretch = LaneStretch(float(a), float(b), st.lane, st.internal, st.tl, st.link, st.from_lane)
+        stretch.lane_pos = float(ends_pos[0])
+        stretch.lane_map = (np.array([a, b]), np.maximum.accumulate(ends_pos))
+        stretches.append(stretch)
     return FittedRoute(list(edges), poly, fit, stretches)

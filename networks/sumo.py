@@ -28,8 +28,18 @@ class NetworkError(ValueError):
 
 #: Default vehicle class for lane permissions.
 DEFAULT_VCLASS = "passenger"
-#: Lane changes use at least this much of an edge by default [m].
+#: Lane changes use at least this much of an edge per lane crossed [m]: an edge shorter
+#: than that cannot host the change.
 DEFAULT_LANE_CHANGE_LENGTH = 10.0
+#: Where the edge has room, a change takes this much per lane crossed [m]: about 3 s at
+#: 50 km/h, so that the S-curve does not force the car far below the speed limit (a
+#: 10 m change across a 3.2 m lane needs a 6 m radius).
+COMFORT_LANE_CHANGE_LENGTH = 40.0
+#: A lane change takes at most this share of its edge, leaving the ends for the junctions.
+LANE_CHANGE_SHARE = 0.8
+#: A lane change starts this share of the way along its edge (or later, to fit): early,
+#: where the edge is clear, not where the queue before the next junction stands.
+LANE_CHANGE_START = 0.1
 
 
 def load(path, with_internal: bool = True):
@@ -252,6 +262,8 @@ class RoadNetwork:
 
         def add(shape, lane_id, internal, tl="", link=-1, from_lane=""):
             shape = [tuple(p[:2]) for p in shape]
+            if not shape:  # a lane change that ends where its edge does leaves nothing after it
+                return
             first = len(points)
             if points and np.hypot(shape[0][0] - points[-1][0], shape[0][1] - points[-1][1]) < 1e-9:
                 shape = shape[1:]  # the joint point is shared with the previous stretch
@@ -276,7 +288,9 @@ class RoadNetwork:
                         f"{self.path}: route needs a change from lane {a.getID()!r} to {b.getID()!r} "
                         f"over {need:.0f} m, but edge {eid!r} is only {length:.1f} m long"
                     )
-                first, middle, last = lane_change(a.getShape(), b.getShape(), need)
+                lanes_crossed = abs(a.getIndex() - b.getIndex())
+                comfortable = min(COMFORT_LANE_CHANGE_LENGTH * lanes_crossed, LANE_CHANGE_SHARE * length)
+                first, middle, last = lane_change(a.getShape(), b.getShape(), max(need, comfortable))
                 add(first, a.getID(), False)
                 add(middle, b.getID(), False, from_lane=a.getID())
                 add(last, b.getID(), False)
@@ -310,14 +324,15 @@ def _resample(shape, stations):
 
 
 def lane_change(shape_from, shape_to, length, samples_per_m: float = 1.0):
-    """Split a lane change over ``length`` metres centred on the edge into three polylines.
+    """Split a lane change over ``length`` metres, starting :data:`LANE_CHANGE_START` of
+    the way along the edge, into three polylines.
 
     Before the change the vehicle follows ``shape_from``; over the change it blends
     to ``shape_to`` with the smooth weight ``(1 - cos(pi*u))/2`` (tangent at both
     ends); after, it follows ``shape_to``.
     """
     total = polyline_length(shape_from)
-    start = 0.5 * (total - length)
+    start = min(LANE_CHANGE_START * total, total - length)
     stations = np.linspace(start, start + length, max(8, int(length * samples_per_m) + 1))
     u = (stations - start) / length
     weight = 0.5 * (1.0 - np.cos(np.pi * u))

@@ -335,3 +335,50 @@ def test_report_on_a_folder_where_no_agent_completed(tmp_path, capsys):
     run_experiment(exp, tmp_path, progress=False)
     err = _fails(capsys, ["report", str(tmp_path)])
     assert "none of the 40 agents completed its route" in err and "raise max_time_s" in err
+
+
+SCENARIO_NET = ROOT / "networks" / "data" / "grid.net.xml"
+SUMOCFG = (
+    '<configuration><input><net-file value="{net}"/><route-files value="{routes}"/></input>'
+    '<time><begin value="0"/><end value="60"/></time></configuration>'
+)
+GRID_ROUTE = '<vehicle id="v0" depart="0"><route edges="A0A1 A1A2"/></vehicle>'
+
+# (case id, experiment text with {cfg} for the .sumocfg's path, .sumocfg text or None, route file text,
+#  message the line must hold)
+SCENARIOS = [
+    ("scenario-and-network", f'network = "{SCENARIO_NET}"\nscenario = "{{cfg}}"\n', "ok", GRID_ROUTE,
+     "scenario and network: give one"),
+    ("scenario-missing", 'scenario = "nope.sumocfg"\n', None, GRID_ROUTE, "no such SUMO configuration"),
+    ("scenario-malformed", 'scenario = "{cfg}"\n', "this is not xml", GRID_ROUTE, "malformed XML"),
+    ("scenario-names-a-missing-file", 'scenario = "{cfg}"\n', "missing-routes", GRID_ROUTE, "nope.rou.xml"),
+    ("agent-share-above-1", 'scenario = "{cfg}"\n[fleet]\nagent_share = 1.5\n', "ok", GRID_ROUTE,
+     "fleet.agent_share = 1.5: must be less than or equal to 1"),
+    ("scenario-without-traffic", 'scenario = "{cfg}"\n[fleet]\ninteractions = false\n', "ok", GRID_ROUTE,
+     "a scenario is SUMO's traffic"),
+    ("scenario-unknown-edge", 'scenario = "{cfg}"\n', "ok",
+     '<vehicle id="v0" depart="0"><route edges="A0A1 nowhere"/></vehicle>', "'nowhere'"),
+    ("scenario-bad-vtype", 'scenario = "{cfg}"\n', "ok",
+     '<vType id="slow" accel="fast"/><vehicle id="v0" type="slow" depart="0"><route edges="A0A1"/></vehicle>',
+     "Invalid Car-Following-Model Attribute accel"),
+]  # fmt: skip
+
+
+SCENARIO_IDS = [c[0] for c in SCENARIOS]
+
+
+@pytest.mark.parametrize("case, text, cfg_text, route_text, message", SCENARIOS, ids=SCENARIO_IDS)
+def test_bad_scenario_inputs(tmp_path, capsys, case, text, cfg_text, route_text, message):
+    cfg = tmp_path / "s.sumocfg"
+    (tmp_path / "r.rou.xml").write_text(routes(route_text))
+    if cfg_text == "ok":
+        cfg.write_text(SUMOCFG.format(net=SCENARIO_NET, routes="r.rou.xml"))
+    elif cfg_text == "missing-routes":
+        cfg.write_text(SUMOCFG.format(net=SCENARIO_NET, routes="nope.rou.xml"))
+    elif cfg_text is not None:
+        cfg.write_text(cfg_text)
+    file = tmp_path / "e.toml"
+    file.write_text(text.format(cfg=cfg) + "[agent]\nMp = 0.1\nts = 2.0\n")
+    err = _fails(capsys, ["run", str(file), "--out", str(tmp_path / "out"), "--quiet"])
+    assert message in err
+    assert not (tmp_path / "out" / "runs").exists()  # nothing ran

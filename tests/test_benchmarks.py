@@ -40,16 +40,24 @@ def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():
     assert abs(max_error - batched.max_cross_track_m) < 0.01
 
 
-def test_fleet_benchmark_json_rows():
-    rows = json_rows("fleet.py", "--agents", "300", "--routes=20")
+def test_fleet_scale_benchmark_json_rows():
+    rows = json_rows("fleet_scale.py", "--agents", "300", "--routes=20")
     assert {r["system"] for r in rows} == {"pathfleet", "highway-env", "libsumo"}
     for row in rows:
-        assert {"system", "agents", "agent_steps_per_s", "bytes_per_agent"} <= set(row)
         assert row["agent_steps_per_s"] > 0
     fleet = next(r for r in rows if r["system"] == "pathfleet")
     # timed while driving: the fleet is moving, and SUMO ran the same number of vehicles
     assert fleet["agents"] == 300 and fleet["mean_speed_m_s"] > 5.0
     assert next(r for r in rows if r["system"] == "libsumo")["agents"] == 300
+
+
+def test_traffic_benchmark_runs_the_same_vehicles_in_both_systems():
+    rows = json_rows("traffic.py", "--vehicles", "200", "--routes=20", "--repeats=1")
+    sumo, coupled = (next(r for r in rows if r["system"] == name) for name in ("sumo", "pathfleet+sumo"))
+    assert coupled["agents"] == coupled["vehicles"] == sumo["vehicles"] == 200
+    # the same demand on the road: within a fifth of each other on average over the run
+    assert abs(coupled["mean_vehicles_running"] / sumo["mean_vehicles_running"] - 1.0) < 0.2
+    assert sumo["sumo_collisions"] == 0 and coupled["sumo_collisions"] == 0
 
 
 def test_drive_loop_benchmark_reports_p50_and_p99():

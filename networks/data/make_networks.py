@@ -3,7 +3,9 @@
     python networks/data/make_networks.py
 
 Each network is small (a few hundred kB) and made by the commands printed here:
-``grid`` (a 4x4 grid, two lanes, 10 m junction radius, traffic lights), ``spider``
+``grid`` (a 4x4 grid, two lanes, 10 m junction radius, traffic lights), ``grid_priority``
+and ``grid_rbl`` (the same grid without lights: priority roads, or right-before-left),
+``spider``
 (six arms, three rings, traffic lights) and ``curvy`` (a random network with no angle
 under 70 degrees between roads, whose edges are re-drawn as arcs and rebuilt with
 netconvert at a 10 m junction radius, so it has curved roads a car can drive).
@@ -52,6 +54,27 @@ def grid() -> None:
             str(HERE / "grid.net.xml"),
         ]
     )
+
+
+def unsignalled_grids() -> None:
+    """``grid_priority`` and ``grid_rbl``: the ``grid`` without traffic lights, its junctions
+    priority roads (the through roads of the middle rows and columns have right of way) or
+    right-before-left (every arm yields to the one on its right)."""
+    for name, kind in (("grid_priority", "priority"), ("grid_rbl", "right_before_left")):
+        run(
+            [
+                tool("netgenerate"),
+                "--grid",
+                "--grid.number=4",
+                "--grid.length=120",
+                "--default.lanenumber=2",
+                "--default.junctions.radius=10",
+                f"--default-junction-type={kind}",
+                "--seed=1",
+                "-o",
+                str(HERE / f"{name}.net.xml"),
+            ]
+        )
 
 
 def town(out: Path = HERE / "town.net.xml.gz") -> Path:
@@ -160,7 +183,7 @@ def _arc(x0, y0, x1, y1, sagitta_ratio, points=12):
 
 
 if __name__ == "__main__":
-    for make in (grid, spider, curvy):
+    for make in (grid, unsignalled_grids, spider, curvy):
         make()
     (HERE / "town.net.xml.gz").unlink(missing_ok=True)
     town()

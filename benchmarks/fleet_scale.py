@@ -1,22 +1,22 @@
-"""Agent-steps per second and memory per agent of the fleet, beside highway-env and libsumo.
+"""Agent-steps per second and memory per agent of independent agents, beside highway-env
+and libsumo.
 
-    python benchmarks/fleet.py [--agents 1000 10000 100000] [--routes 200] [--json]
+    python benchmarks/fleet_scale.py [--agents 1000 10000 100000] [--routes 200] [--json]
 
-pathfleet runs the full stack for every agent: time-optimal profile, steering,
-bicycle plant, GPS (1 m, 4 Hz) and 4-slot wheel encoders, the default EKF, leaders,
-lane changes, junctions and traffic lights. The network is ``town`` (a 12x12 grid of
-4 km three-lane avenues with traffic lights, 6,274 km of lane: the bundled
+pathfleet runs the full stack for every agent: time-optimal profile, steering, bicycle
+plant, GPS (1 m, 4 Hz) and 4-slot wheel encoders, the default EKF. The agents are
+independent (``interactions = false``): no traffic, each drives its route alone, as a
+controller study does (``benchmarks/traffic.py`` times SUMO's traffic). The network is
+``town`` (a 12x12 grid of 4 km three-lane avenues, 6,274 km of lane: the bundled
 ``networks/data/town.net.xml.gz``). Agents start on 200 random routes (each route
-getting agents in proportion to its length), already on the road, at least 12 m apart
-on each lane and off junctions (:meth:`fleet.fleet.Fleet.spread_stations`), and drive
-from rest: the timed steps follow a warm-up of 30 steps (3 s), so the fleet is moving,
-queueing at red lights and changing lanes while it is timed. Peers, timed in the same run: highway-env's
-``highway-v0`` road with 50 vehicles (``road.act()`` and ``road.step()``, no
-rendering) and libsumo on the same network and routes with the same number of
-vehicles, all departing at t = 0 at random free places (plain ``simulationStep``; its
-rate is per vehicle actually running). ``bytes_per_agent`` is the traced peak of the
-fleet's state and one step, per agent, beyond the shared geometry. Each row also
-reports the fleet's mean speed and the collisions counted over the run.
+getting agents in proportion to its length), at random stations along them, and drive
+from rest: the timed steps follow a warm-up of 30 steps (3 s). Peers, timed in the same
+run: highway-env's ``highway-v0`` road with 50 vehicles (``road.act()`` and
+``road.step()``, no rendering) and libsumo on the same network and routes with the same
+number of vehicles, all departing at t = 0 at random free places (plain
+``simulationStep``; its rate is per vehicle actually running). ``bytes_per_agent`` is
+the traced peak of the fleet's state and one step, per agent, beyond the shared
+geometry.
 """
 
 from __future__ import annotations
@@ -28,47 +28,41 @@ import time
 import tracemalloc
 from pathlib import Path
 
-# benchmarks/fleet.py would shadow the fleet package: keep this folder off the path.
-sys.path = [p for p in sys.path if Path(p or ".").resolve() != Path(__file__).resolve().parent]
+import numpy as np
 
-import numpy as np  # noqa: E402
-
-from experiments.tables import emit, single_core  # noqa: E402
-from experiments.thesis import NOISE_CASES  # noqa: E402
-from fleet.agent import AgentParams, Controller  # noqa: E402
-from fleet.fleet import CITY_CAR, Fleet, RouteGeometry, SignalPlan  # noqa: E402
-from networks.data.make_networks import town  # noqa: E402
-from networks.routes import build_route, random_routes  # noqa: E402
-from networks.sumo import RoadNetwork  # noqa: E402
+from experiments.fleets import gains
+from experiments.tables import emit, single_core
+from experiments.thesis import NOISE_CASES
+from fleet.agent import AgentParams, Controller
+from fleet.fleet import Fleet, RouteGeometry
+from fleet.vehicle import preset
+from networks.data.make_networks import town
+from networks.routes import build_route, random_routes
+from networks.sumo import RoadNetwork
 
 single_core()
 
 WARMUP_STEPS = 30
-SPACING = 12.0  # [m] between agents on a lane at the start: a car length, its gap and 4.5 m
 
 
 def build_routes(count=200, seed=1):
     net = RoadNetwork(town())
     edges = random_routes(net, count, seed)
-    return net, edges, [RouteGeometry.from_route(build_route(net, e), net) for e in edges]
+    return net, edges, [RouteGeometry.from_route(build_route(net, e)) for e in edges]
 
 
 def pathfleet_row(n, net, routes, steps=10):
     # Routes get agents in proportion to their length, so that long and short ones are as full.
     length = np.array([r.path.length for r in routes])
     route_of = np.random.default_rng(0).choice(len(routes), n, p=length / length.sum())
-    params = AgentParams.broadcast(n, **CITY_CAR)
+    car = preset("passenger")
+    k_path, k_heading, design = gains({"Mp": 0.05, "ts": 3.0}, car, car.vmax)
+    params = AgentParams.broadcast(n, vmax=car.vmax, amaxlat=car.amaxlat, amaxlon=car.amaxlon, k_path=k_path,
+                                   k_heading=k_heading, vehicle_preset=car, design_speed=design)  # fmt: skip
+    station = np.random.default_rng(1).uniform(0.0, 0.9, n) * length[route_of]
     tracemalloc.start()
-    fleet = Fleet(
-        routes,
-        route_of,
-        params,
-        Controller(dt=0.1),
-        signals=SignalPlan.from_network(net.net),
-        sensors=NOISE_CASES["gps4hz"],
-        localizer="default",
-    )
-    station = fleet.spread_stations(SPACING, seed=0)
+    fleet = Fleet(routes, route_of, params, Controller(dt=0.1), sensors=NOISE_CASES["gps4hz"],
+                  localizer="default")  # fmt: skip
     fleet.step(fleet.initial_state(station=station, on_road=True))  # loads the compiled kernels
     base = tracemalloc.get_traced_memory()[0]
     tracemalloc.reset_peak()
@@ -90,7 +84,6 @@ def pathfleet_row(n, net, routes, steps=10):
         "agent_steps_per_s": best,
         "bytes_per_agent": peak / n,
         "mean_speed_m_s": float(state.agents.v.mean()),
-        "collisions": int(state.collisions.sum()),
     }
 
 
@@ -115,7 +108,6 @@ def highway_row(vehicles=50, steps=60):
         "agent_steps_per_s": best,
         "bytes_per_agent": float("nan"),
         "mean_speed_m_s": float(np.mean([v.speed for v in road.vehicles])),
-        "collisions": sum(bool(v.crashed) for v in road.vehicles),
     }
 
 
@@ -168,7 +160,6 @@ def libsumo_row(n, edges, steps=20):
         "agent_steps_per_s": running * steps / elapsed,
         "bytes_per_agent": float("nan"),
         "mean_speed_m_s": speed,
-        "collisions": float("nan"),  # SUMO's vehicles keep gaps by construction (Krauss)
     }
 
 
@@ -196,7 +187,6 @@ def main(argv=None) -> int:
         ("us_per_agent_step", "us/agent-step", ".2f"),
         ("bytes_per_agent", "bytes/agent", ",.0f"),
         ("mean_speed_m_s", "mean speed m/s", ".1f"),
-        ("collisions", "collisions", ","),
         ("ratio_to_highway_env", "x highway-env", ".1f"),
     ]
     notes = []

@@ -1,0 +1,194 @@
+"""Validation of the SUMO coupling against SUMO alone, on matched scenarios.
+
+    python -m experiments.traffic_validation [--cases grid,cross ...] [--json]
+
+Each case runs twice on the same route file and SUMO options (step length, ballistic
+update, collision checks): once coupled, every vehicle a pathfleet agent with exact
+localization, and once SUMO alone. Compared per case:
+
+* ``time_ratio``: mean over vehicles that arrived in both runs of the coupled travel
+  time over SUMO's (tripinfo ``duration``);
+* ``arrived``: vehicles that arrived, in each run;
+* ``teleports``: SUMO's teleports of stuck vehicles, in each run;
+* ``overlaps_per_1000``: new body overlaps between two vehicles per 1,000 vehicles,
+  counted from each run's FCD with the same check (oriented rectangles,
+  :func:`fleet.bodies.overlapping_pairs`): the coupled FCD has agents at their true poses.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+
+from experiments.tables import format_table
+from fleet.bodies import centres, overlapping_pairs
+
+ROOT = Path(__file__).resolve().parents[1]
+NETS = ROOT / "networks" / "data"
+
+
+def game(name: str) -> Path:
+    import sumo
+
+    return Path(sumo.__file__).parent / "tools" / "game" / f"{name}.sumocfg"
+
+
+#: name -> (experiment keys); random routes on the bundled grids, SUMO's own scenarios.
+CASES = {
+    "grid": {"network": NETS / "grid.net.xml", "agents": 200},
+    "grid_priority": {"network": NETS / "grid_priority.net.xml", "agents": 200},
+    "grid_rbl": {"network": NETS / "grid_rbl.net.xml", "agents": 120},
+    "cross": {"scenario": "cross"},
+    "grid6": {"scenario": "grid6"},
+    "fkk_in": {"scenario": "fkk_in"},
+    "corridor": {"scenario": "corridor"},
+}
+COLUMNS = [
+    ("case", "case", ""),
+    ("vehicles", "vehicles", ""),
+    ("time_ratio", "time ratio", ".3f"),
+    ("arrived_sumo", "arrived SUMO", ""),
+    ("arrived_coupled", "arrived coupled", ""),
+    ("teleports_sumo", "teleports SUMO", ""),
+    ("teleports_coupled", "teleports coupled", ""),
+    ("overlaps_per_1000_sumo", "overlaps/1000 SUMO", ".1f"),
+    ("overlaps_per_1000_coupled", "overlaps/1000 coupled", ".1f"),
+]
+
+
+#: The agents' setting: gains for 10 % overshoot and a 2 s settling time, and the vehicle
+#: SUMO's network assumes. netconvert gives each junction's internal lanes the speed of a
+#: 5.5 m/s^2 turn (``--junctions.limit-turn-speed``), and SUMO's vehicles steer at once:
+#: the matched agent turns at that lateral acceleration and plans at its full steering
+#: rate, so that what differs between the runs is the traffic, not the car.
+MATCHED_POINT = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0}
+
+
+def experiment(case: str, dt: float = 0.1, max_time: float = 900.0) -> dict:
+    """The resolved experiment of a case, as the runner hands it to a run."""
+    spec = CASES[case]
+    scenario = str(game(spec["scenario"])) if "scenario" in spec else None
+    routes = {"count": 40, "seed": 1, "on_error": "skip", "allow_turnarounds": False}
+    return {
+        "network": str(spec.get("network", "")),
+        "scenario": scenario,
+        "routes": routes,
+        "fleet": {
+            "agents": spec.get("agents", 100),
+            "depart_every_s": 1.0,
+            "vehicle": "passenger",
+            "interactions": True,
+            "agent_share": 1.0,
+        },  # fmt: skip
+        "seed": 1,
+        "dt": dt,
+        "max_time_s": max_time,
+        "agents_given": False,
+    }
+
+
+def run_case(case: str, work: Path, point: dict | None = None) -> dict:
+    """A case coupled and SUMO alone, compared."""
+    from experiments import fleets
+    from experiments.runner import routes_key
+    from fleet.agent import Controller
+    from fleet.fleet import Fleet
+    from fleet.traffic import run_alone
+    from fleet.vehicle import preset
+
+    exp = experiment(case)
+    point = point or {**MATCHED_POINT, "agents": exp["fleet"]["agents"]}
+    car = preset("passenger")
+    routes = fleets.route_set(routes_key(exp), car.name, "g2", True)
+    crowd = fleets.agents(exp, point, routes, 1, car)
+    params = fleets.agent_params(point, car, crowd, np.inf, coupled=True)
+    fleet = Fleet(routes.geometries, crowd.route_of, params, Controller(dt=exp["dt"]))
+    outputs = {"fcd": work / "coupled.fcd.xml", "tripinfo": work / "coupled.tripinfo.xml"}
+    fleet.traffic, _ = fleets.traffic_for(exp, point, routes, crowd, fleet, car, 1, outputs, work)
+    result = fleet.run(
+        exp["max_time_s"], state=fleet.initial_state(station=0.5 * (crowd.length - car.wheelbase))
+    )
+    run = fleet.traffic.run
+    alone_run = type(run)(**{**run.__dict__, "tripinfo_file": work / "alone.tripinfo.xml", "fcd_file": None})
+    alone = run_alone(alone_run, work / "alone.fcd.xml", int(exp["max_time_s"] / exp["dt"]) + 10)
+    bodies = _bodies(crowd, routes, car)
+    coupled_trips, alone_trips = _trips(outputs["tripinfo"]), _trips(work / "alone.tripinfo.xml")
+    both = sorted(set(coupled_trips) & set(alone_trips))
+    ratio = np.array([coupled_trips[v] / alone_trips[v] for v in both]) if both else np.array([np.nan])
+    return {
+        "case": case,
+        "vehicles": len(crowd.demands),
+        "agents": len(crowd.ids),
+        "time_ratio": float(np.mean(ratio)),
+        "time_ratio_p5": float(np.percentile(ratio, 5)),
+        "time_ratio_p95": float(np.percentile(ratio, 95)),
+        "arrived_sumo": len(alone_trips),
+        "arrived_coupled": len(coupled_trips),
+        "teleports_sumo": alone["teleports"],
+        "teleports_coupled": result.meta["teleports"],
+        "overlaps_per_1000_sumo": overlaps_per_1000(work / "alone.fcd.xml", bodies),
+        "overlaps_per_1000_coupled": overlaps_per_1000(outputs["fcd"], bodies),
+        "overlap_events_during_run": result.collision_events,
+    }
+
+
+def _bodies(crowd, routes, car) -> dict:
+    """Each vehicle's (length, width), from its vType (the preset's if it gives none)."""
+    out = {}
+    for d in crowd.demands:
+        vtype = routes.vtypes.get(d.vtype, {})
+        out[d.id] = (float(vtype.get("length", car.length)), float(vtype.get("width", car.width)))
+    return out
+
+
+def _trips(file: Path) -> dict:
+    """Each arrived vehicle's travel time [s] from a tripinfo file."""
+    if not Path(file).exists():
+        return {}
+    return {t.get("id"): float(t.get("duration")) for t in ET.parse(file).getroot().iter("tripinfo")}
+
+
+def overlaps_per_1000(fcd: Path, bodies: dict) -> float:
+    """New body overlaps between two vehicles per 1,000 vehicles, from an FCD file."""
+    events, previous, seen = 0, set(), set()
+    for _, elem in ET.iterparse(fcd, events=("end",)):
+        if elem.tag != "timestep":
+            continue
+        rows = elem.findall("vehicle")
+        ids = [r.get("id") for r in rows]
+        seen.update(ids)
+        now = set()
+        if len(rows) > 1:
+            fx = np.array([float(r.get("x")) for r in rows])
+            fy = np.array([float(r.get("y")) for r in rows])
+            heading = np.radians(90.0 - np.array([float(r.get("angle")) for r in rows]))
+            dims = np.array([bodies.get(v, (5.0, 1.8)) for v in ids])
+            cx, cy = centres(fx, fy, heading, dims[:, 0])
+            i, j = overlapping_pairs(cx, cy, heading, dims[:, 0], dims[:, 1])
+            now = {(ids[a], ids[b]) for a, b in zip(i.tolist(), j.tolist())}
+        events += len(now - previous)
+        previous = now
+        elem.clear()
+    return 1000.0 * events / max(len(seen), 1)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cases", default=",".join(CASES), help="comma-separated, of " + ", ".join(CASES))
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    rows = []
+    for case in args.cases.split(","):
+        with tempfile.TemporaryDirectory() as tmp:
+            rows.append(run_case(case, Path(tmp)))
+    print(json.dumps(rows, indent=2) if args.json else format_table(rows, COLUMNS))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

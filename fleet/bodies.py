@@ -1,0 +1,93 @@
+"""Vehicle bodies as oriented rectangles: which pairs overlap.
+
+A body is its centre, heading, length and width. Candidate pairs come from a sorted cell
+grid (cells as wide as the longest body's diagonal, so two overlapping bodies lie in
+neighbouring cells); each candidate is decided by the separating-axis test on the four
+edge directions of the two rectangles. The cost is one sort plus a scan of neighbouring
+cells, not a test of every pair.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fleet.jit import inline, kernel
+
+#: Cells per row in the cell key; rows and columns are offset to stay positive.
+_ROW = 1 << 31
+
+
+def centres(front_x, front_y, heading, length):
+    """Body centres from front-bumper positions (SUMO's vehicle position) [m]."""
+    return front_x - 0.5 * length * np.cos(heading), front_y - 0.5 * length * np.sin(heading)
+
+
+def overlapping_pairs(cx, cy, heading, length, width) -> tuple[np.ndarray, np.ndarray]:
+    """Index pairs ``(i, j)``, ``i < j``, of bodies whose rectangles overlap."""
+    cx, cy = np.ascontiguousarray(cx, float), np.ascontiguousarray(cy, float)
+    heading = np.ascontiguousarray(heading, float)
+    length = np.broadcast_to(np.asarray(length, float), cx.shape).copy()
+    width = np.broadcast_to(np.asarray(width, float), cx.shape).copy()
+    empty = np.zeros(0, np.int64)
+    if cx.size < 2:
+        return empty, empty
+    if not (np.isfinite(cx).all() and np.isfinite(cy).all() and np.isfinite(heading).all()):
+        raise ValueError("overlapping_pairs: poses must be finite; drop diverged vehicles first")
+    cell = float(np.max(np.hypot(length, width)))
+    col = np.floor((cx - cx.min()) / cell).astype(np.int64) + 1
+    row = np.floor((cy - cy.min()) / cell).astype(np.int64) + 1
+    key = col * _ROW + row
+    order = np.argsort(key)
+    i, j, count = _pairs(key[order], cx[order], cy[order], heading[order], length[order], width[order])
+    i, j = order[i[:count]], order[j[:count]]
+    return np.minimum(i, j), np.maximum(i, j)
+
+
+@inline
+def _overlap(xa, ya, ha, la, wa, xb, yb, hb, lb, wb):
+    """Separating-axis test of two rectangles (centre, heading, length, width)."""
+    dx, dy = xb - xa, yb - ya
+    for axis in range(4):
+        angle = ha if axis < 2 else hb
+        if axis % 2 == 1:
+            angle += 0.5 * np.pi
+        ux, uy = np.cos(angle), np.sin(angle)
+        ca, sa = abs(np.cos(ha - angle)), abs(np.sin(ha - angle))
+        cb, sb = abs(np.cos(hb - angle)), abs(np.sin(hb - angle))
+        ra = 0.5 * (la * ca + wa * sa)
+        rb = 0.5 * (lb * cb + wb * sb)
+        if abs(dx * ux + dy * uy) > ra + rb:
+            return False
+    return True
+
+
+@kernel
+def _pairs(key, x, y, h, length, width):
+    """Every overlapping pair among points sorted by cell key: for each point, the
+    points after it in the same column range and those in the next column's range."""
+    n = key.size
+    cap = 4 * n + 16
+    out_i = np.empty(cap, np.int64)
+    out_j = np.empty(cap, np.int64)
+    count = 0
+    starts = np.zeros(2, np.int64)
+    for p in range(n):
+        for c in range(2):  # the point's own column (rows r-1..r+1), then the next column
+            lo_key = key[p] + c * _ROW - 1
+            q = starts[c]
+            while q < n and key[q] < lo_key:
+                q += 1
+            starts[c] = q
+            while q < n and key[q] <= lo_key + 2:
+                if (c == 1 or q > p) and _overlap(
+                    x[p], y[p], h[p], length[p], width[p], x[q], y[q], h[q], length[q], width[q]
+                ):
+                    if count == cap:
+                        cap *= 2
+                        grown_i, grown_j = np.empty(cap, np.int64), np.empty(cap, np.int64)
+                        grown_i[:count], grown_j[:count] = out_i[:count], out_j[:count]
+                        out_i, out_j = grown_i, grown_j
+                    out_i[count], out_j[count] = p, q
+                    count += 1
+                q += 1
+    return out_i, out_j, count

@@ -1,0 +1,600 @@
+"""SUMO as the traffic: each agent's SUMO vehicle in lockstep with the agent, in-process.
+
+SUMO (through libsumo, no socket) runs the traffic: insertion, car following, right of
+way, signals, lane changes and every background vehicle. pathfleet runs what SUMO does
+not have: each agent's fitted path, thesis follower, speed profile, sensors and estimate.
+SUMO drives each agent's vehicle along the agent's route, and the agent drives its
+path with SUMO's speed as its cap, the two kept level by a distance feedback. One step of
+the coupled fleet is this recipe:
+
+1. :meth:`SumoTraffic.command`: each agent's vehicle asks for the speed the agent's own
+   plan wants this step, corrected by how far the vehicle is behind or ahead of the
+   agent (``setSpeed``, with every SUMO safety check on: leaders, right of way, signals).
+   Before a lane change of its path the agent asks SUMO for it (``changeLane``, with
+   SUMO's gap checks) and waits before the change until SUMO has made it.
+2. :meth:`SumoTraffic.advance`: one SUMO step. SUMO inserts vehicles and moves all of
+   them by its car following, right of way and signals: an agent's vehicle at the lower
+   of its wish and what SUMO allows. Everything comes back in bulk through
+   subscriptions.
+3. The agents step with the speed SUMO gave each vehicle (less the distance feedback)
+   as their cap: pathfleet's follower steers the path, senses and estimates; SUMO
+   decides how fast. A vehicle more than :data:`RESYNC_DISTANCE` off its agent is put
+   back at the agent (``moveTo``).
+
+SUMO moves each vehicle itself, so its junction, link and leader bookkeeping stay its
+own; it keeps vehicles on the lane's centre line, so pathfleet's own poses (a few
+centimetres off it) are the agents' true poses, for the overlap check and in the FCD
+output. SUMO's own lane changes are off for agents (only the agent's requests are made).
+
+Body overlaps between any two vehicles (agents and background) are counted every step
+as oriented rectangles (:mod:`fleet.bodies`); SUMO's own collision check stays on
+(``--collision.action warn``) and its count is reported beside ours.
+
+libsumo holds one simulation per process: parallel runs use processes.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from pathlib import Path as FsPath
+
+import numpy as np
+
+from fleet.bodies import centres, overlapping_pairs
+
+
+class TrafficError(ValueError):
+    """SUMO refused a scenario or failed during a run; the message names the cause."""
+
+
+@dataclass
+class StepEvents:
+    """What one SUMO step reported for the agents (indices into the agent arrays)."""
+
+    time: float  # SUMO's clock after the step [s]
+    departed: np.ndarray
+    arrived: np.ndarray
+    cap: np.ndarray  # the speed SUMO plans for each agent's vehicle [m/s]; inf if none
+
+
+#: SUMO's lane changes take this long [s] (``--lanechange.duration``), alone as coupled:
+#: the vehicle occupies both lanes meanwhile, as an agent on its S-curve does (a 40 m
+#: change at 13.9 m/s takes 2.9 s). Agents' vehicles change at their agent's pace.
+LANE_CHANGE_DURATION = 3.0
+
+
+@dataclass
+class SumoRun:
+    """The files and options of one coupled run."""
+
+    net_file: FsPath
+    route_file: FsPath
+    additional_files: list[FsPath] = field(default_factory=list)
+    begin: float = 0.0
+    end: float = math.inf
+    dt: float = 0.1
+    seed: int = 0
+    fcd_file: FsPath | None = None
+    tripinfo_file: FsPath | None = None
+    lane_change_duration: float = LANE_CHANGE_DURATION
+
+    def arguments(self) -> list[str]:
+        args = ["sumo", "-n", str(self.net_file), "-r", str(self.route_file)]
+        if self.additional_files:
+            args += ["-a", ",".join(str(f) for f in self.additional_files)]
+        args += ["--begin", f"{self.begin:g}", "--step-length", f"{self.dt:g}", "--seed", str(self.seed)]
+        if math.isfinite(self.end):
+            args += ["--end", f"{self.end:g}"]
+        args += ["--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true"]
+        args += ["--collision.action", "warn", "--collision.check-junctions", "true"]
+        # Positions advance by the mean of the old and new speeds, as the agents' do.
+        args += ["--step-method.ballistic", "true"]
+        if self.lane_change_duration > 0:
+            args += ["--lanechange.duration", f"{self.lane_change_duration:g}"]
+        if self.fcd_file is not None:
+            args += ["--fcd-output", str(self.fcd_file)]
+        if self.tripinfo_file is not None:
+            args += ["--tripinfo-output", str(self.tripinfo_file)]
+        return args
+
+
+def start(run: SumoRun):
+    """Start SUMO in this process; its refusal becomes one :class:`TrafficError` line."""
+    return start_with(run, [])
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip().splitlines()
+    return text[0] if text else type(exc).__name__
+
+
+#: The distance feedback's time constant [s]: a gap between vehicle and agent closes in about this.
+SYNC_TIME = 1.0
+#: A vehicle this far [m] from its agent along the route is put back at the agent.
+RESYNC_DISTANCE = 3.0
+#: SUMO's lane-change mode for agents: TraCI requests only, respecting others' gaps and
+#: adapting speed to fulfil them (bits 8-9 = 2); no changes of SUMO's own.
+AGENT_LANE_CHANGE_MODE = 2 << 8
+
+
+class SumoTraffic:
+    """The SUMO side of a coupled fleet.
+
+    Args:
+        run: the files and options SUMO starts with.
+        agent_ids: the SUMO vehicle id of each agent (index ``i`` is agent ``i``).
+        front_offset: rear axle to front bumper of each agent [m].
+        length, width: each agent's body [m].
+    """
+
+    def __init__(self, run: SumoRun, agent_ids, front_offset, length, width, fcd_file=None):
+        self.run = run
+        self.fcd_file, self.fcd = fcd_file, None
+        self.agent_ids = list(agent_ids)
+        self.index = {vid: i for i, vid in enumerate(self.agent_ids)}
+        n = len(self.agent_ids)
+        self.front_offset = np.broadcast_to(np.asarray(front_offset, float), (n,)).copy()
+        self.length = np.broadcast_to(np.asarray(length, float), (n,)).copy()
+        self.width = np.broadcast_to(np.asarray(width, float), (n,)).copy()
+        self.speed = np.full(n, np.inf)  # each agent's vehicle's speed after the last step [m/s]
+        self.distance = np.zeros(n)  # its distance along the route [m]
+        self.distance_before = np.zeros(n)  # the same, before the last step
+        self.reported: dict = {}  # SUMO's subscription results of the last step
+        self.maneuver = np.full(n, -1, np.int64)  # the lane-change stretch SUMO is steered through
+        self.change_side = np.zeros(n)  # +1: that change goes left, -1 right
+        self.emergency_decel = np.full(n, 9.0)  # each vehicle's, read at insertion [m/s^2]
+        self.odometer_zero = np.full(n, np.nan)  # the agent's route distance at insertion [m]
+        self.requested = np.full(n, -1, np.int64)  # the lane-change stretch last requested
+        self.background: dict[str, tuple[float, float]] = {}  # id -> (length, width)
+        self.lost = np.zeros(n, bool)  # SUMO removed the agent's vehicle before it arrived
+        self.gone = np.zeros(n, bool)  # the agent's vehicle has left SUMO (arrived or removed)
+        self.resyncs = 0
+        self.vehicle_steps = 0  # vehicles in SUMO, summed over steps
+        self.teleports = 0
+        self.sumo_collisions = 0
+        self.overlaps: set[tuple[str, str]] = set()
+        self.collision_events = 0
+        self.agent_collisions = np.zeros(n, np.int64)
+        self.sumo = None
+
+    # -- lifecycle ----------------------------------------------------------------------
+
+    def __enter__(self):
+        self.sumo = start(self.run)
+        if self.fcd_file is not None:
+            from fleet.fcd import FcdStream
+
+            self.fcd = FcdStream(self.fcd_file)
+        s = self.sumo
+        s.simulation.subscribe(
+            [s.VAR_DEPARTED_VEHICLES_IDS, s.VAR_ARRIVED_VEHICLES_IDS, s.VAR_TELEPORT_STARTING_VEHICLES_IDS]
+        )
+        return self
+
+    def __exit__(self, *exc):
+        if self.fcd is not None:
+            self.fcd.close()
+            self.fcd = None
+        if self.sumo is not None:
+            self.sumo.close()
+            self.sumo = None
+        return False
+
+    # -- one step -------------------------------------------------------------------------
+
+    def command(self, idx, wish, route_distance) -> None:
+        """Stage 1 for agents ``idx`` on the road: each vehicle asks for ``wish`` [m/s],
+        more when it is behind the agent's ``route_distance`` [m] and less when ahead (the
+        agent's cap does the same the other way, so a gap closes from both sides)."""
+        behind = route_distance - self.odometer_zero[idx] - self.distance[idx]
+        far = np.abs(behind) > RESYNC_DISTANCE
+        ask = np.maximum(wish + np.where(far, 0.0, behind) / SYNC_TIME, 0.0)
+        set_speed = self.sumo.vehicle.setSpeed
+        for i, v in zip(np.asarray(idx).tolist(), ask.tolist()):
+            try:
+                set_speed(self.agent_ids[i], v)
+            except Exception:  # SUMO no longer has the vehicle
+                self.lost[i] = self.gone[i] = True
+        self._far = (np.asarray(idx)[far], behind[far])
+
+    def resync(self, fleet, state) -> None:
+        """Put vehicles far from their agents back at them (after a teleport, or a stall)."""
+        idx, _ = getattr(self, "_far", (np.zeros(0, np.int64), None))
+        if not len(idx):
+            return
+        lanes, pos = front_lanes(fleet, state, idx, self.front_offset[idx])
+        for i, lane, p in zip(idx.tolist(), lanes, pos.tolist()):
+            try:
+                self.sumo.vehicle.moveTo(
+                    self.agent_ids[i], lane, min(max(p, 0.0), self.sumo.lane.getLength(lane))
+                )
+                self.resyncs += 1
+                self.odometer_zero[i] = np.nan  # a move restarts SUMO's distance: zero it again
+            except Exception:
+                pass
+
+    def advance(self) -> StepEvents:
+        """One SUMO step, and what it reported (stage 2)."""
+        s = self.sumo
+        try:
+            s.simulationStep()
+        except Exception as exc:
+            when = f"t = {s.simulation.getTime():g} s"
+            raise TrafficError(f"SUMO failed at {when}: {_first_line(exc)}") from None
+        sim = s.simulation.getSubscriptionResults()
+        departed = self._departures(sim.get(s.VAR_DEPARTED_VEHICLES_IDS, ()))
+        arrived = self._arrivals(sim.get(s.VAR_ARRIVED_VEHICLES_IDS, ()))
+        self.teleports += len(sim.get(s.VAR_TELEPORT_STARTING_VEHICLES_IDS, ()))
+        self.sumo_collisions += len(s.simulation.getCollisions())
+        speed, dist = s.VAR_SPEED, s.VAR_DISTANCE
+        self.distance_before = self.distance.copy()  # where the vehicles were as the agents are now
+        self.reported = s.vehicle.getAllSubscriptionResults()
+        self.vehicle_steps += len(self.reported)  # every vehicle is subscribed from its insertion
+        for vid, values in self.reported.items():
+            i = self.index.get(vid)
+            if i is not None and speed in values:
+                self.speed[i], self.distance[i] = values[speed], values[dist]
+        return StepEvents(s.simulation.getTime(), departed, arrived, self.speed.copy())
+
+    def _departures(self, ids) -> np.ndarray:
+        s = self.sumo
+        agents = []
+        for vid in ids:
+            i = self.index.get(vid)
+            if i is None:
+                self.background[vid] = (s.vehicle.getLength(vid), s.vehicle.getWidth(vid))
+                s.vehicle.subscribe(vid, [s.VAR_POSITION, s.VAR_ANGLE, s.VAR_SPEED])
+            else:
+                agents.append(i)
+                self.emergency_decel[i] = s.vehicle.getEmergencyDecel(vid)
+                s.vehicle.subscribe(vid, [s.VAR_SPEED, s.VAR_DISTANCE])  # every step, read in bulk
+                s.vehicle.setLaneChangeMode(vid, AGENT_LANE_CHANGE_MODE)
+        return np.asarray(agents, dtype=np.int64)
+
+    def _arrivals(self, ids) -> np.ndarray:
+        agents = []
+        for vid in ids:
+            i = self.index.get(vid)
+            if i is None:
+                self.background.pop(vid, None)
+            elif not self.gone[i]:
+                agents.append(i)
+                self.gone[i] = True
+                self.speed[i] = np.inf
+        return np.asarray(agents, dtype=np.int64)
+
+    def finished(self) -> bool:
+        """SUMO has no vehicle on the road or still to insert."""
+        return self.sumo.simulation.getMinExpectedNumber() == 0
+
+    def lane_state(self, i: int) -> tuple[int, float]:
+        """Agent ``i``'s vehicle's lane index and lateral offset on it [m] (a change under
+        way), read for agents near a lane change only (-1 if SUMO no longer has it)."""
+        try:
+            vid = self.agent_ids[i]
+            return self.sumo.vehicle.getLaneIndex(vid), self.sumo.vehicle.getLateralLanePosition(vid)
+        except Exception:
+            return -1, 0.0
+
+    def request_lane(self, i: int, lane_index: int, stretch: int, lane_now: int) -> None:
+        """Ask SUMO to move agent ``i``'s vehicle to ``lane_index`` of its edge, when its
+        gaps allow (SUMO's own check), for the lane change of its path's ``stretch``."""
+        self.requested[i] = self.maneuver[i] = stretch
+        self.change_side[i] = 1.0 if lane_index > lane_now else -1.0  # SUMO's left: +
+        try:
+            self.sumo.vehicle.setMaxSpeedLat(self.agent_ids[i], MIN_SPEED_LAT)
+            self.sumo.vehicle.changeLane(self.agent_ids[i], lane_index, 1e6)
+        except Exception:  # SUMO no longer has the vehicle
+            pass
+
+    def front_poses(self, idx):
+        """SUMO's front bumpers ``(x, y)`` [m] and headings [rad] of agents ``idx``'s
+        vehicles (only agents in a lane change need them: read one by one)."""
+        out = np.zeros((3, len(idx)))
+        for n, i in enumerate(np.asarray(idx).tolist()):
+            try:
+                x, y = self.sumo.vehicle.getPosition(self.agent_ids[i])
+                out[:, n] = x, y, math.radians(90.0 - self.sumo.vehicle.getAngle(self.agent_ids[i]))
+            except Exception:  # SUMO no longer has the vehicle
+                out[:, n] = np.nan
+        return out
+
+    def set_lateral_speed(self, idx, speed) -> None:
+        """The lateral speed [m/s] of agents ``idx``'s vehicles in their lane changes."""
+        for i, v in zip(np.asarray(idx).tolist(), np.asarray(speed).tolist()):
+            try:
+                self.sumo.vehicle.setMaxSpeedLat(self.agent_ids[i], v)
+            except Exception:
+                pass
+
+    def remove(self, idx) -> None:
+        """Take agents' vehicles out of SUMO, as arrived (pathfleet's end came first)."""
+        for i in np.asarray(idx).tolist():
+            try:
+                self.sumo.vehicle.unsubscribe(self.agent_ids[i])
+                self.sumo.vehicle.remove(self.agent_ids[i], self.sumo.REMOVE_ARRIVED)
+            except Exception:  # already gone
+                pass
+            self.gone[i] = True
+            self.speed[i] = np.inf
+
+    # -- collisions -----------------------------------------------------------------------
+
+    def count_overlaps(self, idx, x, y, heading, speed) -> None:
+        """New body overlaps this step between any two vehicles: agents ``idx`` at their
+        rear-axle poses, and every background vehicle where SUMO has it. The FCD output,
+        if any, gets the same vehicles."""
+        rear_to_centre = self.front_offset[idx] - 0.5 * self.length[idx]
+        cx, cy = x + rear_to_centre * np.cos(heading), y + rear_to_centre * np.sin(heading)
+        names = [self.agent_ids[i] for i in idx.tolist()]
+        bx, by, bh, bl, bw, bv = self._background_bodies(names)
+        if self.fcd is not None:
+            f = self.front_offset[idx]
+            fx = np.concatenate([x + f * np.cos(heading), bx + 0.5 * bl * np.cos(bh)])
+            fy = np.concatenate([y + f * np.sin(heading), by + 0.5 * bl * np.sin(bh)])
+            self.fcd.step(self.sumo.simulation.getTime(), names, fx, fy, np.concatenate([heading, bh]),
+                          np.concatenate([speed, bv]))  # fmt: skip
+        all_x, all_y = np.concatenate([cx, bx]), np.concatenate([cy, by])
+        all_h = np.concatenate([heading, bh])
+        all_l = np.concatenate([self.length[idx], bl])
+        all_w = np.concatenate([self.width[idx], bw])
+        i, j = overlapping_pairs(all_x, all_y, all_h, all_l, all_w)
+        now = {(names[a], names[b]) for a, b in zip(i.tolist(), j.tolist())}
+        new = now - self.overlaps
+        self.overlaps = now
+        self.collision_events += len(new)
+        for a, b in new:
+            for vid in (a, b):
+                k = self.index.get(vid)
+                if k is not None:
+                    self.agent_collisions[k] += 1
+
+    def _background_bodies(self, names: list[str]):
+        """Background vehicles' bodies (centre, heading, length, width); their ids are
+        appended to ``names``."""
+        s = self.sumo
+        results = self.reported
+        pos_key, angle_key = s.VAR_POSITION, s.VAR_ANGLE
+        speed_key = s.VAR_SPEED
+        rows = [
+            (vid, values[pos_key], values[angle_key], values[speed_key])
+            for vid, values in results.items()
+            if vid in self.background and pos_key in values
+        ]
+        if not rows:
+            return (np.zeros(0),) * 6
+        names += [r[0] for r in rows]
+        fx = np.array([r[1][0] for r in rows])
+        fy = np.array([r[1][1] for r in rows])
+        heading = np.radians(90.0 - np.array([r[2] for r in rows]))
+        dims = np.array([self.background[r[0]] for r in rows])
+        cx, cy = centres(fx, fy, heading, dims[:, 0])
+        return cx, cy, heading, dims[:, 0], dims[:, 1], np.array([r[3] for r in rows])
+
+
+def sumo_router(net_file, additional_files=()):
+    """A trip router that is SUMO's own (``simulation.findRoute``, free-flow travel times),
+    as a context manager giving ``router(origin, destination, vtype) -> edges``."""
+    from contextlib import contextmanager
+
+    from networks.sumo import NetworkError
+
+    @contextmanager
+    def running():
+        import libsumo
+
+        args = ["sumo", "-n", str(net_file), "--no-step-log", "true", "--no-warnings", "true"]
+        vtype_files = [str(f) for f in additional_files]
+        if vtype_files:
+            args += ["-a", ",".join(vtype_files)]
+        try:
+            libsumo.start(args)
+        except Exception as exc:
+            raise TrafficError(f"{net_file}: SUMO could not load the network: {_first_line(exc)}") from None
+
+        def route(origin: str, destination: str, vtype: str):
+            try:
+                found = libsumo.simulation.findRoute(origin, destination, vType=vtype)
+            except Exception as exc:
+                why = _first_line(exc)
+                raise NetworkError(f"no route from edge {origin!r} to {destination!r}: {why}") from None
+            if not found.edges:
+                raise NetworkError(f"no route from edge {origin!r} to {destination!r} (SUMO's router)")
+            return tuple(found.edges)
+
+        try:
+            yield route
+        finally:
+            libsumo.close()
+
+    return running()
+
+
+def run_coupled(fleet, state, steps: int, recorder):
+    """The coupled loop (the module's recipe) for ``steps`` steps, or until no agent is on
+    the road and SUMO has no vehicle left to run. Returns the final state and run totals."""
+    traffic = fleet.traffic
+    with traffic:
+        for _ in range(steps):
+            idx = np.flatnonzero(fleet.on_road(state))
+            front = state.agents.truth.s[idx] + traffic.front_offset[idx]
+            distance = np.full(fleet.n, np.nan)  # each agent's front along its route, before the step [m]
+            distance[idx] = fleet.route_distance(
+                fleet.locate_stretch(state.stretch[idx], front, fleet.route_of_agent[idx]), front
+            )
+            traffic.command(idx, fleet.batch.speed_command(state.agents)[0][idx], distance[idx])
+            _steer_lane_changes(fleet, state, traffic)
+            traffic.resync(fleet, state)
+            events = traffic.advance()
+            state = _sumo_arrivals(state, events)
+            if not fleet.on_road(state).any() and traffic.finished():
+                break
+            _start_odometers(fleet, state, traffic, events.departed)
+            cap = _caps(traffic, events.cap, distance)
+            _hold_for_lane_changes(fleet, state, cap)
+            entering = np.zeros(fleet.n, bool)
+            entering[events.departed] = True
+            clock = events.time - fleet.controller.dt  # the step SUMO just made started here
+            state = fleet.step(state, entering, cap, clock, cap_brake=traffic.emergency_decel)
+            traffic.remove(np.flatnonzero(state.agents.arrived & ~traffic.gone))  # its end came first
+            # A vehicle moved back to its agent: zero its distance now that both have stepped.
+            _start_odometers(
+                fleet, state, traffic, np.flatnonzero(np.isnan(traffic.odometer_zero) & fleet.on_road(state))
+            )
+            on_road = fleet.on_road(state)
+            idx = np.flatnonzero(on_road)
+            a = state.agents
+            traffic.count_overlaps(idx, a.x[idx], a.y[idx], a.heading[idx], a.v[idx])
+            state = replace(state, lost=state.lost | traffic.lost)
+            recorder.add(state, on_road)
+    totals = {
+        "teleports": traffic.teleports,
+        "sumo_collisions": traffic.sumo_collisions,
+        "resyncs": traffic.resyncs,
+        "vehicle_steps": traffic.vehicle_steps,
+    }
+    return state, totals
+
+
+def _start_odometers(fleet, state, traffic, departed) -> None:
+    """Agents inserted (or moved back) now: their route distance where SUMO's distance
+    for their vehicle is 0."""
+    if not departed.size:
+        return
+    front = state.agents.truth.s[departed] + traffic.front_offset[departed]
+    k = fleet.locate_stretch(state.stretch[departed], front, fleet.route_of_agent[departed])
+    traffic.odometer_zero[departed] = fleet.route_distance(k, front) - traffic.distance[departed]
+
+
+def _caps(traffic, speed, distance):
+    """Each agent's cap: its vehicle's speed, less the distance feedback when the agent
+    is ahead of its vehicle, more when behind (the vehicle has room ahead of it).
+    ``distance`` is each agent's route distance before the step (NaN off the road): the
+    agents have not stepped yet, so they are compared with where SUMO's vehicles were."""
+    cap = speed.copy()
+    idx = np.flatnonzero(np.isfinite(distance) & np.isfinite(traffic.odometer_zero) & ~traffic.gone)
+    if idx.size:
+        ahead = distance[idx] - traffic.odometer_zero[idx] - traffic.distance_before[idx]
+        lead = np.clip(ahead, -RESYNC_DISTANCE, RESYNC_DISTANCE)
+        cap[idx] = np.maximum(speed[idx] - lead / SYNC_TIME, 0.0)
+    return cap
+
+
+def _sumo_arrivals(state, events: StepEvents):
+    """Agents SUMO arrived (their front passed the route's end) end there, at SUMO's time."""
+    if not events.arrived.size:
+        return state
+    a = state.agents
+    arrived, arrival = a.arrived.copy(), a.arrival_time.copy()
+    fresh = events.arrived[~arrived[events.arrived]]
+    arrived[fresh], arrival[fresh] = True, a.t
+    times = state.arrival_time.copy()
+    times[fresh] = events.time - 0.0
+    agents = replace(a, arrived=arrived, arrival_time=arrival, v=np.where(arrived, 0.0, a.v))
+    return replace(state, agents=agents, arrival_time=times)
+
+
+def front_lanes(fleet, state, idx, front_offset):
+    """Each agent's front bumper as SUMO has it: the lane of its path there and the
+    position on that lane."""
+    s = state.agents.truth.s[idx] + front_offset
+    k = fleet.locate_stretch(state.stretch[idx], s, fleet.route_of_agent[idx])
+    return [fleet.lane_names[i] for i in fleet.stretch_lane[k].tolist()], fleet.lane_position(k, s)
+
+
+def _hold_for_lane_changes(fleet, state, cap) -> None:
+    """The agents' lane changes, made with SUMO's (stage 3's caps):
+
+    * an agent with a lane change of its path within :data:`LOOK_AHEAD` stretches is
+      capped to stop before it, until SUMO's vehicle has begun the change;
+    * on the change's edge, within braking distance of it, the agent asks SUMO for the
+      change (``changeLane`` with SUMO's gap checks; SUMO makes it when the target lane
+      lets it in, as its own drivers would), with the lateral speed held near zero so
+      that the agent's S-curve sets the pace (:func:`_steer_lane_changes`).
+    """
+    traffic, a = fleet.traffic, state.agents
+    k = state.stretch
+    last = fleet.stretch_last[fleet.route_of_agent]
+    is_change = fleet.stretch_second_lane >= 0
+    nxt = np.full_like(k, -1)
+    for ahead in range(LOOK_AHEAD, 0, -1):  # the nearest change ahead wins
+        cand = np.minimum(k + ahead, last)
+        nxt = np.where((cand > k) & is_change[cand], cand, nxt)
+    changing = fleet.on_road(state) & (nxt >= 0)
+    to_start = fleet.stretch_start[np.maximum(nxt, 0)] - a.truth.s
+    amax, dt, v = fleet.params.amaxlon, fleet.controller.dt, a.v
+    for i in np.flatnonzero(changing).tolist():
+        target = int(fleet.lane_names[int(fleet.stretch_lane[nxt[i]])].rsplit("_", 1)[1])
+        lane_now, lateral = traffic.lane_state(i)
+        if lane_now == target or abs(lateral) > MANEUVER_STARTED:
+            continue  # SUMO's manoeuvre is under way: the agent's S-curve goes with it
+        braking = v[i] ** 2 / (2.0 * amax[i]) + v[i] * REQUEST_LEAD_S + 1.0
+        if nxt[i] == k[i] + 1 and to_start[i] <= braking and traffic.requested[i] != nxt[i]:
+            traffic.request_lane(i, target, nxt[i], lane_now)
+        stop = max(to_start[i] - 0.5, 0.0)
+        cap[i] = min(cap[i], max(np.sqrt(2.0 * amax[i] * stop) - amax[i] * dt, 0.0))
+
+
+#: How many stretches ahead an agent looks for its path's next lane change: the change
+#: starts a tenth of the way along its edge, just past a junction, so an agent coming
+#: through the junction must already be able to stop before it.
+LOOK_AHEAD = 3
+#: The agent asks SUMO for a change this long [s] before its braking distance runs out.
+REQUEST_LEAD_S = 0.5
+#: SUMO's lateral speed [m/s] while it waits for the agent's S-curve, and at most.
+MIN_SPEED_LAT = 0.01
+MAX_SPEED_LAT = 5.0
+#: A lateral offset [m] that shows SUMO has begun the manoeuvre (it moves at MIN_SPEED_LAT at first).
+MANEUVER_STARTED = 1e-4
+
+
+def _steer_lane_changes(fleet, state, traffic) -> None:
+    """SUMO's lane-change manoeuvre goes at the agent's pace (stage 1).
+
+    With ``--lanechange.duration`` SUMO's vehicle takes time to change and occupies both
+    lanes until it has (a shadow on the other lane that both lanes' followers see). Each
+    step its lateral speed is what closes the sideways gap between it and the agent's
+    front bumper, so SUMO's vehicle is where the agent's body is, across both lanes, even
+    when the agent stops half-way."""
+    idx = np.flatnonzero((traffic.maneuver >= 0) & fleet.on_road(state))
+    if not idx.size:
+        return
+    a = state.agents
+    f = traffic.front_offset[idx]
+    fx = a.x[idx] + f * np.cos(a.heading[idx])
+    fy = a.y[idx] + f * np.sin(a.heading[idx])
+    sx, sy, h = traffic.front_poses(idx)
+    left = np.nan_to_num(-np.sin(h) * (fx - sx) + np.cos(h) * (fy - sy))
+    done = state.stretch[idx] > traffic.maneuver[idx]
+    wanted = np.clip(left * traffic.change_side[idx] / fleet.controller.dt, MIN_SPEED_LAT, MAX_SPEED_LAT)
+    traffic.set_lateral_speed(idx, np.where(done, MAX_SPEED_LAT, wanted))
+    traffic.maneuver[idx[done]] = -1
+
+
+def run_alone(run: SumoRun, fcd_file, max_steps: int) -> dict:
+    """SUMO alone on the same files and options as a coupled run (the peer a traffic
+    engineer checks against), writing its FCD if ``fcd_file``; returns its totals."""
+    sumo = start_with(run, ["--fcd-output", str(fcd_file)] if fcd_file else [])
+    teleports = collisions = steps = vehicle_steps = 0
+    try:
+        while steps < max_steps and sumo.simulation.getMinExpectedNumber() > 0:
+            sumo.simulationStep()
+            teleports += sumo.simulation.getStartingTeleportNumber()
+            collisions += len(sumo.simulation.getCollisions())
+            vehicle_steps += sumo.vehicle.getIDCount()
+            steps += 1
+    finally:
+        sumo.close()
+    return dict(teleports=teleports, sumo_collisions=collisions, steps=steps, vehicle_steps=vehicle_steps)
+
+
+def start_with(run: SumoRun, extra: list[str]):
+    """Start SUMO with a run's options and ``extra`` ones; its refusal is one line."""
+    import libsumo
+
+    try:
+        libsumo.start(run.arguments() + extra)
+    except Exception as exc:  # libsumo raises its own kinds; the text is SUMO's
+        raise TrafficError(f"{run.route_file}: SUMO refused the scenario: {_first_line(exc)}") from None
+    return libsumo

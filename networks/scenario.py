@@ -1,0 +1,174 @@
+"""SUMO scenarios as files: a ``.sumocfg``'s inputs and times, and the route file pathfleet
+writes for SUMO (every vehicle with its route, departure and vType).
+
+A scenario's trips are routed once, before the run, by SUMO's own router
+(``fleet.traffic.sumo_router``), and written with explicit routes: SUMO then drives
+exactly the routes the agents' paths were fitted to, and SUMO alone can run the same file
+for validation.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path as FsPath
+from xml.sax.saxutils import quoteattr
+
+from networks.route_files import Demand
+from networks.sumo import NetworkError
+
+
+@dataclass
+class SumoConfig:
+    """What a ``.sumocfg`` names: its network, route and additional files (absolute), and
+    its begin and end times [s] (``end`` is ``inf`` when the file sets none)."""
+
+    file: FsPath
+    net_file: FsPath
+    route_files: list[FsPath]
+    additional_files: list[FsPath] = field(default_factory=list)
+    begin: float = 0.0
+    end: float = float("inf")
+
+
+def read_sumocfg(path) -> SumoConfig:
+    """A ``.sumocfg``, its files checked to exist; errors name the file and the option."""
+    file = FsPath(path)
+    if not file.is_file():
+        raise NetworkError(f"{file}: no such SUMO configuration; give the path of a .sumocfg")
+    try:
+        root = ET.parse(file).getroot()
+    except ET.ParseError as exc:
+        raise NetworkError(f"{file}: malformed XML ({exc}); is it a .sumocfg?") from None
+    if root.tag != "sumoConfiguration" and root.tag != "configuration":
+        raise NetworkError(f"{file}: the root element is <{root.tag}>, not <sumoConfiguration>")
+    options = {elem.tag: elem.get("value", "") for elem in root.iter() if elem.get("value") is not None}
+
+    def files(option: str) -> list[FsPath]:
+        names = [n.strip() for n in options.get(option, "").split(",") if n.strip()]
+        out = [(file.parent / name).resolve() for name in names]
+        for name, path in zip(names, out):
+            if not path.is_file():
+                raise NetworkError(f"{file}: {option} names {name!r}, which does not exist ({path})")
+        return out
+
+    nets = files("net-file")
+    if not nets:
+        raise NetworkError(f"{file}: no net-file; a scenario needs a network")
+    return SumoConfig(
+        file=file,
+        net_file=nets[0],
+        route_files=files("route-files"),
+        additional_files=[f for f in files("additional-files") if not _outputs_only(f)],
+        begin=_time(file, "begin", options.get("begin", "0")),
+        end=_time(file, "end", options.get("end", "inf")),
+    )
+
+
+#: Loads a scenario in libsumo and stops: what :func:`check_with_sumo` runs in a child
+#: process (libsumo holds one simulation per process, and a run may want this one's).
+_LOAD_ONLY = """
+import sys, libsumo
+try:
+    libsumo.start(sys.argv[1:])
+except Exception as exc:
+    print(str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__, file=sys.stderr)
+    sys.exit(1)
+libsumo.close()
+"""
+
+
+def check_with_sumo(config: SumoConfig, timeout_s: float = 300.0) -> None:
+    """Let SUMO itself load a scenario's network, routes (all of them, ``--route-steps
+    0``) and additional files before any run, simulating nothing. SUMO's refusal becomes
+    one :class:`NetworkError` line naming the files and SUMO's words, which name the
+    element (a vType's attribute, a route's unknown edge)."""
+    import subprocess
+    import sys
+
+    args = ["sumo", "-n", str(config.net_file)]
+    if config.route_files:
+        args += ["-r", ",".join(str(f) for f in config.route_files)]
+    if config.additional_files:
+        args += ["-a", ",".join(str(f) for f in config.additional_files)]
+    args += ["--begin", f"{config.begin:g}", "--route-steps", "0", "--no-step-log", "true"]
+    args += ["--no-warnings", "true", "--xml-validation", "never"]
+    done = subprocess.run([sys.executable, "-c", _LOAD_ONLY, *args], capture_output=True, text=True,
+                          timeout=timeout_s)  # fmt: skip
+    if done.returncode != 0:
+        lines = [line for line in done.stderr.splitlines() if line.strip()]
+        errors = [line for line in lines if line.startswith("Error:")] or lines[-1:]  # SUMO's own first
+        why = errors[0].removeprefix("Error:").strip() if errors else f"SUMO exited with {done.returncode}"
+        files = ", ".join(str(f) for f in [*config.route_files, *config.additional_files])
+        raise NetworkError(f"{files}: SUMO refused it: {why}")
+
+
+#: Additional-file elements that only ask SUMO to write outputs: such a file is left out
+#: (its outputs would land beside the scenario, and a run writes its own).
+OUTPUT_ELEMENTS = {"timedEvent", "edgeData", "laneData", "meandata", "edgeRelation", "tazRelation"}
+
+
+def _outputs_only(path: FsPath) -> bool:
+    try:
+        tags = {child.tag for child in ET.parse(path).getroot()}
+    except ET.ParseError:
+        return False
+    return bool(tags) and tags <= OUTPUT_ELEMENTS
+
+
+def vtype_ids(paths) -> set[str]:
+    """The vType ids that files define (SUMO refuses a vType defined twice)."""
+    ids = set()
+    for path in paths:
+        try:
+            ids |= {elem.get("id") for elem in ET.parse(path).getroot().iter("vType")}
+        except ET.ParseError:
+            continue
+    return ids
+
+
+def _time(file, option: str, text: str) -> float:
+    """A SUMO time: seconds, or ``h:m:s`` / ``d:h:m:s``."""
+    try:
+        parts = [float(p) for p in text.split(":")]
+    except ValueError:
+        raise NetworkError(f"{file}: {option} = {text!r} is not a time (seconds or h:m:s)") from None
+    seconds = 0.0
+    for part, unit in zip(reversed(parts), (1.0, 60.0, 3600.0, 86400.0)):
+        seconds += part * unit
+    return seconds
+
+
+#: Vehicle attributes a written route file keeps from the original demand.
+KEPT_ATTRIBUTES = ("departLane", "departPos", "departSpeed", "arrivalLane", "arrivalPos", "arrivalSpeed")
+
+
+def write_route_file(
+    path, demands: list[Demand], vtypes: dict[str, dict], lanes: dict[str, int], defined=frozenset()
+) -> FsPath:
+    """Every demand as a ``<vehicle>`` with its own ``<route>``, in order of departure.
+
+    ``lanes`` gives an agent's start lane (its fitted path starts there), which replaces
+    the demand's ``departLane``; an agent departs at rest, as its follower starts. The
+    others keep their own attributes. vTypes in ``defined`` (by the scenario's additional
+    files) are not written again.
+    """
+    file = FsPath(path)
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>"]
+    for vid, attrs in vtypes.items():
+        if (vid == "DEFAULT_VEHTYPE" and not attrs) or vid in defined:
+            continue
+        body = " ".join(f"{k}={quoteattr(str(v))}" for k, v in attrs.items() if k != "id")
+        lines.append(f"    <vType id={quoteattr(vid)} {body}/>")
+    for d in sorted(demands, key=lambda d: d.depart):
+        attrs = {k: v for k, v in d.attributes.items() if k in KEPT_ATTRIBUTES}
+        if d.id in lanes:  # an agent starts at rest on the lane its path starts on
+            attrs["departLane"], attrs["departSpeed"] = str(lanes[d.id]), "0"
+        extra = "".join(f" {k}={quoteattr(str(v))}" for k, v in attrs.items())
+        lines.append(
+            f'    <vehicle id={quoteattr(d.id)} type={quoteattr(d.vtype)} depart="{d.depart:.2f}"{extra}>'
+            f"<route edges={quoteattr(' '.join(d.edges))}/></vehicle>"
+        )
+    lines.append("</routes>")
+    file.write_text("\n".join(lines) + "\n")
+    return file

@@ -1,0 +1,121 @@
+"""SUMO as the traffic: the co-simulation against SUMO alone on matched scenarios, body
+overlaps against shapely, a SUMO scenario with background vehicles and SUMO's outputs."""
+
+import gzip
+import json
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+
+from experiments.traffic_validation import game, run_case
+from fleet.bodies import centres, overlapping_pairs
+
+
+@pytest.mark.parametrize("case", ["grid", "grid_priority"])
+def test_the_coupled_fleet_drives_like_sumo_alone(case, tmp_path):
+    """Issue 11's numbers, every vehicle an agent with exact localization, against SUMO alone
+    on the same route file and options."""
+    row = run_case(case, tmp_path)
+    assert 0.9 <= row["time_ratio"] <= 1.2, row
+    assert row["arrived_coupled"] >= row["arrived_sumo"] == row["vehicles"], row
+    assert row["teleports_sumo"] == 0 and row["teleports_coupled"] == 0, row
+    assert row["overlaps_per_1000_coupled"] <= row["overlaps_per_1000_sumo"] + 1.0, row
+
+
+def test_body_overlaps_are_shapelys_rectangle_intersections():
+    shapely = pytest.importorskip("shapely")  # a dev dependency: installed by make test
+    rng = np.random.default_rng(7)
+    n = 400
+    fx, fy = rng.uniform(0, 120, n), rng.uniform(0, 120, n)
+    heading = rng.uniform(-np.pi, np.pi, n)
+    length, width = rng.uniform(3.0, 12.0, n), rng.uniform(1.5, 2.6, n)
+    cx, cy = centres(fx, fy, heading, length)
+    i, j = overlapping_pairs(cx, cy, heading, length, width)
+    found = {(min(a, b), max(a, b)) for a, b in zip(i.tolist(), j.tolist())}
+
+    def box(k):
+        c, s = np.cos(heading[k]), np.sin(heading[k])
+        corners = [(sl * length[k] / 2, sw * width[k] / 2) for sl, sw in ((1, 1), (1, -1), (-1, -1), (-1, 1))]
+        return shapely.Polygon([(cx[k] + c * u - s * v, cy[k] + s * u + c * v) for u, v in corners])
+
+    boxes = [box(k) for k in range(n)]
+    expected = {
+        (a, b) for a in range(n) for b in range(a + 1, n) if boxes[a].intersection(boxes[b]).area > 1e-9
+    }
+    assert len(expected) > 20 and found == expected
+    # the front bumper is where SUMO's FCD puts a vehicle: half a length ahead of the centre
+    assert np.allclose(np.hypot(fx - cx, fy - cy), length / 2)
+
+
+@pytest.fixture(scope="module")
+def cross_run(tmp_path_factory):
+    """SUMO's own ``cross`` scenario, three in ten of its vehicles agents, with FCD and tripinfo."""
+    tmp = tmp_path_factory.mktemp("cross")
+    exp = tmp / "cross.toml"
+    exp.write_text(
+        f'scenario = "{game("cross")}"\nmax_time_s = 240\n'
+        "[fleet]\ninteractions = true\nagent_share = 0.3\n"
+        '[agent]\nMp = 0.1\nts = 2.0\nlocalization = "rtk"\n[output]\nfcd = true\ntripinfo = true\n'
+    )
+    out = tmp / "out"
+    done = subprocess.run(
+        [sys.executable, "-m", "fleet.cli", "run", str(exp), "--out", str(out), "--quiet"],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    return out, done.stdout
+
+
+def test_a_sumo_scenario_runs_with_its_own_vehicles_as_background(cross_run):
+    import pandas as pd
+
+    out, _ = cross_run
+    df = pd.read_parquet(next((out / "runs").glob("*.parquet")))
+    on_road = _fcd_ids(out)  # every vehicle SUMO drove, agent or not
+    departed = df[np.isfinite(df["depart_s"])]
+    assert set(departed["vehicle_id"]) <= on_road
+    assert 0.15 * len(on_road) < len(departed) < 0.45 * len(on_road)  # agent_share 0.3
+    trips = {t.get("id"): t for t in ET.parse(next((out / "runs").glob("*.tripinfo.xml"))).getroot()}
+    done = df[df["completed"]]
+    assert len(done) > 5
+    for _, row in done.iterrows():  # the agent's times are SUMO's, as tripinfo has them
+        trip = trips[row["vehicle_id"]]
+        assert abs(row["depart_s"] - float(trip.get("depart"))) < 0.11
+        assert abs(row["traversal_time_s"] - float(trip.get("duration"))) < 0.11
+        assert abs(row["arrival_s"] - float(trip.get("arrival"))) < 0.11
+    background = set(trips) - set(df["vehicle_id"])
+    assert background, "SUMO's own vehicles drove too"
+
+
+def _fcd(out):
+    with gzip.open(next((out / "runs").glob("*.fcd.xml.gz"))) as fh:
+        return ET.parse(fh).getroot()
+
+
+def _fcd_ids(out) -> set:
+    return {v.get("id") for v in _fcd(out).iter("vehicle")}
+
+
+def test_the_fcd_output_has_every_vehicle_in_sumos_terms(cross_run):
+    out, _ = cross_run
+    root = _fcd(out)
+    steps = root.findall("timestep")
+    ids = {v.get("id") for t in steps for v in t.findall("vehicle")}
+    trips = {t.get("id") for t in ET.parse(next((out / "runs").glob("*.tripinfo.xml"))).getroot()}
+    assert root.tag == "fcd-export" and trips <= ids
+    times = [float(t.get("time")) for t in steps]
+    assert np.allclose(np.diff(times), 0.1)
+    # angles are navigational degrees: 0 north, clockwise, within [0, 360)
+    angles = np.array([float(v.get("angle")) for t in steps for v in t.findall("vehicle")])
+    assert angles.min() >= 0.0 and angles.max() < 360.0
+
+
+def test_the_manifest_names_the_scenario_and_its_skipped_trips(cross_run):
+    out, stdout = cross_run
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert "cross.sumocfg" in json.dumps(manifest)
+    assert "skipped" in manifest and "1 runs done" in stdout
