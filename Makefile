@@ -13,7 +13,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/pathfleet run experiments/tradeoff.toml --out results/tradeoff --workers 2
+	$(BIN)/pathfleet run experiments/tradeoff.toml --out results/tradeoff --workers 2 --force-new
 	$(BIN)/pathfleet report results/tradeoff
 
 thesis: $(STAMP)
