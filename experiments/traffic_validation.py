@@ -134,6 +134,7 @@ def run_case(case: str, work: Path, point: dict | None = None) -> dict:
         "overlaps_per_1000_sumo": overlaps_per_1000(work / "alone.fcd.xml", bodies),
         "overlaps_per_1000_coupled": overlaps_per_1000(outputs["fcd"], bodies),
         "overlap_events_during_run": result.collision_events,
+        "lost": int(np.sum(np.asarray(result.columns["reason"]) == "lost")),
     }
 
 

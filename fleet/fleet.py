@@ -33,7 +33,7 @@ REASONS = {
     "timeout": "on the road when max_time_s ran out",
     "never departed": "not yet inserted when max_time_s ran out (SUMO inserts only where there is room)",
     "diverged": "its pose, speed or estimate stopped being a finite number; it left the road",
-    "lost": "SUMO removed its vehicle before it arrived (a teleport of a stuck vehicle)",
+    "lost": "SUMO teleported its vehicle, stuck, before it arrived; SUMO drove it on as its own",
 }
 
 

@@ -116,6 +116,9 @@ RESYNC_DISTANCE = 3.0
 #: SUMO's lane-change mode for agents: TraCI requests only, respecting others' gaps and
 #: adapting speed to fulfil them (bits 8-9 = 2); no changes of SUMO's own.
 AGENT_LANE_CHANGE_MODE = 2 << 8
+#: SUMO's default lane-change mode (its own strategic, cooperative, speed-gain and keep-right
+#: changes), for a vehicle handed back to SUMO.
+SUMO_LANE_CHANGE_MODE = 0b011001010101
 
 
 class SumoTraffic:
@@ -225,7 +228,9 @@ class SumoTraffic:
         sim = s.simulation.getSubscriptionResults()
         departed = self._departures(sim.get(s.VAR_DEPARTED_VEHICLES_IDS, ()))
         arrived = self._arrivals(sim.get(s.VAR_ARRIVED_VEHICLES_IDS, ()))
-        self.teleports += len(sim.get(s.VAR_TELEPORT_STARTING_VEHICLES_IDS, ()))
+        teleported = sim.get(s.VAR_TELEPORT_STARTING_VEHICLES_IDS, ())
+        self.teleports += len(teleported)
+        self._hand_back(teleported)
         self.sumo_collisions += len(s.simulation.getCollisions())
         speed, dist = s.VAR_SPEED, s.VAR_DISTANCE
         self.distance_before = self.distance.copy()  # where the vehicles were as the agents are now
@@ -252,11 +257,30 @@ class SumoTraffic:
                 s.vehicle.setLaneChangeMode(vid, AGENT_LANE_CHANGE_MODE)
         return np.asarray(agents, dtype=np.int64)
 
+    def _hand_back(self, ids) -> None:
+        """Agents whose vehicles SUMO teleports (stuck past ``--time-to-teleport``) end
+        there as ``lost``; SUMO drives their vehicles on as its own, as it would alone, so
+        the scenario's arrivals stay SUMO's."""
+        s = self.sumo
+        for vid in ids:
+            i = self.index.get(vid)
+            if i is None or self.gone[i]:
+                continue
+            self.lost[i] = self.gone[i] = True
+            self.speed[i] = np.inf
+            self.background[vid] = (float(self.length[i]), float(self.width[i]))
+            try:
+                s.vehicle.setSpeed(vid, -1)  # SUMO's car following again
+                s.vehicle.setLaneChangeMode(vid, SUMO_LANE_CHANGE_MODE)
+                s.vehicle.subscribe(vid, [s.VAR_POSITION, s.VAR_ANGLE, s.VAR_SPEED])
+            except Exception:  # SUMO no longer has the vehicle
+                self.background.pop(vid, None)
+
     def _arrivals(self, ids) -> np.ndarray:
         agents = []
         for vid in ids:
             i = self.index.get(vid)
-            if i is None:
+            if i is None or vid in self.background:
                 self.background.pop(vid, None)
             elif not self.gone[i]:
                 agents.append(i)

@@ -1,11 +1,14 @@
 """SUMO as the traffic: the co-simulation against SUMO alone on matched scenarios, body
 overlaps against shapely, a SUMO scenario with background vehicles and SUMO's outputs."""
 
+import functools
 import gzip
 import json
 import subprocess
 import sys
+import tempfile
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,15 +17,32 @@ from experiments.traffic_validation import game, run_case
 from fleet.bodies import centres, overlapping_pairs
 
 
-@pytest.mark.parametrize("case", ["grid", "grid_priority"])
-def test_the_coupled_fleet_drives_like_sumo_alone(case, tmp_path):
+@functools.cache
+def validated(case: str) -> dict:
+    """One case of the validation, run once per test session."""
+    with tempfile.TemporaryDirectory() as tmp:
+        return run_case(case, Path(tmp))
+
+
+@pytest.mark.parametrize("case", ["grid", "grid_priority", "corridor"])
+def test_the_coupled_fleet_drives_like_sumo_alone(case):
     """Issue 11's numbers, every vehicle an agent with exact localization, against SUMO alone
-    on the same route file and options."""
-    row = run_case(case, tmp_path)
+    on the same route file and options: the signalled grid, the priority-road grid, and
+    SUMO's own ``corridor`` scenario (whose insertions SUMO teleports in both runs)."""
+    row = validated(case)
     assert 0.9 <= row["time_ratio"] <= 1.2, row
-    assert row["arrived_coupled"] >= row["arrived_sumo"] == row["vehicles"], row
-    assert row["teleports_sumo"] == 0 and row["teleports_coupled"] == 0, row
+    assert row["arrived_coupled"] >= row["arrived_sumo"], row
+    if row["teleports_sumo"] == 0:
+        assert row["teleports_coupled"] == 0 and row["arrived_sumo"] == row["vehicles"], row
     assert row["overlaps_per_1000_coupled"] <= row["overlaps_per_1000_sumo"] + 1.0, row
+
+
+def test_an_agent_whose_vehicle_sumo_teleports_is_lost_and_sumo_drives_it_on():
+    """``corridor``'s first vehicles are stuck at insertion and teleported, alone as coupled:
+    those agents end as ``lost`` and their vehicles still arrive, as SUMO's own."""
+    row = validated("corridor")
+    assert row["teleports_coupled"] == row["teleports_sumo"] > 0
+    assert row["lost"] == row["teleports_coupled"] and row["arrived_coupled"] == row["arrived_sumo"]
 
 
 def test_body_overlaps_are_shapelys_rectangle_intersections():
