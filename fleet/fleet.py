@@ -162,6 +162,8 @@ class Fleet:
         self.stretch_offset = np.asarray(lane_off, float)
         self.stretch_second_lane = np.asarray(second, dtype=np.int64)  # lane also occupied, or -1
         self.lane_names = lanes
+        # Each lane's index on its edge (SUMO's laneIndex), from its id ``<edge>_<index>``.
+        self.lane_number = np.array([int(lane.rsplit("_", 1)[1]) for lane in lanes], dtype=np.int64)
         self._pack_lane_maps(routes)
 
     def _pack_lane_maps(self, routes: list[RouteGeometry]) -> None:

@@ -99,11 +99,6 @@ class SumoRun:
         return args
 
 
-def start(run: SumoRun):
-    """Start SUMO in this process; its refusal becomes one :class:`TrafficError` line."""
-    return start_with(run, [])
-
-
 def _first_line(exc: BaseException) -> str:
     text = str(exc).strip().splitlines()
     return text[0] if text else type(exc).__name__
@@ -148,7 +143,6 @@ class SumoTraffic:
         self.change_side = np.zeros(n)  # +1: that change goes left, -1 right
         self.emergency_decel = np.full(n, 9.0)  # each vehicle's, read at insertion [m/s^2]
         self.odometer_zero = np.full(n, np.nan)  # the agent's route distance at insertion [m]
-        self.requested = np.full(n, -1, np.int64)  # the lane-change stretch last requested
         self.background: dict[str, tuple[float, float]] = {}  # id -> (length, width)
         self.lost = np.zeros(n, bool)  # SUMO removed the agent's vehicle before it arrived
         self.gone = np.zeros(n, bool)  # the agent's vehicle has left SUMO (arrived or removed)
@@ -164,7 +158,7 @@ class SumoTraffic:
     # -- lifecycle ----------------------------------------------------------------------
 
     def __enter__(self):
-        self.sumo = start(self.run)
+        self.sumo = start_with(self.run, [])
         if self.fcd_file is not None:
             from fleet.fcd import FcdStream
 
@@ -186,10 +180,12 @@ class SumoTraffic:
 
     # -- one step -------------------------------------------------------------------------
 
-    def command(self, idx, wish, route_distance) -> None:
+    def command(self, idx, wish, route_distance) -> np.ndarray:
         """Stage 1 for agents ``idx`` on the road: each vehicle asks for ``wish`` [m/s],
         more when it is behind the agent's ``route_distance`` [m] and less when ahead (the
-        agent's cap does the same the other way, so a gap closes from both sides)."""
+        agent's cap does the same the other way, so a gap closes from both sides). Returns
+        the agents whose vehicles are more than :data:`RESYNC_DISTANCE` off, for
+        :meth:`resync`."""
         behind = route_distance - self.odometer_zero[idx] - self.distance[idx]
         far = np.abs(behind) > RESYNC_DISTANCE
         ask = np.maximum(wish + np.where(far, 0.0, behind) / SYNC_TIME, 0.0)
@@ -199,11 +195,10 @@ class SumoTraffic:
                 set_speed(self.agent_ids[i], v)
             except Exception:  # SUMO no longer has the vehicle
                 self.lost[i] = self.gone[i] = True
-        self._far = (np.asarray(idx)[far], behind[far])
+        return np.asarray(idx)[far]
 
-    def resync(self, fleet, state) -> None:
-        """Put vehicles far from their agents back at them (after a teleport, or a stall)."""
-        idx, _ = getattr(self, "_far", (np.zeros(0, np.int64), None))
+    def resync(self, fleet, state, idx) -> None:
+        """Put agents ``idx``'s vehicles, far from their agents, back at them (a stall)."""
         if not len(idx):
             return
         lanes, pos = front_lanes(fleet, state, idx, self.front_offset[idx])
@@ -292,19 +287,25 @@ class SumoTraffic:
         """SUMO has no vehicle on the road or still to insert."""
         return self.sumo.simulation.getMinExpectedNumber() == 0
 
-    def lane_state(self, i: int) -> tuple[int, float]:
-        """Agent ``i``'s vehicle's lane index and lateral offset on it [m] (a change under
-        way), read for agents near a lane change only (-1 if SUMO no longer has it)."""
-        try:
-            vid = self.agent_ids[i]
-            return self.sumo.vehicle.getLaneIndex(vid), self.sumo.vehicle.getLateralLanePosition(vid)
-        except Exception:
-            return -1, 0.0
+    def lane_states(self, idx):
+        """Agents ``idx``'s vehicles' lane indices and lateral offsets on them [m] (a change
+        under way), read for agents near a lane change only (-1 if SUMO no longer has it)."""
+        lane, lateral = np.full(len(idx), -1, np.int64), np.zeros(len(idx))
+        for n, i in enumerate(np.asarray(idx).tolist()):
+            try:
+                vid = self.agent_ids[i]
+                lane[n], lateral[n] = (
+                    self.sumo.vehicle.getLaneIndex(vid),
+                    self.sumo.vehicle.getLateralLanePosition(vid),
+                )
+            except Exception:
+                pass
+        return lane, lateral
 
     def request_lane(self, i: int, lane_index: int, stretch: int, lane_now: int) -> None:
         """Ask SUMO to move agent ``i``'s vehicle to ``lane_index`` of its edge, when its
         gaps allow (SUMO's own check), for the lane change of its path's ``stretch``."""
-        self.requested[i] = self.maneuver[i] = stretch
+        self.maneuver[i] = stretch
         self.change_side[i] = 1.0 if lane_index > lane_now else -1.0  # SUMO's left: +
         try:
             self.sumo.vehicle.setMaxSpeedLat(self.agent_ids[i], MIN_SPEED_LAT)
@@ -349,21 +350,16 @@ class SumoTraffic:
         """New body overlaps this step between any two vehicles: agents ``idx`` at their
         rear-axle poses, and every background vehicle where SUMO has it. The FCD output,
         if any, gets the same vehicles."""
-        rear_to_centre = self.front_offset[idx] - 0.5 * self.length[idx]
-        cx, cy = x + rear_to_centre * np.cos(heading), y + rear_to_centre * np.sin(heading)
         names = [self.agent_ids[i] for i in idx.tolist()]
-        bx, by, bh, bl, bw, bv = self._background_bodies(names)
+        bx, by, bh, bl, bw, bv = self._background_fronts(names)
+        f = self.front_offset[idx]
+        fx = np.concatenate([x + f * np.cos(heading), bx])  # front bumpers, as SUMO places vehicles
+        fy = np.concatenate([y + f * np.sin(heading), by])
+        h, length = np.concatenate([heading, bh]), np.concatenate([self.length[idx], bl])
         if self.fcd is not None:
-            f = self.front_offset[idx]
-            fx = np.concatenate([x + f * np.cos(heading), bx + 0.5 * bl * np.cos(bh)])
-            fy = np.concatenate([y + f * np.sin(heading), by + 0.5 * bl * np.sin(bh)])
-            self.fcd.step(self.sumo.simulation.getTime(), names, fx, fy, np.concatenate([heading, bh]),
-                          np.concatenate([speed, bv]))  # fmt: skip
-        all_x, all_y = np.concatenate([cx, bx]), np.concatenate([cy, by])
-        all_h = np.concatenate([heading, bh])
-        all_l = np.concatenate([self.length[idx], bl])
-        all_w = np.concatenate([self.width[idx], bw])
-        i, j = overlapping_pairs(all_x, all_y, all_h, all_l, all_w)
+            self.fcd.step(self.sumo.simulation.getTime(), names, fx, fy, h, np.concatenate([speed, bv]))
+        cx, cy = centres(fx, fy, h, length)
+        i, j = overlapping_pairs(cx, cy, h, length, np.concatenate([self.width[idx], bw]))
         now = {(names[a], names[b]) for a, b in zip(i.tolist(), j.tolist())}
         new = now - self.overlaps
         self.overlaps = now
@@ -374,27 +370,28 @@ class SumoTraffic:
                 if k is not None:
                     self.agent_collisions[k] += 1
 
-    def _background_bodies(self, names: list[str]):
-        """Background vehicles' bodies (centre, heading, length, width); their ids are
-        appended to ``names``."""
+    def _background_fronts(self, names: list[str]):
+        """Background vehicles' front bumpers, headings [rad], lengths, widths and speeds
+        as SUMO reported them; their ids are appended to ``names``."""
         s = self.sumo
-        results = self.reported
-        pos_key, angle_key = s.VAR_POSITION, s.VAR_ANGLE
-        speed_key = s.VAR_SPEED
+        pos_key, angle_key, speed_key = s.VAR_POSITION, s.VAR_ANGLE, s.VAR_SPEED
         rows = [
             (vid, values[pos_key], values[angle_key], values[speed_key])
-            for vid, values in results.items()
+            for vid, values in self.reported.items()
             if vid in self.background and pos_key in values
         ]
         if not rows:
             return (np.zeros(0),) * 6
         names += [r[0] for r in rows]
-        fx = np.array([r[1][0] for r in rows])
-        fy = np.array([r[1][1] for r in rows])
-        heading = np.radians(90.0 - np.array([r[2] for r in rows]))
         dims = np.array([self.background[r[0]] for r in rows])
-        cx, cy = centres(fx, fy, heading, dims[:, 0])
-        return cx, cy, heading, dims[:, 0], dims[:, 1], np.array([r[3] for r in rows])
+        return (
+            np.array([r[1][0] for r in rows]),
+            np.array([r[1][1] for r in rows]),
+            np.radians(90.0 - np.array([r[2] for r in rows])),
+            dims[:, 0],
+            dims[:, 1],
+            np.array([r[3] for r in rows]),
+        )
 
 
 def sumo_router(net_file, additional_files=()):
@@ -447,9 +444,9 @@ def run_coupled(fleet, state, steps: int, recorder):
             distance[idx] = fleet.route_distance(
                 fleet.locate_stretch(state.stretch[idx], front, fleet.route_of_agent[idx]), front
             )
-            traffic.command(idx, fleet.batch.speed_command(state.agents)[0][idx], distance[idx])
+            far = traffic.command(idx, fleet.batch.speed_command(state.agents)[0][idx], distance[idx])
             _steer_lane_changes(fleet, state, traffic)
-            traffic.resync(fleet, state)
+            traffic.resync(fleet, state, far)
             events = traffic.advance()
             state = _sumo_arrivals(state, events)
             if not fleet.on_road(state).any() and traffic.finished():
@@ -514,7 +511,7 @@ def _sumo_arrivals(state, events: StepEvents):
     fresh = events.arrived[~arrived[events.arrived]]
     arrived[fresh], arrival[fresh] = True, a.t
     times = state.arrival_time.copy()
-    times[fresh] = events.time - 0.0
+    times[fresh] = events.time
     agents = replace(a, arrived=arrived, arrival_time=arrival, v=np.where(arrived, 0.0, a.v))
     return replace(state, agents=agents, arrival_time=times)
 
@@ -545,19 +542,22 @@ def _hold_for_lane_changes(fleet, state, cap) -> None:
     for ahead in range(LOOK_AHEAD, 0, -1):  # the nearest change ahead wins
         cand = np.minimum(k + ahead, last)
         nxt = np.where((cand > k) & is_change[cand], cand, nxt)
-    changing = fleet.on_road(state) & (nxt >= 0)
-    to_start = fleet.stretch_start[np.maximum(nxt, 0)] - a.truth.s
-    amax, dt, v = fleet.params.amaxlon, fleet.controller.dt, a.v
-    for i in np.flatnonzero(changing).tolist():
-        target = int(fleet.lane_names[int(fleet.stretch_lane[nxt[i]])].rsplit("_", 1)[1])
-        lane_now, lateral = traffic.lane_state(i)
-        if lane_now == target or abs(lateral) > MANEUVER_STARTED:
-            continue  # SUMO's manoeuvre is under way: the agent's S-curve goes with it
-        braking = v[i] ** 2 / (2.0 * amax[i]) + v[i] * REQUEST_LEAD_S + 1.0
-        if nxt[i] == k[i] + 1 and to_start[i] <= braking and traffic.requested[i] != nxt[i]:
-            traffic.request_lane(i, target, nxt[i], lane_now)
-        stop = max(to_start[i] - 0.5, 0.0)
-        cap[i] = min(cap[i], max(np.sqrt(2.0 * amax[i] * stop) - amax[i] * dt, 0.0))
+    idx = np.flatnonzero(fleet.on_road(state) & (nxt >= 0))
+    if not idx.size:
+        return
+    target = fleet.lane_number[fleet.stretch_lane[nxt[idx]]]
+    lane_now, lateral = traffic.lane_states(idx)
+    waiting = (lane_now != target) & (np.abs(lateral) <= MANEUVER_STARTED)  # else the S-curve goes on
+    idx, target, lane_now, change = idx[waiting], target[waiting], lane_now[waiting], nxt[idx[waiting]]
+    v, amax = a.v[idx], fleet.params.amaxlon[idx]
+    to_start = fleet.stretch_start[change] - a.truth.s[idx]
+    braking = v**2 / (2.0 * amax) + v * REQUEST_LEAD_S + 1.0
+    ask = (change == k[idx] + 1) & (to_start <= braking) & (traffic.maneuver[idx] != change)
+    for i, lane, stretch, now in zip(idx[ask].tolist(), target[ask].tolist(), change[ask].tolist(),
+                                     lane_now[ask].tolist()):  # fmt: skip
+        traffic.request_lane(i, lane, stretch, now)
+    stop = np.maximum(to_start - 0.5, 0.0)
+    cap[idx] = np.minimum(cap[idx], np.maximum(np.sqrt(2.0 * amax * stop) - amax * fleet.controller.dt, 0.0))
 
 
 #: How many stretches ahead an agent looks for its path's next lane change: the change
