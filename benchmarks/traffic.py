@@ -31,12 +31,8 @@ from pathlib import Path
 import numpy as np
 
 from experiments import fleets
-from experiments.runner import routes_key
 from experiments.tables import emit, single_core
-from fleet.agent import Controller
-from fleet.fleet import Fleet
 from fleet.traffic import run_alone
-from fleet.vehicle import preset
 from networks.data.make_networks import town
 
 single_core()
@@ -46,47 +42,25 @@ INSERT_OVER_S = 60.0
 DT = 0.1
 
 
-def experiment(vehicles: int, routes: int) -> dict:
-    return {
-        "network": str(town()),
-        "scenario": None,
-        "routes": {"count": routes, "seed": 1, "on_error": "skip", "allow_turnarounds": False},
-        "fleet": {
-            "agents": vehicles,
-            "depart_every_s": INSERT_OVER_S / vehicles,
-            "vehicle": "passenger",
-            "interactions": True,
-            "agent_share": 1.0,
-        },  # fmt: skip
-        "seed": 1,
-        "dt": DT,
-        "max_time_s": SIM_TIME_S,
-        "agents_given": False,
-    }
-
-
 def rows_for(vehicles: int, routes: int, repeats: int) -> list[dict]:
     """SUMO alone and the co-simulation on the same route file, the best of ``repeats``."""
-    exp = experiment(vehicles, routes)
+    exp = fleets.traffic_experiment(network=town(), agents=vehicles, depart_every_s=INSERT_OVER_S / vehicles,
+                                    route_count=routes, dt=DT, max_time_s=SIM_TIME_S)  # fmt: skip
     point = {"Mp": 0.05, "ts": 3.0, "agents": vehicles, "localization": "gps1m4hz"}
-    car = preset("passenger")
-    route_set = fleets.route_set(routes_key(exp), car.name, "g2", True)
-    crowd = fleets.agents(exp, point, route_set, 1, car)
-    params = fleets.agent_params(point, car, crowd, np.inf, coupled=True)
-    model, localizer = fleets.sensors(point, car, 1)
-    fleet = Fleet(route_set.geometries, crowd.route_of, params, Controller(dt=DT), sensors=model,
-                  localizer=localizer)  # fmt: skip
     alone_s = coupled_s = np.inf
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(repeats):  # alternating, the best of each: this machine is shared
-            fleet.traffic, _ = fleets.traffic_for(exp, point, route_set, crowd, fleet, car, 1, {}, Path(tmp))
+            built = fleets.build(exp, point, seed=1)
+            fleet = built.fleet
+            fleet.traffic, _ = fleets.traffic_for(exp, point, built, 1, {}, Path(tmp))
             start = time.perf_counter()
             alone = run_alone(fleet.traffic.run, None, int(SIM_TIME_S / DT))
             alone_s = min(alone_s, time.perf_counter() - start)
-            state = fleet.initial_state(station=0.5 * (crowd.length - car.wheelbase))
+            state = fleets.start_state(built)
             start = time.perf_counter()
             result = fleet.run(SIM_TIME_S, state=state)
             coupled_s = min(coupled_s, time.perf_counter() - start)
+    crowd = built.crowd
     sumo = {
         "system": "sumo",
         "vehicles": vehicles,

@@ -47,6 +47,40 @@ class RouteSet:
     end: float = float("inf")
 
 
+def routes_key(exp: dict) -> str:
+    """What fixes an experiment's vehicles and routes, as the cache key of ``route_set``."""
+    spec = {**exp["routes"], "network": exp["network"], "scenario": exp.get("scenario")}
+    spec["agent_share"], spec["agent_seed"] = exp["fleet"].get("agent_share", 1.0), exp["seed"]
+    return json.dumps(spec, sort_keys=True)
+
+
+def traffic_experiment(
+    *, network: str = "", scenario: str | None = None, agents: int = 100, depart_every_s: float = 1.0,
+    route_count: int = 40, dt: float = 0.1, max_time_s: float = 900.0,
+) -> dict:  # fmt: skip
+    """A resolved experiment with SUMO's traffic (as ``load_experiment`` hands one to a run)
+    for the scripts that build their own: the validation against SUMO alone and the
+    traffic benchmark. ``agents`` random routes' vehicles, or a scenario's."""
+    return {
+        "network": str(network),
+        "scenario": scenario,
+        "routes": {"count": route_count, "seed": 1, "on_error": "skip", "allow_turnarounds": False},
+        "fleet": {
+            "agents": agents,
+            "depart_every_s": depart_every_s,
+            "vehicle": "passenger",
+            "interactions": True,
+            "agent_share": 1.0,
+        },  # fmt: skip
+        "seed": 1,
+        "dt": dt,
+        "max_time_s": max_time_s,
+        "agents_given": False,
+        "geometry": "g2",
+        "error_bound_m": float("inf"),
+    }
+
+
 def is_agent(vehicle_id: str, share: float, seed: int) -> bool:
     """Whether a vehicle is a pathfleet agent: a seeded draw on its id, stable across runs."""
     if share >= 1.0:
@@ -271,21 +305,64 @@ def agent_vtype(car, vmax: float, amaxlon: float) -> dict:
     }  # fmt: skip
 
 
-def traffic_for(
-    exp: dict, point: dict, routes: RouteSet, crowd: Agents, fleet, car, seed: int, outputs, work=None
-):
+@dataclass
+class PointFleet:
+    """One run point's fleet and what built it."""
+
+    fleet: object  # fleet.fleet.Fleet
+    routes: RouteSet
+    crowd: Agents
+    car: object  # the vehicle preset
+    localizer: str | None
+    geometry: str
+
+
+def build(exp: dict, point: dict, seed: int) -> PointFleet:
+    """The fleet of one run point: its routes, agents, settings, controller and sensors."""
+    from fleet.agent import Controller
+    from fleet.fleet import Fleet
+    from fleet.vehicle import preset
+
+    car = preset(exp["fleet"]["vehicle"])
+    geometry = point.get("geometry", exp["geometry"])
+    coupled = bool(exp["fleet"]["interactions"])
+    routes = route_set(routes_key(exp), car.name, geometry, coupled)
+    crowd = agents(exp, point, routes, seed, car)
+    params = agent_params(point, car, crowd, exp["error_bound_m"], coupled)
+    controller = Controller(dt=exp["dt"], planner=point.get("planner", "time-optimal"))
+    model, localizer = sensors(point, car, seed)
+    fleet = Fleet(routes.geometries, crowd.route_of, params, controller, depart=crowd.depart,
+                  sensors=model, localizer=localizer)  # fmt: skip
+    return PointFleet(fleet, routes, crowd, car, localizer, geometry)
+
+
+def run_in_traffic(exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None):
+    """A coupled run of a built fleet (:func:`traffic_for`, then the run); ``work`` holds
+    the route file written for SUMO. Each agent starts where SUMO inserts its vehicle
+    (``departPos`` ``base``: the rear bumper at the route's start, :func:`start_state`)."""
+    fleet = built.fleet
+    fleet.traffic, work = traffic_for(exp, point, built, seed, outputs, work)
+    return fleet.run(exp["max_time_s"], state=start_state(built)), work
+
+
+def start_state(built: PointFleet):
+    """A coupled fleet's first state: each agent with its rear bumper at its route's start."""
+    rear_axle = 0.5 * (built.crowd.length - built.car.wheelbase)
+    return built.fleet.initial_state(station=rear_axle)
+
+
+def traffic_for(exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None):
     """The SUMO side of a coupled run: the route file written for SUMO (every vehicle with
     its route; agents on the lane their path starts on) and the :class:`SumoTraffic`."""
     from fleet.traffic import SumoRun, SumoTraffic
-    from networks.scenario import write_route_file
+    from networks.scenario import vtype_ids, write_route_file
 
+    routes, crowd, car = built.routes, built.crowd, built.car
     vtypes = dict(routes.vtypes)
     if routes.demands is None:
         vmax = float(point.get("vmax", car.vmax))
         vtypes[AGENT_VTYPE] = agent_vtype(car, vmax, float(point.get("amaxlon", car.amaxlon)))
-    from networks.scenario import vtype_ids
-
-    lanes = {vid: fleet.start_lane(int(r)) for vid, r in zip(crowd.ids, crowd.route_of)}
+    lanes = {vid: built.fleet.start_lane(int(r)) for vid, r in zip(crowd.ids, crowd.route_of)}
     work = Path(tempfile.mkdtemp(prefix="pathfleet-sumo-")) if work is None else Path(work)
     defined = vtype_ids(routes.additional_files)
     route_file = write_route_file(work / "vehicles.rou.xml", crowd.demands, vtypes, lanes, defined)

@@ -21,6 +21,7 @@ import os
 import platform
 import signal
 import subprocess
+import tempfile
 import time
 import traceback
 from collections import Counter
@@ -99,47 +100,28 @@ def _version(pkg):
 # ----------------------------------------------------------------------------- one run
 
 
-def routes_key(exp: dict) -> str:
-    """What fixes an experiment's vehicles and routes, as the cache key of ``route_set``."""
-    spec = {**exp["routes"], "network": exp["network"], "scenario": exp.get("scenario")}
-    spec["agent_share"], spec["agent_seed"] = exp["fleet"].get("agent_share", 1.0), exp["seed"]
-    return json.dumps(spec, sort_keys=True)
-
-
 def run_point(exp: dict, point: dict):
     """One fleet run: ``(run id, DataFrame)``, one row per agent, the settings as columns."""
     import pandas as pd
 
     from experiments import fleets
-    from fleet.agent import Controller
-    from fleet.fleet import Fleet
-    from fleet.vehicle import preset
 
     rid = run_id(point, exp["identity"])
     seed = run_seed(exp["seed"], rid)
-    car = preset(exp["fleet"]["vehicle"])
-    geometry = point.get("geometry", exp["geometry"])
-    coupled = bool(exp["fleet"]["interactions"])
-    routes = fleets.route_set(routes_key(exp), car.name, geometry, coupled)
-    crowd = fleets.agents(exp, point, routes, seed, car)
-    params = fleets.agent_params(point, car, crowd, exp["error_bound_m"], coupled)
-    planner = point.get("planner", "time-optimal")
-    controller = Controller(dt=exp["dt"], planner=planner)
-    model, localizer = fleets.sensors(point, car, seed)
-    fleet = Fleet(routes.geometries, crowd.route_of, params, controller, depart=crowd.depart,
-                  sensors=model, localizer=localizer)  # fmt: skip
+    built = fleets.build(exp, point, seed)
     start = time.perf_counter()
-    if coupled:
-        result = _run_coupled(exp, point, routes, crowd, fleet, car, seed, rid)
+    if exp["fleet"]["interactions"]:
+        result = _run_coupled(exp, point, built, seed, rid)
     else:
-        result = fleet.run(exp["max_time_s"])
+        result = built.fleet.run(exp["max_time_s"])
     df = pd.DataFrame(result.columns)
-    df["vehicle_id"] = crowd.ids
+    df["vehicle_id"] = built.crowd.ids
     for key, value in sorted(point.items()):
         df[key] = value
+    params = built.fleet.params
     df["Kpath"], df["Kheading"] = params.k_path, params.k_heading
-    df["planner"], df["localizer"] = planner, localizer or "truth"
-    df["geometry"] = geometry
+    df["planner"], df["localizer"] = point.get("planner", "time-optimal"), built.localizer or "truth"
+    df["geometry"] = built.geometry
     df["run_id"], df["seed"] = rid, seed
     df["run_seconds"] = time.perf_counter() - start
     df["collision_events"] = result.collision_events
@@ -148,7 +130,7 @@ def run_point(exp: dict, point: dict):
     return rid, df
 
 
-def _run_coupled(exp, point, routes, crowd, fleet, car, seed, rid):
+def _run_coupled(exp, point, built, seed, rid):
     """A run in SUMO's traffic; its outputs (FCD, tripinfo) go beside the run's parquet."""
     import shutil
 
@@ -162,11 +144,9 @@ def _run_coupled(exp, point, routes, crowd, fleet, car, seed, rid):
         outputs["tripinfo"] = runs / f".{rid}.tripinfo.xml"
     if outputs:
         runs.mkdir(parents=True, exist_ok=True)
-    fleet.traffic, work = fleets.traffic_for(exp, point, routes, crowd, fleet, car, seed, outputs)
+    work = Path(tempfile.mkdtemp(prefix="pathfleet-sumo-"))
     try:
-        result = fleet.run(
-            exp["max_time_s"], state=fleet.initial_state(station=0.5 * (crowd.length - car.wheelbase))
-        )
+        result, _ = fleets.run_in_traffic(exp, point, built, seed, outputs, work)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     for tmp in outputs.values():  # complete files only, as the parquet
@@ -356,7 +336,7 @@ class Sweep:
         out, ident = Path(out), {**identity(exp), **(extra or {})}
         skipped = []
         if exp.kind == "fleet":
-            from experiments.fleets import route_set
+            from experiments.fleets import route_set, routes_key
 
             key = routes_key(exp_as_dict(exp, ident, out))
             skipped = route_set(

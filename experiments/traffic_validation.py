@@ -65,55 +65,34 @@ COLUMNS = [
 #: SUMO's network assumes. netconvert gives each junction's internal lanes the speed of a
 #: 5.5 m/s^2 turn (``--junctions.limit-turn-speed``), and SUMO's vehicles steer at once:
 #: the matched agent turns at that lateral acceleration and plans at its full steering
-#: rate, so that what differs between the runs is the traffic, not the car.
-MATCHED_POINT = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0}
+#: rate, so that what differs between the runs is the traffic, not the car. Localization
+#: is exact.
+MATCHED_POINT = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0, "localization": "truth"}
 
 
-def experiment(case: str, dt: float = 0.1, max_time: float = 900.0) -> dict:
+def experiment(case: str) -> dict:
     """The resolved experiment of a case, as the runner hands it to a run."""
+    from experiments.fleets import traffic_experiment
+
     spec = CASES[case]
     scenario = str(game(spec["scenario"])) if "scenario" in spec else None
-    routes = {"count": 40, "seed": 1, "on_error": "skip", "allow_turnarounds": False}
-    return {
-        "network": str(spec.get("network", "")),
-        "scenario": scenario,
-        "routes": routes,
-        "fleet": {
-            "agents": spec.get("agents", 100),
-            "depart_every_s": 1.0,
-            "vehicle": "passenger",
-            "interactions": True,
-            "agent_share": 1.0,
-        },  # fmt: skip
-        "seed": 1,
-        "dt": dt,
-        "max_time_s": max_time,
-        "agents_given": False,
-    }
+    return traffic_experiment(
+        network=spec.get("network", ""), scenario=scenario, agents=spec.get("agents", 100)
+    )
 
 
 def run_case(case: str, work: Path, point: dict | None = None) -> dict:
     """A case coupled and SUMO alone, compared."""
     from experiments import fleets
-    from experiments.runner import routes_key
-    from fleet.agent import Controller
-    from fleet.fleet import Fleet
     from fleet.traffic import run_alone
-    from fleet.vehicle import preset
 
     exp = experiment(case)
     point = point or {**MATCHED_POINT, "agents": exp["fleet"]["agents"]}
-    car = preset("passenger")
-    routes = fleets.route_set(routes_key(exp), car.name, "g2", True)
-    crowd = fleets.agents(exp, point, routes, 1, car)
-    params = fleets.agent_params(point, car, crowd, np.inf, coupled=True)
-    fleet = Fleet(routes.geometries, crowd.route_of, params, Controller(dt=exp["dt"]))
+    built = fleets.build(exp, point, seed=1)
+    crowd, routes, car = built.crowd, built.routes, built.car
     outputs = {"fcd": work / "coupled.fcd.xml", "tripinfo": work / "coupled.tripinfo.xml"}
-    fleet.traffic, _ = fleets.traffic_for(exp, point, routes, crowd, fleet, car, 1, outputs, work)
-    result = fleet.run(
-        exp["max_time_s"], state=fleet.initial_state(station=0.5 * (crowd.length - car.wheelbase))
-    )
-    run = fleet.traffic.run
+    result, _ = fleets.run_in_traffic(exp, point, built, 1, outputs, work)
+    run = built.fleet.traffic.run
     alone_run = type(run)(**{**run.__dict__, "tripinfo_file": work / "alone.tripinfo.xml", "fcd_file": None})
     alone = run_alone(alone_run, work / "alone.fcd.xml", int(exp["max_time_s"] / exp["dt"]) + 10)
     bodies = _bodies(crowd, routes, car)
