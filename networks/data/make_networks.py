@@ -39,21 +39,14 @@ def run(args: list[str]) -> None:
     subprocess.run(args, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 
+#: The 4x4 test grid: 120 m blocks, two lanes each way, 10 m junction radii.
+GRID = ["--grid", "--grid.number=4", "--grid.length=120", "--default.lanenumber=2",
+        "--default.junctions.radius=10", "--seed=1"]  # fmt: skip
+
+
 def grid() -> None:
-    run(
-        [
-            tool("netgenerate"),
-            "--grid",
-            "--grid.number=4",
-            "--grid.length=120",
-            "--default.lanenumber=2",
-            "--default.junctions.radius=10",
-            "--tls.guess=true",
-            "--seed=1",
-            "-o",
-            str(HERE / "grid.net.xml"),
-        ]
-    )
+    """``grid``: the test grid with traffic lights."""
+    run([tool("netgenerate"), *GRID, "--tls.guess=true", "-o", str(HERE / "grid.net.xml")])
 
 
 def unsignalled_grids() -> None:
@@ -64,13 +57,8 @@ def unsignalled_grids() -> None:
         run(
             [
                 tool("netgenerate"),
-                "--grid",
-                "--grid.number=4",
-                "--grid.length=120",
-                "--default.lanenumber=2",
-                "--default.junctions.radius=10",
+                *GRID,
                 f"--default-junction-type={kind}",
-                "--seed=1",
                 "-o",
                 str(HERE / f"{name}.net.xml"),
             ]
