@@ -1,8 +1,8 @@
 """The pathfleet command, run as a user runs it."""
 
 import json
-import subprocess
-import sys
+
+from pathfleet_cli import pathfleet
 
 KEYS = {
     "name",
@@ -13,12 +13,6 @@ KEYS = {
     "peak_speed_mps",
     "peak_lateral_accel_mps2",
 }
-
-
-def pathfleet(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "fleet.cli", *args], capture_output=True, text=True, check=False
-    )
 
 
 def test_thesis_json_lists_the_four_runs(tmp_path):

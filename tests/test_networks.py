@@ -3,11 +3,11 @@
 import json
 import math
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+from pathfleet_cli import pathfleet
 from scipy.integrate import quad
 from scipy.optimize import brentq, minimize_scalar
 from scipy.spatial import cKDTree
@@ -328,12 +328,6 @@ def test_route_files_routes_vehicles_and_trips(tmp_path):
     assert routes[0] == ("B0B1", "B1B2")  # the vehicle's own route
     assert routes[1][0] == "A0A1" and routes[1][-1] == "C3C2"  # the trip, routed
     assert len(routes) == 2  # a <route> no vehicle uses is not driven
-
-
-def pathfleet(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "fleet.cli", *args], capture_output=True, text=True, check=False
-    )
 
 
 def footpath_net(tmp_path):

@@ -2,12 +2,11 @@
 unroutable trips skipped and reported, and every demand element pathfleet reads."""
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 import sumo
+from pathfleet_cli import pathfleet
 
 from networks.route_files import read_route_file
 from networks.sumo import NetworkError, RoadNetwork
@@ -66,11 +65,7 @@ def test_the_scenario_runs_and_reports_its_skipped_trips(tmp_path):
         '[fleet]\nagents = 60\ninteractions = false\n[agent]\nMp = 0.1\nts = 2.0\nlocalization = "rtk"\n'
     )
     out = tmp_path / "out"
-    done = subprocess.run(
-        [sys.executable, "-m", "fleet.cli", "run", str(exp), "--out", str(out), "--quiet"],
-        capture_output=True,
-        text=True,
-    )
+    done = pathfleet("run", exp, "--out", out, "--quiet")
     assert done.returncode == 0, done.stderr
     assert "fokr: 7 trips skipped, as SUMO would (1695568534732474" in done.stdout
     assert "1 runs done, 0 already complete, 0 failed, 7 trips skipped" in done.stdout

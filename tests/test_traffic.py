@@ -4,14 +4,13 @@ overlaps against shapely, a SUMO scenario with background vehicles and SUMO's ou
 import functools
 import gzip
 import json
-import subprocess
-import sys
 import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 import pytest
+from pathfleet_cli import pathfleet
 
 from experiments.traffic_validation import game, run_case
 from fleet.bodies import centres, overlapping_pairs
@@ -81,11 +80,7 @@ def cross_run(tmp_path_factory):
         '[agent]\nMp = 0.1\nts = 2.0\nlocalization = "rtk"\n[output]\nfcd = true\ntripinfo = true\n'
     )
     out = tmp / "out"
-    done = subprocess.run(
-        [sys.executable, "-m", "fleet.cli", "run", str(exp), "--out", str(out), "--quiet"],
-        capture_output=True,
-        text=True,
-    )
+    done = pathfleet("run", exp, "--out", out, "--quiet")
     assert done.returncode == 0, done.stdout + done.stderr
     return out, done.stdout
 
@@ -134,8 +129,9 @@ def test_the_fcd_output_has_every_vehicle_in_sumos_terms(cross_run):
     assert angles.min() >= 0.0 and angles.max() < 360.0
 
 
-def test_the_manifest_names_the_scenario_and_its_skipped_trips(cross_run):
+def test_the_manifest_names_the_scenario_and_skips_no_trip_of_it(cross_run):
     out, stdout = cross_run
     manifest = json.loads((out / "manifest.json").read_text())
-    assert "cross.sumocfg" in json.dumps(manifest)
-    assert "skipped" in manifest and "1 runs done" in stdout
+    assert manifest["identity"]["scenario"]["file"] == "cross.sumocfg"
+    # every cross vehicle has a route SUMO and the fit can drive: none left out
+    assert manifest["skipped"] == [] and "1 runs done, 0 already complete, 0 failed" in stdout

@@ -1,0 +1,11 @@
+"""The ``pathfleet`` command as the tests run it: a child process, output captured."""
+
+import subprocess
+import sys
+
+
+def pathfleet(*args):
+    """``pathfleet args...`` in a child process: its ``CompletedProcess`` (text, not checked)."""
+    return subprocess.run(
+        [sys.executable, "-m", "fleet.cli", *map(str, args)], capture_output=True, text=True
+    )
