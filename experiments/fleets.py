@@ -347,14 +347,16 @@ def run_in_traffic(exp: dict, point: dict, built: PointFleet, seed: int, outputs
 
 def start_state(built: PointFleet):
     """A coupled fleet's first state: each agent with its rear bumper at its route's start."""
-    rear_axle = 0.5 * (built.crowd.length - built.car.wheelbase)
-    return built.fleet.initial_state(station=rear_axle)
+    from fleet.vehicle import rear_overhang
+
+    return built.fleet.initial_state(station=rear_overhang(built.crowd.length, built.car.wheelbase))
 
 
 def traffic_for(exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None):
     """The SUMO side of a coupled run: the route file written for SUMO (every vehicle with
     its route; agents on the lane their path starts on) and the :class:`SumoTraffic`."""
     from fleet.traffic import SumoRun, SumoTraffic
+    from fleet.vehicle import front_reach
     from networks.scenario import vtype_ids, write_route_file
 
     routes, crowd, car = built.routes, built.crowd, built.car
@@ -376,6 +378,6 @@ def traffic_for(exp: dict, point: dict, built: PointFleet, seed: int, outputs: d
         seed=seed % 2**31,
         tripinfo_file=outputs.get("tripinfo"),
     )
-    front_offset = 0.5 * (crowd.length + car.wheelbase)
-    traffic = SumoTraffic(run, crowd.ids, front_offset, crowd.length, crowd.width, outputs.get("fcd"))
+    front = front_reach(crowd.length, car.wheelbase)
+    traffic = SumoTraffic(run, crowd.ids, front, crowd.length, crowd.width, outputs.get("fcd"))
     return traffic, work

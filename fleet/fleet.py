@@ -20,7 +20,6 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from fleet.agent import AgentBatch, AgentParams, AgentState, Controller
-from fleet.path import PackedPaths
 from fleet.sensors import SensorModel
 
 #: Stretch index scale in the key ``stretch*_STRETCH_KEY + station`` of the lane maps [m].
@@ -144,14 +143,13 @@ class Fleet:
         """Stretches of all routes in flat arrays with per-route offsets (as PackedPaths)."""
         lanes = sorted({lane for r in routes for lane in (*r.lane, *r.from_lane) if lane})
         self.lane_ids = {lane: i for i, lane in enumerate(lanes)}
-        first, starts, lane_idx, lane_off, second = [], [], [], [], []
+        first, starts, lane_idx, second = [], [], [], []
         for r in routes:
             first.append(len(starts))
             from_lanes = r.from_lane or [""] * len(r.lane)
             second.extend(self.lane_ids[lane] if lane else -1 for lane in from_lanes)
             starts.extend(r.stretch_start)
             lane_idx.extend(self.lane_ids[lane] for lane in r.lane)
-            lane_off.extend(r.lane_offset)
         self.stretch_first = np.asarray(first, dtype=np.int64)
         self.stretch_last = np.append(self.stretch_first[1:], len(starts)) - 1
         self.stretch_start = np.asarray(starts, float)
@@ -159,7 +157,6 @@ class Fleet:
         ends[self.stretch_last] = [r.path.length for r in routes]
         self.stretch_end = ends
         self.stretch_lane = np.asarray(lane_idx, dtype=np.int64)
-        self.stretch_offset = np.asarray(lane_off, float)
         self.stretch_second_lane = np.asarray(second, dtype=np.int64)  # lane also occupied, or -1
         self.lane_names = lanes
         # Each lane's index on its edge (SUMO's laneIndex), from its id ``<edge>_<index>``.
@@ -200,9 +197,11 @@ class Fleet:
         """SUMO's distance along the route [m] to path station ``s`` on stretch ``k``."""
         return self.stretch_distance[k] + self.lane_position(k, s) - self.stretch_lane_start[k]
 
-    def lane_position(self, k, s) -> np.ndarray:
+    def lane_position(self, k, s, on_lane: bool = False) -> np.ndarray:
         """The SUMO lane position [m] of path station ``s`` on stretch ``k``: interpolated
-        from the stretch's samples, continued past the last one at one metre per metre."""
+        from the stretch's samples, continued past the last one at one metre per metre (a
+        route distance runs on), or with ``on_lane`` held within the stretch's samples (a
+        position SUMO would report on that lane)."""
         key = k * _STRETCH_KEY + s
         hi = np.clip(np.searchsorted(self._map_key, key, side="right"), 1, self._map_key.size - 1)
         lo = hi - 1
@@ -217,20 +216,16 @@ class Fleet:
         pos = np.where(before, self._map_pos[first] + (key - start_key), pos)
         last = np.searchsorted(self._map_key, (k + 1) * _STRETCH_KEY) - 1
         after = key > self._map_key[last]
-        return np.where(after, self._map_pos[last] + (key - self._map_key[last]), pos)
+        pos = np.where(after, self._map_pos[last] + (key - self._map_key[last]), pos)
+        return np.clip(pos, self._map_pos[first], self._map_pos[last]) if on_lane else pos
 
     @property
     def n(self) -> int:
         return self.route_of_agent.size
 
-    @property
-    def packed(self) -> PackedPaths:
-        return self.batch.packed
-
     def start_lane(self, route: int) -> int:
         """The index of the SUMO lane a route's path starts on, within its edge."""
-        lane = self.lane_names[int(self.stretch_lane[self.stretch_first[route]])]
-        return int(lane.rsplit("_", 1)[1])
+        return int(self.lane_number[self.stretch_lane[self.stretch_first[route]]])
 
     def initial_state(self, station=0.0, on_road: bool = False) -> FleetState:
         """Agents at ``station`` [m] of their routes; with ``on_road`` they are already

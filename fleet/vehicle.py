@@ -60,6 +60,17 @@ class VehiclePreset:
         return self.wheelbase / np.tan(self.max_steer)
 
 
+def front_reach(length, wheelbase):
+    """Rear axle to front bumper [m], the axles centred in the body: where SUMO places a
+    vehicle (its position is the front bumper's)."""
+    return 0.5 * (np.asarray(length, float) + wheelbase)
+
+
+def rear_overhang(length, wheelbase):
+    """Rear bumper to rear axle [m], the axles centred in the body."""
+    return 0.5 * (np.asarray(length, float) - wheelbase)
+
+
 PRESETS = {
     # Associated RC10T3 (Table 4, Appendix D). The thesis gives no steering limits; 0.5 rad
     # and 5 rad/s are those of a standard hobby servo (about 0.2 s per 60 degrees).
