@@ -149,8 +149,9 @@ def write_route_file(
     """Every demand as a ``<vehicle>`` with its own ``<route>``, in order of departure.
 
     ``lanes`` gives an agent's start lane (its fitted path starts there), which replaces
-    the demand's ``departLane``; an agent departs at rest, as its follower starts. The
-    others keep their own attributes. vTypes in ``defined`` (by the scenario's additional
+    the demand's ``departLane``; an agent departs at rest with its rear bumper at the
+    route's start (``departPos`` ``base``), where its follower starts. The others keep
+    their own attributes. vTypes in ``defined`` (by the scenario's additional
     files) are not written again.
     """
     file = FsPath(path)
@@ -162,8 +163,8 @@ def write_route_file(
         lines.append(f"    <vType id={quoteattr(vid)} {body}/>")
     for d in sorted(demands, key=lambda d: d.depart):
         attrs = {k: v for k, v in d.attributes.items() if k in KEPT_ATTRIBUTES}
-        if d.id in lanes:  # an agent starts at rest on the lane its path starts on
-            attrs["departLane"], attrs["departSpeed"] = str(lanes[d.id]), "0"
+        if d.id in lanes:  # an agent starts at rest where its path starts
+            attrs.update(departLane=str(lanes[d.id]), departPos="base", departSpeed="0")
         extra = "".join(f" {k}={quoteattr(str(v))}" for k, v in attrs.items())
         lines.append(
             f'    <vehicle id={quoteattr(d.id)} type={quoteattr(d.vtype)} depart="{d.depart:.2f}"{extra}>'

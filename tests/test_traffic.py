@@ -69,6 +69,21 @@ def test_body_overlaps_are_shapelys_rectangle_intersections():
     assert np.allclose(np.hypot(fx - cx, fy - cy), length / 2)
 
 
+def test_agents_depart_where_their_paths_start_and_the_others_as_their_demand_says(tmp_path):
+    from networks.route_files import Demand
+    from networks.scenario import write_route_file
+
+    keys = {"departPos": "random", "departSpeed": "max", "departLane": "best"}
+    demands = [
+        Demand("agent", 0.0, "car", ("e1",), dict(keys)),
+        Demand("bg", 1.0, "car", ("e1",), dict(keys)),
+    ]
+    root = ET.parse(write_route_file(tmp_path / "r.rou.xml", demands, {}, {"agent": 1})).getroot()
+    agent, background = root.findall("vehicle")
+    assert (agent.get("departPos"), agent.get("departSpeed"), agent.get("departLane")) == ("base", "0", "1")
+    assert {k: background.get(k) for k in keys} == keys
+
+
 @pytest.fixture(scope="module")
 def cross_run(tmp_path_factory):
     """SUMO's own ``cross`` scenario, three in ten of its vehicles agents, with FCD and tripinfo."""
