@@ -24,14 +24,10 @@ def test_agent_step_json_rows():
 
 
 def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():
-    import importlib.util
-
-    # loaded by file: putting benchmarks/ on sys.path would shadow the fleet package
-    spec = importlib.util.spec_from_file_location("thesis_loop", ROOT / "benchmarks" / "thesis_loop.py")
-    thesis_loop = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(thesis_loop)
-
+    from experiments.tables import load_script
     from experiments.thesis import APPENDIX_C, run
+
+    thesis_loop = load_script(ROOT / "benchmarks" / "thesis_loop.py")
 
     steps, max_error = thesis_loop.run(thesis_loop.APPENDIX_C)
     batched = run(APPENDIX_C, "thesis")
