@@ -154,7 +154,7 @@ def _read_demand(net, spec: dict, sumo):
     if sumo is None:
         found = read_route_file(net, spec["file"], on_error, seed)
     else:
-        from fleet.traffic import sumo_router
+        from networks.scenario import sumo_router
 
         files = [*sumo.additional_files, *sumo.route_files]  # vTypes may come with the additional files
         with sumo_router(sumo.net_file) as router:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
+from typing import NamedTuple
 
 import numpy as np
 
@@ -288,11 +289,39 @@ class StepInfo:
     lateral_accel: np.ndarray
 
 
+class Motion(NamedTuple):
+    """What the plant did in one step (Appendix B step 16), per agent: the new pose, wheel
+    angle and driven curvature, end speed ``v`` [m/s] and distance ``ds`` [m]; ``accel``
+    [m/s^2] and ``v_peak`` [m/s] are the step's, as the metrics count them."""
+
+    x: np.ndarray
+    y: np.ndarray
+    heading: np.ndarray
+    steer: np.ndarray
+    curvature: np.ndarray
+    v: np.ndarray
+    ds: np.ndarray
+    accel: np.ndarray
+    v_peak: np.ndarray
+
+
+class Localized(NamedTuple):
+    """The step's sensing: the estimated pose against the path, the estimate's position,
+    its error [m], and the sensor and filter states (the truth and ``None`` without)."""
+
+    nav: Tracking
+    x: np.ndarray
+    y: np.ndarray
+    error: np.ndarray
+    sensors: SensorState | None
+    localizer: object | None
+
+
 class AgentBatch:
     """N agents, each on one of ``paths``, running the thesis follower together.
 
     Agents that share a path share its geometry; agents that share a path and
-    limits share one speed profile.
+    limits share one speed profile. The planner and the plant are chosen once, here.
     """
 
     def __init__(
@@ -309,85 +338,50 @@ class AgentBatch:
         ``agent_ids`` name each agent's noise stream (default ``0..N-1``)."""
         self.paths = list(paths)
         self.packed = PackedPaths(self.paths)
-        self.path_of_agent = np.asarray(path_of_agent, dtype=np.int64)
-        if self.path_of_agent.shape != params.vmax.shape:
-            raise ValueError(
-                f"path_of_agent has shape {self.path_of_agent.shape} but params are for "
-                f"{params.vmax.size} agents; give one path index per agent"
-            )
-        if self.path_of_agent.size and (
-            self.path_of_agent.min() < 0 or self.path_of_agent.max() >= len(self.paths)
-        ):
-            raise ValueError(f"path_of_agent must index the {len(self.paths)} paths given")
+        self.path_of_agent = _path_indices(path_of_agent, params.vmax.size, len(self.paths))
         self.params, self.controller = params, controller
+        thesis = controller.planner == "thesis"
         # The planners drive at the speed scale's share of the limits; the default profile
         # also keeps a lateral margin below amaxlat (the thesis planner has none).
-        margin = 0.0 if controller.planner == "thesis" else params.lateral_margin
+        margin = 0.0 if thesis else params.lateral_margin
         scale = params.speed_scale
         self.planned_vmax, self.planned_amaxlon = params.vmax * scale, params.amaxlon * scale
         self.planned_amaxlat = params.amaxlat * scale * (1.0 - margin)
         # The default planner keeps the bicycle's wheel within its share of the steering rate.
-        steering_rate = (
-            params.max_steer_rate * params.steer_rate_margin
-            if controller.plant == "bicycle" and controller.planner != "thesis"
-            else None
-        )
-        self.profiles = speed.SpeedProfiles(
-            self.paths,
-            self.packed,
-            self.path_of_agent,
-            self.planned_vmax,
-            self.planned_amaxlat,
-            self.planned_amaxlon,
-            params.v_start,
-            params.v_end,
-            params.friction_circle,
-            steering_rate,
-            params.wheelbase,
+        rate_share = params.steer_rate_margin if controller.plant == "bicycle" and not thesis else None
+        self.profiles = self._profiles(
+            self.planned_vmax, self.planned_amaxlat, self.planned_amaxlon, rate_share
         )
         self.end_station = self.packed.path_length[self.path_of_agent]
+        self.last_seg = self.packed.last[self.path_of_agent]
         # Gain scheduling (designed gains only): below this speed the steering angle, not
         # the grip, bounds the curvature (see steering.scheduled_gains).
         self.scheduled = bool(np.any(params.design_speed > 0))
         self.knee_speed = np.sqrt(params.amaxlat * params.wheelbase / np.tan(params.max_steer))
-        self.last_seg = self.packed.last[self.path_of_agent]
-        if (sensors is None) != (localizer is None):
-            raise ValueError("give sensors and a localizer together, or neither")
-        self.sensors = self.localizer = None
-        if localizer is not None:
-            if localizer not in LOCALIZERS:
-                raise ValueError(f"localizer {localizer!r} is unknown; choose one of {sorted(LOCALIZERS)}")
-            ids = np.arange(self.n) if agent_ids is None else np.asarray(agent_ids)
-            self.sensors = Sensors(sensors, ids, controller.dt)
-            model = self.sensors.model
-            if localizer == "thesis":
-                self.localizer = ThesisFilter(model, controller.dt)
-            else:
-                self.localizer = OdometryFilter(model, controller.dt, self.sensors.latency_steps)
+        self.sensors, self.localizer = _localization(sensors, localizer, agent_ids, self.n, controller)
+        self.speed_command = self._thesis_speed if thesis else self._profile_speed
+        self._drive = self._point_mass if controller.plant == "point-mass" else self._bicycle
 
     @property
     def n(self) -> int:
         return self.path_of_agent.size
 
+    def _profiles(self, vmax, amaxlat, amaxlon, steer_rate_share) -> speed.SpeedProfiles:
+        """Speed profiles under these limits; with ``steer_rate_share`` (``(N,)`` or ``None``)
+        the bicycle's wheel keeps within that share of ``max_steer_rate``."""
+        p = self.params
+        rate = None if steer_rate_share is None else p.max_steer_rate * steer_rate_share
+        return speed.SpeedProfiles(
+            self.paths, self.packed, self.path_of_agent, vmax, amaxlat, amaxlon,
+            p.v_start, p.v_end, p.friction_circle, rate, p.wheelbase if rate is not None else None,
+        )  # fmt: skip
+
     def time_optimal(self) -> np.ndarray:
         """Each agent's time-optimal traversal time [s] under its full limits (no margins):
         ``vmax``, ``amaxlat``, ``amaxlon`` and, on the bicycle, its whole steering rate."""
         p = self.params
-        bicycle = self.controller.plant == "bicycle"
-        bound = speed.SpeedProfiles(
-            self.paths,
-            self.packed,
-            self.path_of_agent,
-            p.vmax,
-            p.amaxlat,
-            p.amaxlon,
-            p.v_start,
-            p.v_end,
-            p.friction_circle,
-            p.max_steer_rate if bicycle else None,
-            p.wheelbase if bicycle else None,
-        )
-        return bound.time_of_agent
+        whole_rate = 1.0 if self.controller.plant == "bicycle" else None
+        return self._profiles(p.vmax, p.amaxlat, p.amaxlon, whole_rate).time_of_agent
 
     def initial_state(self, lateral_offset=0.0, heading_offset=0.0, speed=None, station=0.0) -> AgentState:
         """Agents at ``station`` [m] along their paths (default the start), optionally
@@ -430,12 +424,9 @@ class AgentBatch:
     def tracking(self, seg, x, y, heading) -> Tracking:
         """Project poses onto the agents' paths, searching from ``seg``."""
         s, e, seg = self.packed.track(seg, x, y)
-        return Tracking(seg, s, e, wrap_angle(heading - self._path_heading(seg, s)))
+        return Tracking(seg, s, e, wrap_angle(heading - self.packed.heading(seg, s)))
 
-    # -- stages ---------------------------------------------------------------------------
-
-    def _path_heading(self, seg, s):
-        return self.packed.heading(seg, s)
+    # -- the control law's stages (Appendix B steps 4-15) ------------------------------------
 
     def _segment_top_speed(self, seg):
         """The thesis planner's segment top speed (§2.3); a clothoid counts at its tightest."""
@@ -444,87 +435,80 @@ class AgentBatch:
         tightest = np.maximum(np.abs(packed.curvature[seg]), np.abs(packed.curvature_at(seg, end)))
         return speed.segment_top_speed(tightest, self.planned_vmax, self.planned_amaxlat)
 
-    def speed_command(self, state: AgentState):
-        """End speed [m/s], distance [m] and moving time [s] of this step (steps 6-10)."""
+    def _thesis_speed(self, nav: Tracking, v):
+        """The thesis planner's end speed [m/s], distance [m] and moving time [s] (steps 6-10)."""
         dt = self.controller.dt
-        nav = state.nav
-        if self.controller.planner == "thesis":
-            seg = nav.seg
-            d3 = self.packed.s0[seg] + self.packed.length[seg] - nav.s
-            v1 = self._segment_top_speed(seg)
-            nxt = np.minimum(seg + 1, self.last_seg)
-            v3 = np.where(seg < self.last_seg, self._segment_top_speed(nxt), 0.0)
-            a = self.planned_amaxlon
-            u = speed.thesis_command(state.v, d3, v1, v3, a)
-            # The thesis lets the speed go negative; it is held at zero here.
-            v_new = np.maximum(state.v + a * u * dt, 0.0)
-            return v_new, v_new * dt, np.full(self.n, dt)  # Appendix C: ds = velocity*dt after the update
+        seg = nav.seg
+        d3 = self.packed.s0[seg] + self.packed.length[seg] - nav.s
+        v1 = self._segment_top_speed(seg)
+        nxt = np.minimum(seg + 1, self.last_seg)
+        v3 = np.where(seg < self.last_seg, self._segment_top_speed(nxt), 0.0)
+        a = self.planned_amaxlon
+        u = speed.thesis_command(v, d3, v1, v3, a)
+        # The thesis lets the speed go negative; it is held at zero here.
+        v_new = np.maximum(v + a * u * dt, 0.0)
+        return v_new, v_new * dt, np.full(self.n, dt)  # Appendix C: ds = velocity*dt after the update
+
+    def _profile_speed(self, nav: Tracking, v):
+        """The time-optimal profile's end speed, distance and moving time (the default)."""
         packed, profiles = self.packed, self.profiles
 
         def profile_at(station):
             seg = packed.locate(nav.seg, station)
             return profiles.speed2(packed, seg, station)
 
-        return speed.track_profile(state.v, nav.s, dt, self.planned_amaxlon, profile_at)
+        return speed.track_profile(v, nav.s, self.controller.dt, self.planned_amaxlon, profile_at)
 
-    def feedforward_curvature(self, state: AgentState, ds):
+    def _cap_speed(self, v, command, speed_cap, cap_brake):
+        """The speed command ``(v_new, ds, moving_time)`` under ``speed_cap``, met as closely
+        as braking at ``cap_brake`` (default ``amaxlon``) allows."""
+        v_new, ds, moving_time = command
+        dt = self.controller.dt
+        brake = self.params.amaxlon if cap_brake is None else cap_brake
+        floor = np.maximum(v - brake * dt, 0.0)
+        capped = np.maximum(np.minimum(v_new, speed_cap), floor)
+        limited = capped < v_new
+        v_new = np.where(limited, capped, v_new)
+        ds = np.where(limited, 0.5 * (v + v_new) * dt, ds)
+        return v_new, ds, np.where(limited, dt, moving_time)
+
+    def feedforward_curvature(self, nav: Tracking, ds):
         """The nominal term's path curvature [1/m] (step 14), per :class:`Controller`."""
         mode = self.controller.feedforward
         if mode == "off":
             return np.zeros(self.n)
-        nav = state.nav
         here = self.packed.curvature_at(nav.seg, nav.s)
         if mode == "point":
             return here
         ahead = np.minimum(nav.s + ds, self.end_station)
         seg = self.packed.locate(nav.seg, ahead)
-        turn = wrap_angle(self._path_heading(seg, ahead) - self._path_heading(nav.seg, nav.s))
+        turn = wrap_angle(self.packed.heading(seg, ahead) - self.packed.heading(nav.seg, nav.s))
         span = ahead - nav.s
         return np.where(span > 1e-9, turn / np.where(span > 1e-9, span, 1.0), here)
 
-    def planned_speed(self, state: AgentState, agents, station):
+    def planned_speed(self, nav: Tracking, agents, station):
         """Time-optimal profile speed [m/s] of ``agents`` (indices) at ``station`` [m] of their paths."""
-        seg = self.packed.locate(state.nav.seg[agents], station)
+        seg = self.packed.locate(nav.seg[agents], station)
         v2, _ = self.profiles.speed2(self.packed, seg, station, agents=agents)
         return np.sqrt(np.maximum(v2, 0.0))
 
-    def tracking_errors(self, state: AgentState, ds):
+    def tracking_errors(self, nav: Tracking, curvature, ds):
         """Cross-track and heading errors the steering law acts on [m, rad].
 
         With delay compensation, they are predicted half a step ahead in the path's
-        frame, driving the last curvature: ``e' = sin(psi)``, ``psi' = kappa - rho``.
+        frame, driving the last ``curvature``: ``e' = sin(psi)``, ``psi' = kappa - rho``.
         """
-        nav = state.nav
         if not self.controller.delay_compensation:
             return nav.e, nav.heading_error
         half = 0.5 * ds
-        rel = state.curvature - self.packed.curvature_at(nav.seg, nav.s)
+        rel = curvature - self.packed.curvature_at(nav.seg, nav.s)
         e = nav.e + half * np.sin(nav.heading_error) + 0.5 * half * half * rel * np.cos(nav.heading_error)
         return e, nav.heading_error + half * rel
 
-    def control(self, state: AgentState, speed_cap=None, cap_brake=None) -> Command:
-        """The control law alone (Appendix B steps 4-15): speed and steering commands.
-
-        This is what the truck runs (``fleet.hardware``); :meth:`step` adds the plant.
-        ``speed_cap`` [m/s] (optional) caps each agent's end-of-step speed, for gaps
-        and signals; a cap below what braking at ``cap_brake`` [m/s^2] (default
-        ``amaxlon``) can reach is met as closely as that allows. Traffic gives its
-        vehicles' emergency deceleration: the car brakes as hard as the car it is.
-        """
+    def steering_curvature(self, v, v_new, v_steer, rho, e, heading_error):
+        """The commanded curvature ``F/(m*v^2)`` [1/m] (steps 11-15) at steering speed
+        ``v_steer``, with the path term's reach and the grip cap of :class:`Controller`."""
         p, c = self.params, self.controller
-        dt = c.dt
-        v_new, ds, moving_time = self.speed_command(state)
-        if speed_cap is not None:
-            brake = p.amaxlon if cap_brake is None else cap_brake
-            floor = np.maximum(state.v - brake * dt, 0.0)
-            capped = np.maximum(np.minimum(v_new, speed_cap), floor)
-            limited = capped < v_new
-            v_new = np.where(limited, capped, v_new)
-            ds = np.where(limited, 0.5 * (state.v + v_new) * dt, ds)
-            moving_time = np.where(limited, dt, moving_time)
-        v_steer = v_new if c.planner == "thesis" else ds / moving_time
-        rho = self.feedforward_curvature(state, ds)
-        e, heading_error = self.tracking_errors(state, ds)
         if c.lateral_limit:
             # The path term may use at most half the grip, so the heading term always
             # keeps authority to damp the return: without it, a large error saturates the
@@ -540,9 +524,105 @@ class AgentBatch:
         force = steering.steering_force(p.mass, v_steer, rho, e, heading_error, k_path, k_heading)
         curvature_cmd = steering.commanded_curvature(force, p.mass, v_steer, p.min_steering_speed)
         if c.lateral_limit:
-            grip = p.amaxlat / np.maximum(np.maximum(state.v, v_new), p.min_steering_speed) ** 2
+            grip = p.amaxlat / np.maximum(np.maximum(v, v_new), p.min_steering_speed) ** 2
             curvature_cmd = np.clip(curvature_cmd, -grip, grip)
+        return curvature_cmd
+
+    def control(self, nav: Tracking, v, curvature, speed_cap=None, cap_brake=None) -> Command:
+        """The control law alone (Appendix B steps 4-15) on the estimated tracking ``nav``,
+        speed ``v`` [m/s] and last driven ``curvature`` [1/m]: speed and steering commands.
+
+        This is what the truck runs (``fleet.hardware``); :meth:`step` adds the plant.
+        ``speed_cap`` [m/s] (optional) caps each agent's end-of-step speed, for gaps
+        and signals; a cap below what braking at ``cap_brake`` [m/s^2] (default
+        ``amaxlon``) can reach is met as closely as that allows. Traffic gives its
+        vehicles' emergency deceleration: the car brakes as hard as the car it is.
+        """
+        command = self.speed_command(nav, v)
+        if speed_cap is not None:
+            command = self._cap_speed(v, command, speed_cap, cap_brake)
+        v_new, ds, moving_time = command
+        v_steer = v_new if self.controller.planner == "thesis" else ds / moving_time
+        rho = self.feedforward_curvature(nav, ds)
+        e, heading_error = self.tracking_errors(nav, curvature, ds)
+        curvature_cmd = self.steering_curvature(v, v_new, v_steer, rho, e, heading_error)
         return Command(v_new, ds, moving_time, curvature_cmd)
+
+    # -- the plant and what follows it (step 16 on) --------------------------------------------
+
+    def _point_mass(self, state: AgentState, curvature, ds):
+        x, y, heading = vehicle.point_mass_step(state.x, state.y, state.heading, curvature, ds)
+        return x, y, heading, state.steer, curvature
+
+    def _bicycle(self, state: AgentState, curvature, ds):
+        p = self.params
+        return vehicle.bicycle_step(
+            state.x, state.y, state.heading, state.steer, curvature, ds,
+            self.controller.dt, p.wheelbase, p.max_steer, p.max_steer_rate,
+        )  # fmt: skip
+
+    def _move(self, state: AgentState, cmd: Command, active) -> Motion:
+        """The plant drives the command plus the unknown bias; agents not ``active`` stay."""
+        x, y, heading, steer, curvature = self._drive(
+            state, cmd.curvature + self.params.curvature_bias, cmd.ds
+        )
+
+        def keep(new, old):
+            return np.where(active, new, old)
+
+        return Motion(
+            keep(x, state.x),
+            keep(y, state.y),
+            keep(heading, state.heading),
+            keep(steer, state.steer),
+            keep(curvature, state.curvature),
+            keep(cmd.v, 0.0),
+            np.where(active, cmd.ds, 0.0),
+            (cmd.v - state.v) / cmd.moving_time,
+            np.maximum(state.v, cmd.v),
+        )
+
+    def _localize(self, state: AgentState, moved: Motion, cmd: Command, truth: Tracking) -> Localized:
+        """Sensors read the new truth and the filter estimates it; without them the agent
+        knows the truth."""
+        if self.localizer is None:
+            return Localized(truth, moved.x, moved.y, np.zeros(self.n), None, None)
+        t = state.t + self.controller.dt
+        sensor_state, readings = self.sensors.read(
+            state.sensors, t, moved.x, moved.y, moved.heading, moved.ds, moved.curvature
+        )
+        # The curvature sent through the (rate-limited) servo is known to the
+        # controller; the plant's unknown bias is not in it.
+        servo_curvature = moved.curvature - self.params.curvature_bias
+        model_curvature = servo_curvature if self.localizer.uses_servo_curvature else cmd.curvature
+        loc_state = self.localizer.step(state.localizer, readings, model_curvature, moved.ds)
+        est = loc_state.estimate
+        nav = self.tracking(state.nav.seg, est.x, est.y, est.heading)
+        error = np.hypot(est.x - moved.x, est.y - moved.y)
+        return Localized(nav, est.x, est.y, error, sensor_state, loc_state)
+
+    def _measure(self, state: AgentState, active, moved: Motion, truth: Tracking, sensed: Localized):
+        p = self.params
+        lateral_accel = moved.v_peak**2 * np.abs(moved.curvature)
+        metrics = state.metrics.update(
+            active, truth.e, moved.v_peak, lateral_accel, np.abs(moved.accel),
+            p.vmax, p.amaxlat, p.amaxlon, sensed.error, p.error_bound,
+        )  # fmt: skip
+        return metrics, lateral_accel
+
+    def _arrive(self, state: AgentState, active, moved: Motion, cmd: Command, sensed: Localized):
+        """Who reached the end this step, where the agent believes it is, and when
+        (within the step); past the end the projection clamps, so the end tangent measures."""
+        s = sensed.nav.s
+        reached = active & (s >= self.end_station - self.controller.arrival_tolerance)
+        if not reached.any():
+            return reached, state.arrival_time
+        ex, ey, eh = self.packed.pose(self.last_seg, self.end_station)
+        beyond = (sensed.x - ex) * np.cos(eh) + (sensed.y - ey) * np.sin(eh)
+        reach = np.where(beyond > 0, self.end_station + beyond, s)
+        goal = np.minimum(reach, self.end_station)
+        crossing = _crossing_time(state.nav.s, reach, goal, state.v, moved.accel, cmd.moving_time)
+        return reached, np.where(reached, state.t + crossing, state.arrival_time)
 
     def step(
         self, state: AgentState, active=None, speed_cap=None, cap_brake=None
@@ -551,102 +631,58 @@ class AgentBatch:
 
         ``active`` (optional mask) holds back agents that have not departed.
         """
-        p, c = self.params, self.controller
-        dt = c.dt
         active = ~state.arrived if active is None else active & ~state.arrived
-        cmd = self.control(state, speed_cap, cap_brake)
-        v_new, ds, moving_time, curvature_cmd = cmd.v, cmd.ds, cmd.moving_time, cmd.curvature
-        accel = (v_new - state.v) / moving_time
-        v_peak = np.maximum(state.v, v_new)
-
-        driven_cmd = curvature_cmd + p.curvature_bias
-        if c.plant == "point-mass":
-            x, y, heading = vehicle.point_mass_step(state.x, state.y, state.heading, driven_cmd, ds)
-            steer, curvature = state.steer, driven_cmd
-        else:
-            x, y, heading, steer, curvature = vehicle.bicycle_step(
-                state.x,
-                state.y,
-                state.heading,
-                state.steer,
-                driven_cmd,
-                ds,
-                dt,
-                p.wheelbase,
-                p.max_steer,
-                p.max_steer_rate,
-            )
-
-        def keep(new, old):
-            return np.where(active, new, old)
-
-        x, y, heading, steer = (
-            keep(x, state.x),
-            keep(y, state.y),
-            keep(heading, state.heading),
-            keep(steer, state.steer),
-        )
-        v_new = keep(v_new, 0.0)
-        curvature = keep(curvature, state.curvature)
-        ds = np.where(active, ds, 0.0)
-        truth = self.tracking(state.truth.seg, x, y, heading)
-        nav, sensor_state, loc_state, estimate_error = truth, None, None, np.zeros(self.n)
-        if self.localizer is not None:
-            sensor_state, readings = self.sensors.read(
-                state.sensors, state.t + dt, x, y, heading, ds, curvature
-            )
-            # The curvature sent through the (rate-limited) servo is known to the
-            # controller; the plant's unknown bias is not in it.
-            servo_curvature = curvature - p.curvature_bias
-            model_curvature = servo_curvature if self.localizer.uses_servo_curvature else curvature_cmd
-            loc_state = self.localizer.step(state.localizer, readings, model_curvature, ds)
-            est = loc_state.estimate
-            nav = self.tracking(state.nav.seg, est.x, est.y, est.heading)
-            estimate_error = np.hypot(est.x - x, est.y - y)
-
-        lateral_accel = v_peak**2 * np.abs(curvature)
-        metrics = state.metrics.update(
-            active,
-            truth.e,
-            v_peak,
-            lateral_accel,
-            np.abs(accel),
-            p.vmax,
-            p.amaxlat,
-            p.amaxlon,
-            estimate_error,
-            p.error_bound,
-        )
-        # The agent stops where it believes the end is (the truth without a localizer).
-        s = nav.s
-        reached = active & (s >= self.end_station - c.arrival_tolerance)
-        arrival_time = state.arrival_time
-        if reached.any():
-            # Past the end the projection clamps; measure along the end tangent instead.
-            ex, ey, eh = self.packed.pose(self.last_seg, self.end_station)
-            px, py = (x, y) if self.localizer is None else (est.x, est.y)
-            beyond = (px - ex) * np.cos(eh) + (py - ey) * np.sin(eh)
-            reach = np.where(beyond > 0, self.end_station + beyond, s)
-            goal = np.minimum(reach, self.end_station)
-            crossing = _crossing_time(state.nav.s, reach, goal, state.v, accel, moving_time)
-            arrival_time = np.where(reached, state.t + crossing, arrival_time)
+        cmd = self.control(state.nav, state.v, state.curvature, speed_cap, cap_brake)
+        moved = self._move(state, cmd, active)
+        truth = self.tracking(state.truth.seg, moved.x, moved.y, moved.heading)
+        sensed = self._localize(state, moved, cmd, truth)
+        metrics, lateral_accel = self._measure(state, active, moved, truth, sensed)
+        reached, arrival_time = self._arrive(state, active, moved, cmd, sensed)
         new_state = AgentState(
-            t=state.t + dt,
-            x=x,
-            y=y,
-            heading=heading,
-            v=np.where(reached, 0.0, v_new),  # an arrived agent is parked
-            steer=steer,
-            curvature=curvature,
+            t=state.t + self.controller.dt,
+            x=moved.x,
+            y=moved.y,
+            heading=moved.heading,
+            v=np.where(reached, 0.0, moved.v),  # an arrived agent is parked
+            steer=moved.steer,
+            curvature=moved.curvature,
             truth=truth,
-            nav=nav,
+            nav=sensed.nav,
             arrived=state.arrived | reached,
             arrival_time=arrival_time,
             metrics=metrics,
-            sensors=sensor_state,
-            localizer=loc_state,
+            sensors=sensed.sensors,
+            localizer=sensed.localizer,
         )
-        return new_state, StepInfo(accel, curvature_cmd, curvature, lateral_accel)
+        return new_state, StepInfo(moved.accel, cmd.curvature, moved.curvature, lateral_accel)
+
+
+def _path_indices(path_of_agent, n_agents: int, n_paths: int) -> np.ndarray:
+    """Each agent's path index, checked against the agents and the paths."""
+    index = np.asarray(path_of_agent, dtype=np.int64)
+    if index.shape != (n_agents,):
+        raise ValueError(
+            f"path_of_agent has shape {index.shape} but params are for "
+            f"{n_agents} agents; give one path index per agent"
+        )
+    if index.size and (index.min() < 0 or index.max() >= n_paths):
+        raise ValueError(f"path_of_agent must index the {n_paths} paths given")
+    return index
+
+
+def _localization(model: SensorModel | None, localizer: str | None, agent_ids, n: int, controller):
+    """The batch's sensors and filter (``localizer`` by name), or ``(None, None)``."""
+    if (model is None) != (localizer is None):
+        raise ValueError("give sensors and a localizer together, or neither")
+    if localizer is None:
+        return None, None
+    if localizer not in LOCALIZERS:
+        raise ValueError(f"localizer {localizer!r} is unknown; choose one of {sorted(LOCALIZERS)}")
+    ids = np.arange(n) if agent_ids is None else np.asarray(agent_ids)
+    sensors = Sensors(model, ids, controller.dt)
+    if localizer == "thesis":
+        return sensors, ThesisFilter(sensors.model, controller.dt)
+    return sensors, OdometryFilter(sensors.model, controller.dt, sensors.latency_steps)
 
 
 def _crossing_time(s_old, s_new, goal, v_old, accel, moving_time):

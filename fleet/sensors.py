@@ -26,6 +26,7 @@ Channels per control step, read after the plant has moved:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
@@ -199,6 +200,15 @@ class Readings:
     encoder_y: np.ndarray
     heading: np.ndarray  # NaN without a heading sensor
     yaw_rate: np.ndarray | None = None  # [rad/s]; NaN where no gyro reading arrived
+
+    @classmethod
+    def single(cls, gps=None, d_left=0.0, d_right=0.0, yaw_rate=math.nan) -> Readings:
+        """One agent's readings (the truck's): a GPS fix ``(east, north)`` or ``None``,
+        the wheels' travel [m] and a yaw rate [rad/s] (NaN: none); no encoder-position
+        or heading sensor."""
+        east, north = (math.nan, math.nan) if gps is None else gps
+        one = [np.array([v], float) for v in (east, north, d_left, d_right, math.nan, math.nan, math.nan)]
+        return cls(np.array([gps is not None]), *one, np.array([yaw_rate], float))
 
 
 class Sensors:

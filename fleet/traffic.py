@@ -394,44 +394,6 @@ class SumoTraffic:
         )
 
 
-def sumo_router(net_file, additional_files=()):
-    """A trip router that is SUMO's own (``simulation.findRoute``, free-flow travel times),
-    as a context manager giving ``router(origin, destination, vtype) -> edges``."""
-    from contextlib import contextmanager
-
-    from networks.sumo import NetworkError
-
-    @contextmanager
-    def running():
-        import libsumo
-
-        args = ["sumo", "-n", str(net_file), "--no-step-log", "true", "--no-warnings", "true"]
-        vtype_files = [str(f) for f in additional_files]
-        if vtype_files:
-            args += ["-a", ",".join(vtype_files)]
-        try:
-            libsumo.start(args)
-        except Exception as exc:
-            raise TrafficError(f"{net_file}: SUMO could not load the network: {_first_line(exc)}") from None
-
-        def route(origin: str, destination: str, vtype: str):
-            try:
-                found = libsumo.simulation.findRoute(origin, destination, vType=vtype)
-            except Exception as exc:
-                why = _first_line(exc)
-                raise NetworkError(f"no route from edge {origin!r} to {destination!r}: {why}") from None
-            if not found.edges:
-                raise NetworkError(f"no route from edge {origin!r} to {destination!r} (SUMO's router)")
-            return tuple(found.edges)
-
-        try:
-            yield route
-        finally:
-            libsumo.close()
-
-    return running()
-
-
 def run_coupled(fleet, state, steps: int, recorder):
     """The coupled loop (the module's recipe) for ``steps`` steps, or until no agent is on
     the road and SUMO has no vehicle left to run. Returns the final state and run totals."""
@@ -444,7 +406,9 @@ def run_coupled(fleet, state, steps: int, recorder):
             distance[idx] = fleet.route_distance(
                 fleet.locate_stretch(state.stretch[idx], front, fleet.route_of_agent[idx]), front
             )
-            far = traffic.command(idx, fleet.batch.speed_command(state.agents)[0][idx], distance[idx])
+            far = traffic.command(
+                idx, fleet.batch.speed_command(state.agents.nav, state.agents.v)[0][idx], distance[idx]
+            )
             _steer_lane_changes(fleet, state, traffic)
             traffic.resync(fleet, state, far)
             events = traffic.advance()

@@ -2,7 +2,7 @@
 writes for SUMO (every vehicle with its route, departure and vType).
 
 A scenario's trips are routed once, before the run, by SUMO's own router
-(``fleet.traffic.sumo_router``), and written with explicit routes: SUMO then drives
+(:func:`sumo_router`), and written with explicit routes: SUMO then drives
 exactly the routes the agents' paths were fitted to, and SUMO alone can run the same file
 for validation.
 """
@@ -173,3 +173,45 @@ def write_route_file(
     lines.append("</routes>")
     file.write_text("\n".join(lines) + "\n")
     return file
+
+
+def first_line(exc: BaseException) -> str:
+    """The first line of an error SUMO raised (its messages run on), or the error's type."""
+    text = str(exc).strip().splitlines()
+    return text[0] if text else type(exc).__name__
+
+
+def sumo_router(net_file, additional_files=()):
+    """A trip router that is SUMO's own (``simulation.findRoute``, free-flow travel times),
+    as a context manager giving ``router(origin, destination, vtype) -> edges``."""
+    from contextlib import contextmanager
+
+    @contextmanager
+    def running():
+        import libsumo
+
+        args = ["sumo", "-n", str(net_file), "--no-step-log", "true", "--no-warnings", "true"]
+        vtype_files = [str(f) for f in additional_files]
+        if vtype_files:
+            args += ["-a", ",".join(vtype_files)]
+        try:
+            libsumo.start(args)
+        except Exception as exc:
+            raise NetworkError(f"{net_file}: SUMO could not load the network: {first_line(exc)}") from None
+
+        def route(origin: str, destination: str, vtype: str):
+            try:
+                found = libsumo.simulation.findRoute(origin, destination, vType=vtype)
+            except Exception as exc:
+                why = first_line(exc)
+                raise NetworkError(f"no route from edge {origin!r} to {destination!r}: {why}") from None
+            if not found.edges:
+                raise NetworkError(f"no route from edge {origin!r} to {destination!r} (SUMO's router)")
+            return tuple(found.edges)
+
+        try:
+            yield route
+        finally:
+            libsumo.close()
+
+    return running()

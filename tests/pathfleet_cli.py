@@ -7,5 +7,5 @@ import sys
 def pathfleet(*args):
     """``pathfleet args...`` in a child process: its ``CompletedProcess`` (text, not checked)."""
     return subprocess.run(
-        [sys.executable, "-m", "fleet.cli", *map(str, args)], capture_output=True, text=True
+        [sys.executable, "-m", "experiments.cli", *map(str, args)], capture_output=True, text=True
     )

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from fleet.cli import main
+from experiments.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
 NET = ROOT / "networks" / "data" / "spider.net.xml"

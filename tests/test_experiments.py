@@ -54,7 +54,7 @@ def test_rerun_skips_complete_runs(reference):
 
 def test_sigkill_mid_sweep_then_resume_gives_exactly_the_uninterrupted_rows(reference, tmp_path):
     out = tmp_path / "killed"
-    cmd = [sys.executable, "-m", "fleet.cli", "run", str(SMALL), "--out", str(out), "--quiet"]
+    cmd = [sys.executable, "-m", "experiments.cli", "run", str(SMALL), "--out", str(out), "--quiet"]
     proc = subprocess.Popen(cmd, start_new_session=True)
     deadline = time.time() + 120
     while time.time() < deadline:
@@ -110,7 +110,7 @@ def test_pareto_and_frontier_on_real_runs(reference):
 
 def test_report_writes_the_frontier_summary_and_plots(reference):
     out = subprocess.run(
-        [sys.executable, "-m", "fleet.cli", "report", str(reference), "--bounds", "0.5", "2"],
+        [sys.executable, "-m", "experiments.cli", "report", str(reference), "--bounds", "0.5", "2"],
         capture_output=True,
         text=True,
         check=True,
@@ -191,7 +191,7 @@ def edited(tmp_path, old: str, new: str) -> Path:
 def test_an_edited_experiment_into_the_same_folder_does_not_reuse_its_runs(
     reference, tmp_path, capsys, old, new, key
 ):
-    from fleet.cli import main
+    from experiments.cli import main
 
     before = sorted(p.name for p in (reference / "runs").iterdir())
     manifest = (reference / "manifest.json").read_bytes()
@@ -222,7 +222,7 @@ def test_an_interrupt_mid_sweep_keeps_the_done_runs_and_a_resume_gives_the_unint
     reference, tmp_path, signum, workers
 ):
     out = tmp_path / "interrupted"
-    cmd = [sys.executable, "-m", "fleet.cli", "run", str(SMALL), "--out", str(out), "--quiet"]
+    cmd = [sys.executable, "-m", "experiments.cli", "run", str(SMALL), "--out", str(out), "--quiet"]
     cmd += ["--workers", str(workers)]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 120
@@ -241,7 +241,9 @@ def test_an_interrupt_mid_sweep_keeps_the_done_runs_and_a_resume_gives_the_unint
     (resume,) = [line.split("resume with: ")[1] for line in stdout.splitlines() if "resume with: " in line]
     assert resume.startswith("pathfleet run ") and f"--out {out}" in resume
     resumed = subprocess.run(
-        [sys.executable, "-m", "fleet.cli", *resume.split()[1:], "--quiet"], capture_output=True, text=True
+        [sys.executable, "-m", "experiments.cli", *resume.split()[1:], "--quiet"],
+        capture_output=True,
+        text=True,
     )
     assert resumed.returncode == 0, resumed.stderr
     assert f"{6 - kept} runs done, {kept} already complete" in resumed.stdout

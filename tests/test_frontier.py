@@ -71,7 +71,7 @@ def test_frontier_refuses_bad_bounds_and_quantiles(bounds, quantile):
 @pytest.fixture(scope="module")
 def tuned(tmp_path_factory):
     out = tmp_path_factory.mktemp("tune")
-    cmd = [sys.executable, "-m", "fleet.cli", "tune", str(TUNE), "--bound", "0.003", "--out", str(out)]
+    cmd = [sys.executable, "-m", "experiments.cli", "tune", str(TUNE), "--bound", "0.003", "--out", str(out)]
     done = subprocess.run([*cmd, "--json", "--quiet"], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     (row,) = json.loads(done.stdout)
@@ -109,7 +109,17 @@ def test_a_tune_whose_every_agent_fails_says_why_and_exits_1(tmp_path):
     text = TUNE.read_text().replace("max_time_s = 400", "max_time_s = 2")
     exp.write_text(text.replace("../../networks", str(TUNE.parents[2] / "networks")))
     done = subprocess.run(
-        [sys.executable, "-m", "fleet.cli", "tune", str(exp), "--bound", "0.1", "--out", str(tmp_path / "o")],
+        [
+            sys.executable,
+            "-m",
+            "experiments.cli",
+            "tune",
+            str(exp),
+            "--bound",
+            "0.1",
+            "--out",
+            str(tmp_path / "o"),
+        ],
         capture_output=True,
         text=True,
     )

@@ -197,7 +197,7 @@ def test_sigterm_stops_the_drive_in_neutral():
     import sys
 
     proc = subprocess.Popen(
-        [sys.executable, "-m", "fleet.cli", "drive", "--hil", "--json"],
+        [sys.executable, "-m", "experiments.cli", "drive", "--hil", "--json"],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,

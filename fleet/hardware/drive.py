@@ -19,7 +19,6 @@ import logging
 import math
 import signal
 import time
-from dataclasses import replace
 
 import numpy as np
 
@@ -31,6 +30,7 @@ from fleet.hardware.servos import rate_limit
 from fleet.localizer import OdometryFilter
 from fleet.sensors import DEFAULT_SLIP, IMU_PRESET, Readings, SensorModel
 from fleet.steering import design_gains
+from fleet.vehicle import counts_to_distance
 
 log = logging.getLogger("pathfleet.drive")
 
@@ -74,9 +74,10 @@ class Drive:
             **GYROS[config.gyro],
         ).broadcast(1)
         self.filter = OdometryFilter(self.sensor_model, config.dt)
-        self.state = self.batch.initial_state()
+        start = self.batch.initial_state()
+        self.nav = start.nav
         self.loc = self.filter.initial_state(  # started on a surveyed mark
-            self.state.x, self.state.y, self.state.heading, position_sigma=0.5 * config.error_bound_m
+            start.x, start.y, start.heading, position_sigma=0.5 * config.error_bound_m
         )
         self.nmea = NmeaReader(config.datum, uere=config.gps_sigma)
         self.encoders = EncoderReader()
@@ -120,11 +121,35 @@ class Drive:
         return port.read(max(port.in_waiting, 1))
 
     def cycle(self) -> None:
-        cfg, car = self.config, self.config.vehicle
-        dt = cfg.dt
-        self.t += dt
+        """One period: sense, estimate, control, check faults, then act (or go neutral) and log."""
+        self.t += self.config.dt
         if self.inject is not None:
             self.inject(self)
+        fix, d_left, d_right = self._sense()
+        est, nav = self._estimate(fix, d_left, d_right)
+        # The planner runs on its own reference speed (a cascade: the wheel-speed loop
+        # makes the truck follow it), not on the quantized 4-slot wheel speed.
+        cmd = self.batch.control(nav, np.array([self.v_plan]), np.array([self.curvature]))
+        self.v_plan = float(cmd.v[0])
+        self.max_abs_e = max(self.max_abs_e, abs(float(nav.e[0])))
+        faults = self._faults()
+        if nav.s[0] >= self.batch.end_station[0] - 0.05 and not self.completed:
+            self.completed, self.arrival_t = True, self.t
+        if faults or self.completed:
+            for kind in faults:
+                self._fault(kind)
+            self.curvature = 0.0
+            self.v_plan = self.speed
+            self.neutral()
+        else:
+            self._actuate(cmd)
+        self._log(est, nav, faults)
+        if self.completed:
+            raise Stop
+
+    def _sense(self):
+        """The newest GPS fix (or ``None``) and each rear wheel's travel since the last cycle [m]."""
+        car = self.config.vehicle
         try:
             fixes = self.nmea.feed(self._read(self.gps_port))
         except OSError as exc:  # pyserial's SerialException is an OSError: the port is gone
@@ -134,46 +159,34 @@ class Drive:
         d_left = d_right = 0.0
         if counts is not None:
             if self.last_counts is not None:
-                count_length = math.pi * car.wheel_diameter / car.encoder_slots
-                d_left = (counts[0] - self.last_counts[0]) * count_length
-                d_right = (counts[1] - self.last_counts[1]) * count_length
+                d_left, d_right = counts_to_distance(
+                    np.subtract(counts, self.last_counts), car.wheel_diameter, car.encoder_slots
+                )
                 if counts != self.last_counts:
                     self.last_tick_t = self.t
             self.last_counts = counts
         fix = fixes[-1] if fixes else None
         if fix is not None:
             self.last_fix_t = self.t
-        readings = Readings(
-            np.array([fix is not None]),
-            np.array([fix.east if fix else np.nan]),
-            np.array([fix.north if fix else np.nan]),
-            np.array([d_left]),
-            np.array([d_right]),
-            np.array([np.nan]),
-            np.array([np.nan]),
-            np.array([np.nan]),
-            np.array([self.encoders.take_yaw_rate()]),
+        return fix, float(d_left), float(d_right)
+
+    def _estimate(self, fix, d_left: float, d_right: float):
+        """The filter's step on this cycle's readings; the estimate and its tracking."""
+        readings = Readings.single(
+            gps=None if fix is None else (fix.east, fix.north),
+            d_left=d_left,
+            d_right=d_right,
+            yaw_rate=self.encoders.take_yaw_rate(),
         )
         self.loc = self.filter.step(self.loc, readings, np.array([self.curvature]))
-        self.speed = 0.7 * self.speed + 0.3 * 0.5 * (d_left + d_right) / dt  # smoothed wheel speed
+        self.speed = 0.7 * self.speed + 0.3 * 0.5 * (d_left + d_right) / self.config.dt  # smoothed
         est = self.loc.estimate
-        nav = self.batch.tracking(self.state.nav.seg, est.x, est.y, est.heading)
-        # The planner runs on its own reference speed (a cascade: the wheel-speed loop
-        # below makes the truck follow it), not on the quantized 4-slot wheel speed.
-        self.state = replace(
-            self.state,
-            x=est.x,
-            y=est.y,
-            heading=est.heading,
-            v=np.array([self.v_plan]),
-            curvature=np.array([self.curvature]),
-            nav=nav,
-            truth=nav,
-        )
-        cmd = self.batch.control(self.state)
-        self.v_plan = float(cmd.v[0])
-        self.max_abs_e = max(self.max_abs_e, abs(float(nav.e[0])))
+        self.nav = self.batch.tracking(self.nav.seg, est.x, est.y, est.heading)
+        return est, self.nav
 
+    def _faults(self) -> list[str]:
+        """The faults of this cycle that stop the outputs."""
+        cfg = self.config
         faults = []
         if self.t - self.last_fix_t > cfg.gps_stale_s:
             faults.append("gps-stale")
@@ -187,32 +200,29 @@ class Drive:
         # No tick for no_tick_s of throttling (the wheels may rest before the throttle opens).
         if throttling and self.t - max(self.last_tick_t, self.throttle_since) > cfg.no_tick_s:
             faults.append("no-encoder-ticks")
+        return faults
 
-        end = self.batch.end_station[0]
-        if nav.s[0] >= end - 0.05 and not self.completed:
-            self.completed, self.arrival_t = True, self.t
-        if faults or self.completed:
-            for kind in faults:
-                self._fault(kind)
-            self.curvature = 0.0
-            self.v_plan = self.speed
-            self.neutral()
-        else:
-            delta = math.atan(car.wheelbase * float(cmd.curvature[0]))
-            delta = max(-car.max_steer, min(car.max_steer, delta))
-            steer = cfg.steering.pulse(delta)
-            self.steer_us = rate_limit(self.steer_us, steer, cfg.steering.max_rate_us_per_s, dt)
-            self.curvature = math.tan(cfg.steering.angle(self.steer_us)) / car.wheelbase
-            v_target = min(float(cmd.v[0]), cfg.max_speed)
-            error = v_target - self.speed
-            self.integral = max(-2.0, min(2.0, self.integral + error * dt))
-            throttle = cfg.esc.neutral_us + cfg.esc.us_per_mps * v_target + cfg.wheel_kp_us * error
-            throttle += cfg.wheel_ki_us * self.integral
-            if self.t < cfg.esc.arm_s:
-                throttle = cfg.esc.neutral_us  # ESC arming: neutral first
-            throttle = max(cfg.esc.neutral_us, min(cfg.esc.max_us, throttle))
-            self.throttle_us = rate_limit(self.throttle_us, throttle, cfg.esc.max_rate_us_per_s, dt)
-            self.servos.write(self.steer_us, self.throttle_us)
+    def _actuate(self, cmd) -> None:
+        """Steering and throttle pulses for the command, rate-limited; the wheel-speed loop
+        (feedforward plus PI on the smoothed wheel speed) turns speed into throttle."""
+        cfg, car, dt = self.config, self.config.vehicle, self.config.dt
+        delta = math.atan(car.wheelbase * float(cmd.curvature[0]))
+        delta = max(-car.max_steer, min(car.max_steer, delta))
+        steer = cfg.steering.pulse(delta)
+        self.steer_us = rate_limit(self.steer_us, steer, cfg.steering.max_rate_us_per_s, dt)
+        self.curvature = math.tan(cfg.steering.angle(self.steer_us)) / car.wheelbase
+        v_target = min(float(cmd.v[0]), cfg.max_speed)
+        error = v_target - self.speed
+        self.integral = max(-2.0, min(2.0, self.integral + error * dt))
+        throttle = cfg.esc.neutral_us + cfg.esc.us_per_mps * v_target + cfg.wheel_kp_us * error
+        throttle += cfg.wheel_ki_us * self.integral
+        if self.t < cfg.esc.arm_s:
+            throttle = cfg.esc.neutral_us  # ESC arming: neutral first
+        throttle = max(cfg.esc.neutral_us, min(cfg.esc.max_us, throttle))
+        self.throttle_us = rate_limit(self.throttle_us, throttle, cfg.esc.max_rate_us_per_s, dt)
+        self.servos.write(self.steer_us, self.throttle_us)
+
+    def _log(self, est, nav, faults) -> None:
         self.rows.append(
             (
                 self.t,
@@ -227,8 +237,6 @@ class Drive:
                 ",".join(faults),
             )
         )
-        if self.completed:
-            raise Stop
 
     # -- the loop ----------------------------------------------------------------------------
 
