@@ -29,8 +29,15 @@ HIGHWAY_CAR = VehiclePreset(
 )
 
 
-def highway_lap(road, route, speed, dt):
-    """highway-env's ControlledVehicle around the loop: (lap time, max |e|, rms e)."""
+def highway_lap(road, route, path, speed, dt):
+    """highway-env's ControlledVehicle around the loop: (lap time, max |e|, rms e).
+
+    The lap is timed by pathfleet's own arrival rule (:meth:`AgentBatch.step
+    <fleet.agent.AgentBatch.step>`): the car's station on ``path`` reaches its end,
+    measured past the end along the end tangent and interpolated within the step.
+    Timing in whole steps would add up to one ``dt`` to highway-env's lap; timing by
+    its own lanes would race it over a different length (the tangent chain cuts the
+    lanes' kinks). The errors are from highway-env's own lane centres."""
     from highway_env.vehicle.controller import ControlledVehicle
 
     lanes = route_lanes(road, route)
@@ -45,18 +52,26 @@ def highway_lap(road, route, speed, dt):
     )
     car.route = [(a, b, 0) for a, b in zip(route[:-1], route[1:])][1:]
     road.vehicles = [car]
-    total = sum(lane.length for lane in lanes)
-    travelled, t, errors = 0.0, 0.0, []
-    while travelled < total and t < 10 * total / speed:
+    end_x, end_y, end_heading = path.segments[-1].end_pose()
+    station, t, errors = 0.0, 0.0, []
+    lap_time = np.nan
+    while np.isnan(lap_time) and t < 10 * path.length / speed:
         car.act()
-        before = car.position.copy()
         car.step(dt)
-        travelled += float(np.hypot(*(car.position - before)))
+        x, y = car.position
+        s, _ = path.project(x, y, s_last=station, window=(1.0, 4.0 * speed * dt))
+        beyond = (x - end_x) * np.cos(end_heading) + (y - end_y) * np.sin(end_heading)
+        # A loop ends where it starts: past the end only on the lap's last stretch.
+        near_end = station > path.length - 4.0 * speed * dt and beyond > 0
+        new_station = path.length + beyond if near_end else float(s[0])
+        if new_station >= path.length:
+            lap_time = t + dt * (path.length - station) / (new_station - station)
+        station = new_station
         t += dt
         lane = road.network.get_lane(car.lane_index)
         errors.append(lane.local_coordinates(car.position)[1])
     e = np.abs(np.asarray(errors))
-    return t, float(e.max()), float(np.sqrt(np.mean(e**2)))
+    return lap_time, float(e.max()), float(np.sqrt(np.mean(e**2)))
 
 
 def pathfleet_lap(path, speed, dt, overshoot=0.1, settling=2.0):
@@ -92,7 +107,7 @@ def run_highway_peer(exp, out=None) -> list[dict]:
     rows = []
     for speed in speeds:
         laps = {
-            "highway-env ControlledVehicle": highway_lap(road, route, speed, dt),
+            "highway-env ControlledVehicle": highway_lap(road, route, path, speed, dt),
             "pathfleet default": pathfleet_lap(path, speed, dt, mp, ts),
         }
         for follower, (t, e_max, e_rms) in laps.items():

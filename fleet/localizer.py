@@ -27,6 +27,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from fleet.jit import inline, kernel
+from fleet.path import half_turn_sinc
 from fleet.sensors import Readings, SensorModel
 
 #: Chi-square gate for a 2-D position innovation at 99.9 % (and 1-D heading).
@@ -330,14 +331,7 @@ def _predict(x, P, i, d_left, d_right, kappa, yaw_rate, c, floors, dt, x_out, P_
         x, i, d_left, d_right, kappa, yaw_rate, c, floors, dt
     )
     half = 0.5 * turn
-    if abs(half) > 0.1:
-        inv = 1.0 / half
-        sinc = math.sin(half) * inv
-        dsinc = (math.cos(half) - sinc) * inv  # d(sinc)/d(half)
-    else:  # a step's usual turn: their series, exact to rounding here and cheaper
-        h2 = half * half
-        sinc = 1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 * (1.0 / 5040.0 - h2 / 362880.0)))
-        dsinc = -half * (1.0 / 3.0 - h2 * (1.0 / 30.0 - h2 * (1.0 / 840.0 - h2 / 45360.0)))
+    sinc, dsinc = half_turn_sinc(half)  # dsinc: d(sinc)/d(half)
     mid = x[i, HEADING] + half
     cm, sm = math.cos(mid), math.sin(mid)
     chord = d * sinc

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fleet.jit import kernel
+from fleet.jit import inline, kernel
 
 #: Joints must meet to this distance [m] and heading [rad] to count as tangent.
 JOINT_POSITION_TOLERANCE = 1e-6
@@ -70,15 +70,31 @@ def wrap_angle(angle):
 # ----------------------------------------------------------------------------- scalar geometry
 
 
+@inline
+def half_turn_sinc(half):
+    """``sinc(h) = sin(h)/h`` and its slope ``d sinc/dh`` at half a turn ``h`` [rad]: a step
+    along an arc turning by ``2h`` moves by the chord ``d*sinc(h)`` at the heading half-way
+    through (eqs. 17-20 exactly). Below ``|h| = 0.1`` (a step's usual turn) their
+    series, exact to rounding there and cheaper."""
+    if abs(half) > 0.1:
+        inv = 1.0 / half
+        sinc = math.sin(half) * inv
+        return sinc, (math.cos(half) - sinc) * inv
+    h2 = half * half
+    sinc = 1.0 - h2 * (1.0 / 6.0 - h2 * (1.0 / 120.0 - h2 * (1.0 / 5040.0 - h2 / 362880.0)))
+    slope = -half * (1.0 / 3.0 - h2 * (1.0 / 30.0 - h2 * (1.0 / 840.0 - h2 / 45360.0)))
+    return sinc, slope
+
+
 @kernel
 def arc_offsets(s, k):
     """Local displacement ``(forward, left)`` [m] after arc length ``s`` [m] at constant
-    curvature ``k`` [1/m]: ``sin(k s)/k`` and ``(1 - cos(k s))/k``, the latter written as
-    ``2 sin^2(k s/2)/k`` so that it stays exact as ``k -> 0`` (a line)."""
-    if k == 0.0:
-        return s, 0.0
-    turn = k * s
-    return math.sin(turn) / k, 2.0 * math.sin(0.5 * turn) ** 2 / k
+    curvature ``k`` [1/m]: the chord ``s*sinc(k s/2)`` (:func:`half_turn_sinc`) at half
+    the turn, ``sin(k s)/k`` and ``(1 - cos(k s))/k`` written so that they stay exact
+    as ``k -> 0`` (a line)."""
+    half = 0.5 * k * s
+    chord = s * half_turn_sinc(half)[0]
+    return chord * math.cos(half), chord * math.sin(half)
 
 
 @kernel

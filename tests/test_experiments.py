@@ -158,9 +158,14 @@ def test_highway_peer_races_highway_envs_controlled_vehicle():
     exp.grid["vmax"] = [15.0]
     rows = {r["follower"]: r for r in run_highway_peer(exp)}
     ours, theirs = rows["pathfleet default"], rows["highway-env ControlledVehicle"]
-    lap = 348.2  # racetrack lane 0, metres
-    for r in (ours, theirs):
-        assert abs(r["lap_time_s"] * 15.0 / lap - 1) < 0.02  # both hold the speed for a lap
+    from networks.highway import loop_route, make_road, route_path
+
+    road = make_road("racetrack-v0")
+    lap = route_path(road, loop_route(road)).length  # both laps are timed on this chain
+    assert 340.0 < lap < 348.2  # racetrack lane 0 is 348.2 m; the chain cuts its kinks
+    # Held at 15 m/s on the path: the closed form, to the time its small errors cost.
+    assert abs(ours["lap_time_s"] * 15.0 / lap - 1) < 1e-4
+    assert abs(theirs["lap_time_s"] * 15.0 / lap - 1) < 0.02  # the same speed, another line
     assert ours["max_cross_track_m"] < 0.1 < theirs["max_cross_track_m"]
 
 
