@@ -66,12 +66,9 @@ def replay_cycles(gps_chunks, encoder_chunks, repeats=5) -> np.ndarray:
     return best
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(
-        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
-    )
-    parser.add_argument("--json", action="store_true")
-    args = parser.parse_args(argv)
+def recorded_hil():
+    """The HIL example's run: its summary, each cycle's compute [ms] and the bytes each
+    cycle read from the GPS and encoder ports."""
     captured = {}
 
     class Recorded(drive_module.Drive):
@@ -94,38 +91,51 @@ def main(argv=None) -> int:
         summary, _ = run_hil(drive_module.example_config(), time_scale=2.0, max_time=40.0)
     finally:
         drive_module.Drive = original
-    compute = captured["compute"] * 1e3
-    replay = replay_cycles(captured[captured["ports"][0]], captured[captured["ports"][1]]) * 1e3
+    gps, encoders = (captured[port] for port in captured["ports"])
+    return summary, captured["compute"] * 1e3, gps, encoders
+
+
+def peer_step_ms(repeats: int = 20):
+    """Milliseconds per step of the scalar Appendix C loop, and the steps timed."""
     steps, _ = thesis_loop.run(thesis_loop.APPENDIX_C)
     start = time.perf_counter()
-    for _ in range(20):
+    for _ in range(repeats):
         thesis_loop.run(thesis_loop.APPENDIX_C)
-    peer_ms = (time.perf_counter() - start) / (20 * steps) * 1e3
+    return (time.perf_counter() - start) / (repeats * steps) * 1e3, steps * repeats
+
+
+def timing_row(system: str, ms: np.ndarray, completed: bool) -> dict:
+    return {
+        "system": system,
+        "cycles": int(ms.size),
+        "p50_ms": float(np.percentile(ms, 50)),
+        "p99_ms": float(np.percentile(ms, 99)),
+        "max_ms": float(ms.max()),
+        "completed": completed,
+    }
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    summary, compute, gps, encoders = recorded_hil()
+    replay = replay_cycles(gps, encoders) * 1e3
+    peer_ms, peer_steps = peer_step_ms()
+    nan = float("nan")
     rows = [
-        {
-            "system": "pathfleet drive loop, in HIL",
-            "cycles": int(compute.size),
-            "p50_ms": float(np.percentile(compute, 50)),
-            "p99_ms": float(np.percentile(compute, 99)),
-            "max_ms": float(compute.max()),
-            "completed": summary["completed"],
-        },
-        {
-            "system": "pathfleet drive loop, replayed",
-            "cycles": int(replay.size),
-            "p50_ms": float(np.percentile(replay, 50)),
-            "p99_ms": float(np.percentile(replay, 99)),
-            "max_ms": float(replay.max()),
-            "completed": summary["completed"],
-        },
+        timing_row("pathfleet drive loop, in HIL", compute, summary["completed"]),
+        timing_row("pathfleet drive loop, replayed", replay, summary["completed"]),
         {
             "system": "scalar Appendix C step",
-            "cycles": steps * 20,
+            "cycles": peer_steps,
             "p50_ms": peer_ms,
-            "p99_ms": float("nan"),
-            "max_ms": float("nan"),
+            "p99_ms": nan,
+            "max_ms": nan,
             "completed": True,
-        },
+        },  # fmt: skip
     ]
     columns = [
         ("system", "system", ""),

@@ -30,7 +30,6 @@ from pathlib import Path
 
 import numpy as np
 
-from experiments.fleets import gains
 from experiments.tables import emit, single_core
 from experiments.thesis import NOISE_CASES
 from fleet.agent import AgentParams, Controller
@@ -56,9 +55,7 @@ def pathfleet_row(n, net, routes, steps=10):
     length = np.array([r.path.length for r in routes])
     route_of = np.random.default_rng(0).choice(len(routes), n, p=length / length.sum())
     car = preset("passenger")
-    k_path, k_heading, design = gains({"Mp": 0.05, "ts": 3.0}, car, car.vmax)
-    params = AgentParams.broadcast(n, vmax=car.vmax, amaxlat=car.amaxlat, amaxlon=car.amaxlon, k_path=k_path,
-                                   k_heading=k_heading, vehicle_preset=car, design_speed=design)  # fmt: skip
+    params = AgentParams.designed(n, 0.05, 3.0, vehicle_preset=car)
     station = np.random.default_rng(1).uniform(0.0, 0.9, n) * length[route_of]
     tracemalloc.start()
     fleet = Fleet(routes, route_of, params, Controller(dt=0.1), sensors=NOISE_CASES["gps4hz"],

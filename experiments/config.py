@@ -336,25 +336,20 @@ def load_experiment(path, check_files: bool = True) -> Experiment:
     agent = parsed.agent.model_dump(exclude_none=True)
     most = max([fleet["agents"], agent.get("agents", 0), *parsed.grid.get("agents", [])])
     check_memory(file, int(most), "fleet.agents" if most == fleet["agents"] else "agents")
+    as_given = ("error_bound_m", "seed", "replicates", "max_time_s", "dt", "kind", "geometry")
     return Experiment(
         file=file,
         name=parsed.name or file.stem,
         network=net_path,
-        error_bound_m=parsed.error_bound_m,
-        seed=parsed.seed,
-        replicates=parsed.replicates,
-        max_time_s=parsed.max_time_s,
-        dt=parsed.dt,
         routes=routes,
         fleet=fleet,
         agent=agent,
         grid={k: list(v) for k, v in parsed.grid.items()},
         raw=raw,
-        kind=parsed.kind,
-        geometry=parsed.geometry,
         report=parsed.report.model_dump(),
         scenario=scenario.file if scenario else None,
         output=parsed.output.model_dump(),
+        **{name: getattr(parsed, name) for name in as_given},
     )
 
 

@@ -209,8 +209,8 @@ def agent_params(point: dict, car, crowd, error_bound: float, coupled: bool):
     return AgentParams.broadcast(
         crowd.route_of.size,
         vmax=crowd.vmax,
-        amaxlat=float(point.get("amaxlat", car.amaxlat)),
-        amaxlon=float(point.get("amaxlon", car.amaxlon)),
+        amaxlat=point.get("amaxlat"),  # None: the preset's
+        amaxlon=point.get("amaxlon"),
         k_path=k_path,
         k_heading=k_heading,
         vehicle_preset=car,

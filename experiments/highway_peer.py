@@ -11,7 +11,6 @@ from __future__ import annotations
 import numpy as np
 
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
-from fleet.steering import design_gains
 from fleet.vehicle import VehiclePreset
 from networks.highway import loop_route, make_road, route_lanes, route_path
 
@@ -26,6 +25,9 @@ HIGHWAY_CAR = VehiclePreset(
     max_steer_rate=10.0,
     length=5.0,
     width=2.0,
+    vmax=20.0,  # the peer's fastest lap
+    amaxlat=50.0,  # a lap at constant speed: the planner never slows for grip
+    amaxlon=5.0,
 )
 
 
@@ -76,15 +78,13 @@ def highway_lap(road, route, path, speed, dt):
 
 def pathfleet_lap(path, speed, dt, overshoot=0.1, settling=2.0):
     """The default follower, gains designed from (Mp, ts) at the lap speed (§3.3)."""
-    k_path, k_heading = design_gains(overshoot, settling, HIGHWAY_CAR.mass, speed)
-    params = AgentParams.broadcast(
+    params = AgentParams.designed(
         1,
-        vmax=speed,
-        amaxlat=50.0,
-        amaxlon=5.0,
-        k_path=k_path,
-        k_heading=k_heading,
+        overshoot,
+        settling,
         vehicle_preset=HIGHWAY_CAR,
+        scheduled=False,
+        vmax=speed,
         v_start=speed,
         v_end=speed,
     )

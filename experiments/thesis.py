@@ -32,16 +32,9 @@ class Settings:
 
     def params(self, n: int = 1, **overrides) -> AgentParams:
         """Agent parameters for ``n`` agents with these settings, on the RC10T3's geometry."""
-        values = dict(
-            vmax=self.vmax,
-            amaxlat=self.amaxlat,
-            amaxlon=self.amaxlon,
-            k_path=self.k_path,
-            k_heading=self.k_heading,
-            mass=self.mass,
-            vehicle_preset="rc10t3",
-        )
-        return AgentParams.broadcast(n, **{**values, **overrides})
+        values = {name: getattr(self, name) for name in ("vmax", "amaxlat", "amaxlon", "mass")}
+        values.update(k_path=self.k_path, k_heading=self.k_heading, **overrides)
+        return AgentParams.broadcast(n, vehicle_preset="rc10t3", **values)
 
 
 #: Appendix C: dt 0.1 s, vmax 8 m/s, 3/4 g, Kpath 100, Kheading 10, m 1.75 kg.

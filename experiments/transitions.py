@@ -25,7 +25,6 @@ from experiments.tables import format_table
 from fleet.agent import AgentParams, Controller
 from fleet.fleet import Fleet, RouteGeometry
 from fleet.sensors import localization
-from fleet.steering import design_gains
 from fleet.vehicle import preset
 from networks.routes import build_route, random_routes
 from networks.sumo import NetworkError, RoadNetwork
@@ -76,18 +75,9 @@ def fitted_routes(net: RoadNetwork, edges, geometry: str):
 def drive(routes, grade: str, margin: float, seed: int = 2001) -> dict:
     """Each route driven by one agent; returns the run's figures."""
     car = preset("passenger")
-    k_path, k_heading = design_gains(DESIGN["overshoot"], DESIGN["settling_time"], car.mass, car.vmax)
     n = len(routes)
-    params = AgentParams.broadcast(
-        n,
-        vmax=car.vmax,
-        amaxlat=car.amaxlat,
-        amaxlon=car.amaxlon,
-        k_path=k_path,
-        k_heading=k_heading,
-        vehicle_preset=car,
-        design_speed=car.vmax,
-        steer_rate_margin=margin,
+    params = AgentParams.designed(
+        n, DESIGN["overshoot"], DESIGN["settling_time"], vehicle_preset=car, steer_rate_margin=margin
     )
     sensors = localization(grade, car, seed)
     fleet = Fleet(

@@ -141,11 +141,11 @@ class AgentParams:
         cls,
         n: int,
         *,
-        vmax,
-        amaxlat,
-        amaxlon,
         k_path,
         k_heading,
+        vmax=None,
+        amaxlat=None,
+        amaxlon=None,
         vehicle_preset: vehicle.VehiclePreset | str = "rc10t3",
         mass=None,
         min_steering_speed=steering.DEFAULT_MIN_STEERING_SPEED,
@@ -160,12 +160,13 @@ class AgentParams:
         design_speed=0.0,
         **overrides,
     ) -> AgentParams:
-        """Parameters for ``n`` agents from scalars or ``(n,)`` arrays, with a vehicle preset."""
-        car = vehicle.preset(vehicle_preset) if isinstance(vehicle_preset, str) else vehicle_preset
+        """Parameters for ``n`` agents from scalars or ``(n,)`` arrays, with a vehicle preset;
+        the limits and the vehicle's numbers not given are the preset's."""
+        car = _preset(vehicle_preset)
         values = dict(
-            vmax=vmax,
-            amaxlat=amaxlat,
-            amaxlon=amaxlon,
+            vmax=car.vmax if vmax is None else vmax,
+            amaxlat=car.amaxlat if amaxlat is None else amaxlat,
+            amaxlon=car.amaxlon if amaxlon is None else amaxlon,
             mass=car.mass if mass is None else mass,
             k_path=k_path,
             k_heading=k_heading,
@@ -206,6 +207,39 @@ class AgentParams:
             if np.any((out[name] <= 0) | (out[name] > 1)):
                 raise ValueError(f"agent parameter {name} must lie in (0, 1]")
         return cls(**out)
+
+    @classmethod
+    def designed(
+        cls,
+        n: int,
+        overshoot: float,
+        settling_time: float,
+        *,
+        vehicle_preset: vehicle.VehiclePreset | str = "rc10t3",
+        design_speed: float | None = None,
+        scheduled: bool = True,
+        **values,
+    ) -> AgentParams:
+        """:meth:`broadcast` with gains designed from an overshoot and a 1 % settling time
+        [s] (§3.3, :func:`fleet.steering.design_gains`) at ``design_speed`` [m/s] (default
+        ``vmax``, itself by default the preset's), then ``scheduled`` with speed (see
+        ``design_speed`` in the class's attributes)."""
+        car = _preset(vehicle_preset)
+        speed = float(values.get("vmax", car.vmax)) if design_speed is None else float(design_speed)
+        mass = values.get("mass") or car.mass
+        k_path, k_heading = steering.design_gains(overshoot, settling_time, mass, speed)
+        return cls.broadcast(
+            n,
+            k_path=k_path,
+            k_heading=k_heading,
+            vehicle_preset=car,
+            design_speed=speed if scheduled else 0.0,
+            **values,
+        )
+
+
+def _preset(vehicle_preset: vehicle.VehiclePreset | str) -> vehicle.VehiclePreset:
+    return vehicle.preset(vehicle_preset) if isinstance(vehicle_preset, str) else vehicle_preset
 
 
 @dataclass(frozen=True)

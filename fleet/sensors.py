@@ -160,9 +160,16 @@ def localization(grade: str, vehicle, seed: int = 0) -> SensorModel | None:
     if grade == "truth":
         return None
     receiver, _, extra = grade.partition("+")
+    return on_vehicle(vehicle, gyro=extra == "imu", seed=seed, **GPS_PRESETS[receiver])
+
+
+def on_vehicle(vehicle, *, gyro: bool = False, seed: int = 0, **receiver) -> SensorModel:
+    """A GPS ``receiver`` (:class:`SensorModel`'s ``gps_*`` settings) with the vehicle's
+    rear-wheel encoders (Appendix D), the default slip and, with ``gyro``, the IMU preset's
+    yaw-rate gyro; no encoder-position fix."""
     return SensorModel(
-        **GPS_PRESETS[receiver],
-        **(IMU_PRESET if extra == "imu" else {}),
+        **receiver,
+        **(IMU_PRESET if gyro else {}),
         encoder_sigma=np.inf,
         encoder_slots=vehicle.encoder_slots,
         wheel_diameter=vehicle.wheel_diameter,

@@ -511,19 +511,17 @@ class SpeedProfiles:
         n = path_of_agent.size
         steer_rate = np.zeros(n) if steer_rate is None else np.broadcast_to(steer_rate, (n,))
         wheelbase = np.zeros(n) if wheelbase is None else np.broadcast_to(wheelbase, (n,))
-        keys = np.column_stack(
-            [
-                path_of_agent,
-                vmax,
-                amaxlat,
-                amaxlon,
-                v_start,
-                v_end,
-                np.asarray(friction_circle, float),
-                steer_rate,
-                wheelbase,
-            ]
+        limits = (
+            vmax,
+            amaxlat,
+            amaxlon,
+            v_start,
+            v_end,
+            np.asarray(friction_circle, float),
+            steer_rate,
+            wheelbase,
         )
+        keys = np.column_stack([path_of_agent, *np.broadcast_arrays(*limits)])
         unique, inverse = np.unique(keys, axis=0, return_inverse=True)
         starts, times, tables, total = [], [], [], 0
         for row in unique:

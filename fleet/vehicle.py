@@ -48,10 +48,10 @@ class VehiclePreset:
     max_steer_rate: float
     length: float
     width: float
+    vmax: float
+    amaxlat: float
+    amaxlon: float
     encoder_slots: int = 4
-    vmax: float = 13.9
-    amaxlat: float = 3.0
-    amaxlon: float = 3.0
     lateral_margin: float = 0.05
 
     @property

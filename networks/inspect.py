@@ -149,6 +149,14 @@ def inspect_network(
     return report
 
 
+SEGMENT_FIELDS = ("kind", "x", "y", "heading", "length", "curvature", "curvature_end")
+
+
+def segment_records(path) -> list[dict]:
+    """Each segment of a path as the JSON of ``pathfleet net routes`` gives it."""
+    return [{name: getattr(s, name) for name in SEGMENT_FIELDS} for s in path.segments]
+
+
 def route_records(report: Report) -> list[dict]:
     """Every route tried, for ``pathfleet net routes``: edges, polyline, and segments or the failure."""
     out = []
@@ -160,18 +168,7 @@ def route_records(report: Report) -> list[dict]:
         if r.fit is None:
             rec["failure"] = r.failure
         else:
-            rec["segments"] = [
-                {
-                    "kind": s.kind,
-                    "x": s.x,
-                    "y": s.y,
-                    "heading": s.heading,
-                    "length": s.length,
-                    "curvature": s.curvature,
-                    "curvature_end": s.curvature_end,
-                }
-                for s in r.fit.path.segments
-            ]
+            rec["segments"] = segment_records(r.fit.path)
             rec["flags"] = [vars(f) for f in r.fit.flags]
         out.append(rec)
     return out

@@ -10,7 +10,6 @@ import pytest
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
 from fleet.fcd import sumo_angle, write_fcd
 from fleet.fleet import Fleet, RouteGeometry
-from fleet.steering import design_gains
 from fleet.vehicle import preset
 from networks.routes import build_route, random_routes
 from networks.sumo import RoadNetwork
@@ -28,10 +27,7 @@ def grid():
 
 def car_params(n, **kw):
     """The passenger car at its own limits, gains for 5 % overshoot and a 3 s settling time."""
-    car = preset("passenger")
-    k_path, k_heading = design_gains(0.05, 3.0, car.mass, car.vmax)
-    limits = dict(vmax=car.vmax, amaxlat=car.amaxlat, amaxlon=car.amaxlon, k_path=k_path, k_heading=k_heading)
-    return AgentParams.broadcast(n, vehicle_preset=car, **{**limits, **kw})
+    return AgentParams.designed(n, 0.05, 3.0, vehicle_preset="passenger", scheduled=False, **kw)
 
 
 def staggered_fleet(grid, n, headway):

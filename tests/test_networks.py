@@ -15,7 +15,7 @@ from scipy.spatial import cKDTree
 from fleet.path import wrap_angle
 from fleet.vehicle import preset
 from networks.fit import Transitions, allowances, fit_polyline, point_tolerance
-from networks.inspect import inspect_network
+from networks.inspect import inspect_network, segment_records
 from networks.route_files import read_route_file
 from networks.routes import build_route, random_routes
 from networks.sumo import NetworkError, RoadNetwork
@@ -66,17 +66,8 @@ def check_joints(segments, tolerance=1e-9):
 
 
 def segment_dicts(path):
-    return [
-        {
-            "x": s.x,
-            "y": s.y,
-            "heading": s.heading,
-            "length": s.length,
-            "curvature": s.curvature,
-            "curvature_end": s.curvature_end,
-        }
-        for s in path.segments
-    ]
+    """The segments as the ``net routes`` JSON records them (all the checks read)."""
+    return segment_records(path)
 
 
 def check_ramps(fit, margin_m=30.0):

@@ -57,22 +57,18 @@ def test_thesis_design_misses_by_the_chord_damping_factor():
     assert settling > 1.3 * TS
 
 
+def constant_speed(v, k_path, k_heading, mass, **values):
+    """One agent held at ``v`` [m/s] from start to end, with grip to spare."""
+    return AgentParams.broadcast(
+        1, vmax=v, amaxlat=100.0, amaxlon=5.0, k_path=k_path, k_heading=k_heading, mass=mass,
+        v_start=v, v_end=v, **values,
+    )  # fmt: skip
+
+
 def closed_loop(k_path, k_heading, plant, offset=0.05, dt=0.002, duration=8.0):
     """The nonlinear follower at constant speed, started ``offset`` left of a straight path."""
     path = chain(0, 0, 0, [(SPEED * duration + 20, 0)])
-    params = AgentParams.broadcast(
-        1,
-        vmax=SPEED,
-        amaxlat=100.0,
-        amaxlon=5.0,
-        k_path=k_path,
-        k_heading=k_heading,
-        mass=MASS,
-        v_start=SPEED,
-        v_end=SPEED,
-        max_steer=1.2,
-        max_steer_rate=50.0,
-    )
+    params = constant_speed(SPEED, k_path, k_heading, MASS, max_steer=1.2, max_steer_rate=50.0)
     batch = AgentBatch([path], [0], params, Controller(dt=dt, plant=plant))
     _, trace = simulate(batch, batch.initial_state(lateral_offset=offset), duration, trace_agents=[0])
     return response_metrics(trace.t[:, 0], trace.e[:, 0])
@@ -94,17 +90,7 @@ def test_thesis_design_overshoots_in_the_nonlinear_loop():
 def arc_steady_error(feedforward, radius=10.0, v=3.0, k_path=100.0, k_heading=10.0, mass=1.75):
     quarter = (np.pi * radius / 2, 1 / radius)
     path = chain(0, 0, 0, [quarter] * 8 + [(5.0, 0.0)])
-    params = AgentParams.broadcast(
-        1,
-        vmax=v,
-        amaxlat=100.0,
-        amaxlon=5.0,
-        k_path=k_path,
-        k_heading=k_heading,
-        mass=mass,
-        v_start=v,
-        v_end=v,
-    )
+    params = constant_speed(v, k_path, k_heading, mass)
     batch = AgentBatch([path], [0], params, Controller(dt=0.005, feedforward=feedforward))
     _, trace = simulate(batch, batch.initial_state(), 2 * np.pi * radius * 1.5 / v, trace_agents=[0])
     return trace.e[-200:, 0]  # the last second, long after the transient

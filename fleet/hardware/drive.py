@@ -28,14 +28,11 @@ from fleet.hardware.encoders import EncoderReader
 from fleet.hardware.nmea import NmeaReader
 from fleet.hardware.servos import rate_limit
 from fleet.localizer import OdometryFilter
-from fleet.sensors import DEFAULT_SLIP, IMU_PRESET, Readings, SensorModel
-from fleet.steering import design_gains
+from fleet.sensors import Readings, on_vehicle
 from fleet.vehicle import counts_to_distance
 
 log = logging.getLogger("pathfleet.drive")
 
-#: A gyro's sensor settings, by the name a drive config gives (``gyro = "imu"``).
-GYROS = {"": {}, "imu": IMU_PRESET}
 __all__ = ["Drive", "DriveConfig", "drive_hardware", "example_config", "load_config"]
 FAULTS = ("gps-stale", "gps-lost", "no-encoder-ticks", "estimate-uncertain", "overrun", "exception", "signal")
 
@@ -51,27 +48,19 @@ class Drive:
         self.config, self.gps_port, self.encoder_port, self.servos = config, gps_port, encoder_port, servos
         self.time_scale = time_scale
         car = config.vehicle
-        k_path, k_heading = design_gains(config.overshoot, config.settling_s, car.mass, config.vmax)
-        params = AgentParams.broadcast(
+        params = AgentParams.designed(
             1,
+            config.overshoot,
+            config.settling_s,
+            vehicle_preset=car,
+            design_speed=config.vmax,
             vmax=min(config.vmax, config.max_speed),
             amaxlat=config.amaxlat,
             amaxlon=config.amaxlon,
-            k_path=k_path,
-            k_heading=k_heading,
-            vehicle_preset=car,
-            design_speed=config.vmax,
         )
         self.batch = AgentBatch([config.path], [0], params, Controller(dt=config.dt))
-        self.sensor_model = SensorModel(
-            gps_sigma=config.gps_sigma,
-            gps_rate_hz=config.gps_rate_hz,
-            encoder_sigma=np.inf,
-            encoder_slots=car.encoder_slots,
-            wheel_diameter=car.wheel_diameter,
-            track=car.track,
-            slip_sigma=DEFAULT_SLIP,
-            **GYROS[config.gyro],
+        self.sensor_model = on_vehicle(
+            car, gyro=config.gyro == "imu", gps_sigma=config.gps_sigma, gps_rate_hz=config.gps_rate_hz
         ).broadcast(1)
         self.filter = OdometryFilter(self.sensor_model, config.dt)
         start = self.batch.initial_state()
