@@ -271,11 +271,18 @@ def share(text: str) -> float:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The command line: one sub-parser per command, each declared by its own function."""
     parser = _Parser(
         prog="pathfleet",
         description="Midha's path-following controller (MIT 2001), batched from one truck to a fleet.",
     )
     sub = parser.add_subparsers(dest="command", required=True)
+    for declare in (_thesis_parser, _run_parser, _drive_parser, _report_parser, _tune_parser, _net_parser):
+        declare(sub)
+    return parser
+
+
+def _thesis_parser(sub) -> None:
     p = sub.add_parser("thesis", help="reproduce the thesis's §5 runs on the Appendix C path")
     p.add_argument("--json", action="store_true", help="print the runs as a JSON list")
     p.add_argument(
@@ -286,6 +293,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.set_defaults(func=cmd_thesis)
 
+
+def _run_parser(sub) -> None:
     run = sub.add_parser("run", help="run an experiment file: a sweep of fleet runs to parquet")
     run.add_argument("experiment", metavar="EXP.toml")
     run.add_argument("--out", metavar="DIR", help="results directory (default results/<name>)")
@@ -301,6 +310,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     run.set_defaults(func=cmd_run)
 
+
+def _drive_parser(sub) -> None:
     drive = sub.add_parser("drive", help="drive the RC truck (or a simulated one with --hil)")
     drive.add_argument("config", nargs="?", metavar="CONFIG.toml")
     drive.add_argument("--hil", action="store_true", help="a simulated truck behind pseudo-terminals")
@@ -314,6 +325,8 @@ def build_parser() -> argparse.ArgumentParser:
     drive.add_argument("--log", metavar="FILE.parquet", help="write every cycle here")
     drive.set_defaults(func=cmd_drive)
 
+
+def _report_parser(sub) -> None:
     report = sub.add_parser(
         "report", help="write frontier.csv, summary.md and plots for an experiment directory"
     )
@@ -326,6 +339,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     report.set_defaults(func=cmd_report)
 
+
+def _tune_parser(sub) -> None:
     tune = sub.add_parser("tune", help="the largest speed scale whose agents hold an error bound")
     tune.add_argument("experiment", metavar="EXP.toml")
     tune.add_argument("--bound", type=positive(1e3), required=True, metavar="B", help="error bound [m]")
@@ -339,6 +354,8 @@ def build_parser() -> argparse.ArgumentParser:
     tune.add_argument("--quiet", action="store_true", help="no progress bar")
     tune.set_defaults(func=cmd_tune)
 
+
+def _net_parser(sub) -> None:
     net = sub.add_parser("net", help="SUMO networks as drivable line/arc routes")
     net_sub = net.add_subparsers(dest="action", required=True)
     for action, helptext in (
@@ -372,7 +389,6 @@ def build_parser() -> argparse.ArgumentParser:
         else:
             a.add_argument("--out", required=True, metavar="FILE")
         a.set_defaults(func=cmd_net)
-    return parser
 
 
 class _Parser(argparse.ArgumentParser):

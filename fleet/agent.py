@@ -184,28 +184,14 @@ class AgentParams:
             error_bound=error_bound,
             design_speed=design_speed,
         )
-        values.update(overrides)
-        out = {}
         unknown = set(overrides) - {f.name for f in fields(cls)}
         if unknown:
             raise ValueError(
                 f"unknown agent parameters {sorted(unknown)}; known: {[f.name for f in fields(cls)]}"
             )
-        for f in fields(cls):
-            dtype = bool if f.name == "friction_circle" else float
-            arr = np.broadcast_to(np.asarray(values[f.name], dtype=dtype), (n,)).copy()
-            if dtype is float and f.name != "error_bound" and not np.all(np.isfinite(arr)):
-                raise ValueError(f"agent parameter {f.name} has non-finite values; give finite numbers")
-            out[f.name] = arr
-        for name in ("vmax", "amaxlat", "amaxlon", "mass", "wheelbase", "max_steer", "max_steer_rate"):
-            if np.any(out[name] <= 0):
-                bad = out[name][out[name] <= 0][0]
-                raise ValueError(f"agent parameter {name}={bad!r} must be positive")
-        if np.any((out["lateral_margin"] < 0) | (out["lateral_margin"] >= 1)):
-            raise ValueError("agent parameter lateral_margin must lie in [0, 1)")
-        for name in ("steer_rate_margin", "speed_scale"):
-            if np.any((out[name] <= 0) | (out[name] > 1)):
-                raise ValueError(f"agent parameter {name} must lie in (0, 1]")
+        values.update(overrides)
+        out = {f.name: _agent_array(f.name, values[f.name], n) for f in fields(cls)}
+        _check_ranges(out)
         return cls(**out)
 
     @classmethod
@@ -236,6 +222,28 @@ class AgentParams:
             design_speed=speed if scheduled else 0.0,
             **values,
         )
+
+
+def _agent_array(name: str, value, n: int) -> np.ndarray:
+    """One parameter as an ``(n,)`` array; finite but for ``error_bound`` (inf: none)."""
+    dtype = bool if name == "friction_circle" else float
+    arr = np.broadcast_to(np.asarray(value, dtype=dtype), (n,)).copy()
+    if dtype is float and name != "error_bound" and not np.all(np.isfinite(arr)):
+        raise ValueError(f"agent parameter {name} has non-finite values; give finite numbers")
+    return arr
+
+
+def _check_ranges(p: dict) -> None:
+    """Limits and the vehicle's sizes positive, the shares in their ranges."""
+    for name in ("vmax", "amaxlat", "amaxlon", "mass", "wheelbase", "max_steer", "max_steer_rate"):
+        if np.any(p[name] <= 0):
+            bad = p[name][p[name] <= 0][0]
+            raise ValueError(f"agent parameter {name}={bad!r} must be positive")
+    if np.any((p["lateral_margin"] < 0) | (p["lateral_margin"] >= 1)):
+        raise ValueError("agent parameter lateral_margin must lie in [0, 1)")
+    for name in ("steer_rate_margin", "speed_scale"):
+        if np.any((p[name] <= 0) | (p[name] > 1)):
+            raise ValueError(f"agent parameter {name} must lie in (0, 1]")
 
 
 def _preset(vehicle_preset: vehicle.VehiclePreset | str) -> vehicle.VehiclePreset:

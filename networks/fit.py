@@ -747,30 +747,14 @@ def measure_fit(
     """
     bends = fit.bends if fit.geometry == "g2" else None
     allow, turn = allowances(points, tol, min_radius, transitions, bends)
-    seg = np.hypot(*np.diff(points, axis=0).T)
-    station = np.concatenate([[0.0], np.cumsum(seg)])
+    station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
     total = station[-1]
-    # Polyline samples, with each chord's allowance the larger of its two ends'.
-    samples, s_samples, allow_samples, tol_samples = [], [], [], []
-    for i in range(len(points) - 1):
-        k = max(1, int(math.ceil(seg[i] / spacing)))
-        u = np.arange(k) / k
-        samples.append(points[i] + u[:, None] * (points[i + 1] - points[i]))
-        s_samples.append(station[i] + u * seg[i])
-        allow_samples.append(np.full(k, max(allow[i], allow[i + 1])))
-        tol_samples.append(np.full(k, max(tol[i], tol[i + 1])))
-    samples.append(points[-1:])
-    s_samples.append([total])
-    allow_samples.append([allow[-1]])
-    tol_samples.append([tol[-1]])
-    q = np.vstack(samples)
-    qs = np.concatenate(s_samples)
-    qa = np.concatenate(allow_samples)
+    q, qs, qa, q_tol = _polyline_samples(points, station, allow, tol, spacing)
     scale = fit.path.length / max(total, 1e-9)
     s_fit, e_fit = fit.path.project(q[:, 0], q[:, 1], s_last=qs * scale, window=(15.0, 15.0))
     fx, fy = fit.path.position(s_fit)
     dev = np.hypot(q[:, 0] - fx, q[:, 1] - fy)
-    in_junction = np.concatenate(tol_samples) > lane_tol * (1 + 1e-9)
+    in_junction = q_tol > lane_tol * (1 + 1e-9)
     # Fit samples against the polyline.
     fs = np.linspace(0.0, fit.path.length, max(2, int(fit.path.length / spacing) + 1))
     fxs, fys = fit.path.position(fs)
@@ -800,6 +784,20 @@ def measure_fit(
         cause = _cause(points, turn, station, s_at, tol, min_radius)
         fit.flags.append(Flag(cause, float(x), float(y), float(excess)))
     return fit
+
+
+def _polyline_samples(points, station, allow, tol, spacing: float):
+    """Points every ``spacing`` [m] or less along the polyline: positions, stations, and
+    each chord's allowance and tolerance (the larger of its two ends')."""
+    chord = np.hypot(*np.diff(points, axis=0).T)
+    k = np.maximum(1, np.ceil(chord / spacing)).astype(np.int64)
+    owner = np.repeat(np.arange(chord.size), k)
+    u = (np.arange(owner.size) - np.repeat(np.cumsum(k) - k, k)) / k[owner]
+    q = np.vstack([points[owner] + u[:, None] * (points[owner + 1] - points[owner]), points[-1:]])
+    qs = np.append(station[owner] + u * chord[owner], station[-1])
+    qa = np.append(np.maximum(allow[:-1], allow[1:])[owner], allow[-1])
+    q_tol = np.append(np.maximum(tol[:-1], tol[1:])[owner], tol[-1])
+    return q, qs, qa, q_tol
 
 
 def _cause(points, turn, station, s_at, tol, min_radius):

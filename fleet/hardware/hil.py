@@ -23,6 +23,9 @@ from fleet.path import PackedPaths
 from fleet.sensors import IMU_PRESET
 from fleet.vehicle import bicycle_step, wheel_speeds_from_curvature
 
+#: The encoder board sends its counts every 20 ms (50 Hz).
+ENCODER_PERIOD = 0.02
+
 
 def open_pty():
     """A pseudo-terminal in raw mode: ``(master_fd, slave_path)``."""
@@ -97,72 +100,76 @@ class SimulatedTruck(threading.Thread):
             self.neutral_at = time.monotonic()
 
     def run(self):
-        cfg, car = self.config, self.car
+        """The truck's own clock: each tick it takes the servo commands, drives, and sends
+        a GPS fix and an encoder line when they are due."""
         os.set_blocking(self.servo[0], False)
         dt = 1.0 / self.rate_hz
-        gps_every = 1.0 / cfg.gps_rate_hz
-        next_gps, next_enc = 0.0, 0.0
-        count_length = math.pi * car.wheel_diameter / car.encoder_slots
-        yaw_sum, gyro_bias = 0.0, self.gyro_bias
+        self._next_gps, self._next_encoders, self._yaw_sum = 0.0, 0.0, 0.0
         start = time.monotonic()
         while not self._halt.is_set():
             self._read_commands()
-            # ESC: the wheel speed follows the pulse's feed-forward speed, at most amaxlon.
-            target = max(0.0, (self.throttle_us - cfg.esc.neutral_us) / cfg.esc.us_per_mps)
-            self.v += max(-cfg.amaxlon * dt, min(cfg.amaxlon * dt, target - self.v))
-            delta = max(-car.max_steer, min(car.max_steer, cfg.steering.angle(self.steer_us)))
-            ds = self.v * dt
-            x, y, h, steer, curvature = bicycle_step(
-                np.array([self.x]),
-                np.array([self.y]),
-                np.array([self.heading]),
-                np.array([self.steer]),
-                np.array([math.tan(delta) / car.wheelbase]),
-                np.array([ds]),
-                dt,
-                car.wheelbase,
-                car.max_steer,
-                car.max_steer_rate,
-            )
-            self.x, self.y, self.heading, self.steer = float(x[0]), float(y[0]), float(h[0]), float(steer[0])
-            d_l, d_r = wheel_speeds_from_curvature(ds, float(curvature[0]), car.track)
-            self.travel[0] += d_l
-            self.travel[1] += d_r
-            s, e, self.seg = self.packed.track(self.seg, np.array([self.x]), np.array([self.y]))
-            self.max_abs_e = max(self.max_abs_e, abs(float(e[0])))
+            ds, curvature = self._drive(dt)
             self.t += dt
-            if self.t >= next_gps and self.gps_pulled_at is None:
-                next_gps += gps_every
-                noise = self.rng.normal(0.0, cfg.gps_sigma, 2)
-                msg = sentences(
-                    self.x + noise[0],
-                    self.y + noise[1],
-                    cfg.datum,
-                    self.t,
-                    self.v,
-                    (90.0 - math.degrees(self.heading)) % 360.0,
-                    cfg.gps_sigma,
-                )
-                try:
-                    os.write(self.gps[0], msg)
-                except OSError:
-                    pass
-            yaw_sum += ds * float(curvature[0])
-            if self.t >= next_enc and not self.encoders_frozen:
-                next_enc += 0.02
-                line = encoder_line(self.travel[0] // count_length, self.travel[1] // count_length)
-                if cfg.gyro:  # the mean yaw rate since the last line, biased and noisy
-                    gyro = IMU_PRESET
-                    rate = yaw_sum / 0.02 + gyro_bias + self.rng.normal(0.0, gyro["gyro_sigma"])
-                    line += gyro_line(rate)
-                yaw_sum = 0.0
-                try:
-                    os.write(self.enc[0], line)
-                except OSError:
-                    pass
+            if self.t >= self._next_gps and self.gps_pulled_at is None:
+                self._next_gps += 1.0 / self.config.gps_rate_hz
+                self._send(self.gps[0], self._gps_fix())
+            self._yaw_sum += ds * curvature
+            if self.t >= self._next_encoders and not self.encoders_frozen:
+                self._next_encoders += ENCODER_PERIOD
+                self._send(self.enc[0], self._encoder_line())
             sleep = start + self.t / self.time_scale - time.monotonic()
             if sleep > 0:
                 time.sleep(sleep)
+
+    def _drive(self, dt: float):
+        """One tick of the plant: the ESC's wheel speed follows the pulse's feed-forward speed
+        at up to ``amaxlon``; the bicycle steers toward the servo's angle. Returns the
+        distance [m] and curvature [1/m] driven."""
+        cfg, car = self.config, self.car
+        target = max(0.0, (self.throttle_us - cfg.esc.neutral_us) / cfg.esc.us_per_mps)
+        self.v += max(-cfg.amaxlon * dt, min(cfg.amaxlon * dt, target - self.v))
+        delta = max(-car.max_steer, min(car.max_steer, cfg.steering.angle(self.steer_us)))
+        ds = self.v * dt
+        one = [
+            np.array([v])
+            for v in (self.x, self.y, self.heading, self.steer, math.tan(delta) / car.wheelbase, ds)
+        ]
+        x, y, h, steer, curvature = bicycle_step(*one, dt, car.wheelbase, car.max_steer, car.max_steer_rate)
+        self.x, self.y, self.heading, self.steer = float(x[0]), float(y[0]), float(h[0]), float(steer[0])
+        d_l, d_r = wheel_speeds_from_curvature(ds, float(curvature[0]), car.track)
+        self.travel[0] += d_l
+        self.travel[1] += d_r
+        _, e, self.seg = self.packed.track(self.seg, np.array([self.x]), np.array([self.y]))
+        self.max_abs_e = max(self.max_abs_e, abs(float(e[0])))
+        return ds, float(curvature[0])
+
+    def _gps_fix(self) -> bytes:
+        """The receiver's sentences for a noisy fix of the true position."""
+        cfg = self.config
+        noise = self.rng.normal(0.0, cfg.gps_sigma, 2)
+        course = (90.0 - math.degrees(self.heading)) % 360.0
+        return sentences(
+            self.x + noise[0], self.y + noise[1], cfg.datum, self.t, self.v, course, cfg.gps_sigma
+        )
+
+    def _encoder_line(self) -> bytes:
+        """The encoder board's counts and, with a gyro, the mean yaw rate since the last
+        line, biased and noisy."""
+        car = self.car
+        count_length = math.pi * car.wheel_diameter / car.encoder_slots
+        line = encoder_line(self.travel[0] // count_length, self.travel[1] // count_length)
+        if self.config.gyro:
+            noise = self.rng.normal(0.0, IMU_PRESET["gyro_sigma"])
+            line += gyro_line(self._yaw_sum / ENCODER_PERIOD + self.gyro_bias + noise)
+        self._yaw_sum = 0.0
+        return line
+
+    @staticmethod
+    def _send(fd: int, data: bytes) -> None:
+        try:
+            os.write(fd, data)
+        except OSError:  # the port's other end is gone (a test pulled it)
+            pass
 
 
 def run_hil(
