@@ -14,13 +14,15 @@ def json_rows(script, *args):
     return json.loads(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout)
 
 
-def test_agent_step_json_rows():
+def test_agent_step_rows_are_every_variant_with_its_ratio_to_the_peer():
     rows = json_rows("agent_step.py", "--agents", "1", "50")
-    assert {r["system"] for r in rows} == {"scalar-appendix-c", "pathfleet-default", "pathfleet-thesis"}
-    for row in rows:
-        assert {"system", "agents", "sensors", "agent_steps_per_s"} <= set(row)
-        assert row["agent_steps_per_s"] > 0 and isinstance(row["sensors"], bool)
-    assert any(r["sensors"] for r in rows)
+    peer = next(r for r in rows if r["system"] == "scalar-appendix-c")
+    variants = [("pathfleet-default", False), ("pathfleet-thesis", False), ("pathfleet-default", True)]
+    asked = sorted((system, n, sensors) for n in (1, 50) for system, sensors in variants)
+    assert sorted((r["system"], r["agents"], r["sensors"]) for r in rows if r is not peer) == asked
+    for row in rows:  # each ratio is of two rates timed in this run
+        assert row["agent_steps_per_s"] > 0
+        assert abs(row["ratio_to_peer"] * peer["agent_steps_per_s"] / row["agent_steps_per_s"] - 1) < 1e-12
 
 
 def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():

@@ -78,13 +78,14 @@ def test_non_positive_length_is_refused_naming_the_segment(length):
 
 def test_heading_wraps_between_segments_are_tangent():
     # A segment may restate its heading with a 2*pi offset; that is still tangent.
-    path = Path(
-        [
-            Segment(0, 0, np.pi - 0.1, 1, 0.2),
-            Segment(*Segment(0, 0, np.pi - 0.1, 1, 0.2).end_pose()[:2], np.pi + 0.1 - 2 * np.pi, 1, 0),
-        ]
-    )
-    assert len(path) == 2
+    arc = Segment(0, 0, np.pi - 0.1, 1, 0.2)  # turns by 0.2 rad to pi + 0.1
+    path = Path([arc, Segment(*arc.end_pose()[:2], np.pi + 0.1 - 2 * np.pi, 1, 0)])
+    # The line carries on from the arc's end along heading pi + 0.1, by the closed form.
+    x_end, y_end = arc.end_pose()[:2]
+    x, y = path.position(np.array([2.0]))
+    assert abs(x[0] - (x_end + np.cos(np.pi + 0.1))) < 1e-12
+    assert abs(y[0] - (y_end + np.sin(np.pi + 0.1))) < 1e-12
+    assert abs(float(wrap_angle(path.heading(np.array([1.5]))[0] - (np.pi + 0.1)))) < 1e-12
 
 
 def test_windowed_projection_picks_the_stretch_the_vehicle_is_on():
