@@ -1,5 +1,6 @@
 """SUMO networks as drivable routes (issues: networks, continuous curvature), checked independently."""
 
+import functools
 import json
 import math
 import subprocess
@@ -14,7 +15,7 @@ from scipy.spatial import cKDTree
 
 from fleet.path import wrap_angle
 from fleet.vehicle import preset
-from networks.fit import Transitions, allowances, fit_polyline, point_tolerance
+from networks.fit import Transitions, fit_polyline
 from networks.inspect import inspect_network, segment_records
 from networks.route_files import read_route_file
 from networks.routes import build_route, random_routes
@@ -28,6 +29,9 @@ R_CAR = CAR.min_radius
 # passenger car's 0.6 rad/s at the speed planned in a curve, min(13.9, sqrt(3*R)) m/s.
 RAMP_RATE = 0.5 * CAR.max_steer_rate
 TRANSITIONS = Transitions.for_vehicle(CAR)
+# The issue's allowances: 5 cm along lanes, 2 m on a junction's internal lanes and a few
+# metres (here 3) around their joints, plus each corner's unavoidable cut.
+LANE_TOL, JUNCTION_TOL, JUNCTION_MARGIN = 0.05, 2.0, 3.0
 
 
 def sumo_net(name):
@@ -86,6 +90,42 @@ def check_ramps(fit, margin_m=30.0):
         assert rate <= CAR.max_steer_rate * (1 + 1e-6)
 
 
+def stations(points):
+    return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
+
+
+def issue_allowances(points, junction, fit, min_radius, transitions):
+    """Each polyline point's allowance by the issues' rules, computed here: its tolerance
+    plus the least cut of any corner whose curve reaches it (the cut spans the corner's
+    points and its curve's tangent length either side). A ``g1`` corner is the turn within
+    ``min_radius`` of a vertex, cut ``R*(1/cos(d/2) - 1)`` with tangent length
+    ``R*tan(d/2)``; a ``g2`` corner is a curve the fit took (``fit.bends``: its turn and
+    points), cut as :func:`least_cut` finds by quadrature."""
+    s = stations(points)
+    tol = np.where(junction, JUNCTION_TOL, LANE_TOL)
+    if junction.any():
+        near = np.min(np.abs(s[:, None] - s[junction][None, :]), axis=1) <= JUNCTION_MARGIN
+        tol = np.where(near, JUNCTION_TOL, tol)
+    if transitions is None:
+        signed = np.zeros(len(points))
+        heading = np.arctan2(*np.diff(points, axis=0).T[::-1])
+        signed[1:-1] = wrap_angle(np.diff(heading))
+        corners = []
+        for j in np.flatnonzero(signed):
+            window = np.abs(s - s[j]) <= min_radius
+            turn = min(max(abs(signed[window].sum()), abs(signed[j])), math.radians(178.0))
+            half = 0.5 * turn
+            corners.append((j, j, min_radius * (1 / math.cos(half) - 1), min_radius * math.tan(half)))
+    else:
+        table = least_cut_table(min_radius, transitions)
+        corners = [(int(a), int(b), *table(turn)) for turn, a, b in fit.bends]
+    allow = tol.astype(float)
+    for first, last, cut, reach in corners:
+        span = (s >= s[first] - reach) & (s <= s[last] + reach)
+        allow[span] = np.maximum(allow[span], tol[span] + cut)
+    return allow
+
+
 def check_route(points, junction, fit, min_radius, flagged, transitions=TRANSITIONS):
     """G2 joints by quadrature, the curvature bound, deviations both ways within the
     allowances."""
@@ -99,8 +139,7 @@ def check_route(points, junction, fit, min_radius, flagged, transitions=TRANSITI
     s = np.arange(0.0, fit.path.length, spacing)
     chain = np.column_stack(fit.path.position(np.append(s, fit.path.length)))
     poly = dense(points, spacing)
-    tol = point_tolerance(points, junction, 0.05, 2.0, 3.0)
-    allow, _ = allowances(points, tol, min_radius, transitions, fit.bends if transitions else None)
+    allow = issue_allowances(points, junction, fit, min_radius, transitions)
     # allowance of every dense polyline point: the larger of its chord's two ends
     chord_allow = np.maximum(allow[:-1], allow[1:])
     per_point = [chord_allow[0]]
@@ -175,28 +214,53 @@ def spiral_curve(turn, radius, ramp):
     return k + (radius + shift) * math.tan(turn / 2), (radius + shift) / math.cos(turn / 2) - radius
 
 
-def least_cut(turn):
-    """The least cut of any curve turning by ``turn`` whose ramps let the wheel follow at
-    the design rate, ``Ls = l*v/(R*rate)``, ``v = min(vmax, sqrt(amaxlat*R))``, with
-    ``2*theta <= turn``: scanned over the radius, then refined with scipy."""
+def least_curve(turn, min_radius=R_CAR, transitions=TRANSITIONS):
+    """``(cut, tangent length)`` of the curve turning by ``turn`` that cuts least, among
+    those of radius at least ``min_radius`` whose ramps let the wheel follow at the design
+    rate, ``Ls = l*v/(R*rate)``, ``v = min(vmax, sqrt(amaxlat*R))``, with ``2*theta <= turn``:
+    scanned over the radius, then refined with scipy."""
+    tr = transitions
 
     def ramp(radius):
-        return CAR.wheelbase * min(CAR.vmax, math.sqrt(CAR.amaxlat * radius)) / (radius * RAMP_RATE)
+        return tr.wheelbase * min(tr.vmax, math.sqrt(tr.amaxlat * radius)) / (radius * tr.steer_rate)
 
     def room(radius):  # positive where the two ramps fit in the turn
         return radius * turn - ramp(radius)
 
-    low = R_CAR if room(R_CAR) >= 0 else brentq(room, R_CAR, 1e4, xtol=1e-12)
+    low = min_radius if room(min_radius) >= 0 else brentq(room, min_radius, 1e4, xtol=1e-12)
 
-    def cut(log_r):
+    def curve(log_r):
         r = max(math.exp(log_r), low)
-        return spiral_curve(turn, r, ramp(r))[1]
+        return spiral_curve(turn, r, ramp(r))
 
     grid = np.linspace(math.log(low), math.log(1e4), 400)
-    best = int(np.argmin([cut(g) for g in grid]))
+    best = int(np.argmin([curve(g)[1] for g in grid]))
     lo, hi = grid[max(best - 1, 0)], grid[min(best + 1, grid.size - 1)]
-    found = minimize_scalar(cut, bounds=(lo, hi), method="bounded", options={"xatol": 1e-10})
-    return min(found.fun, cut(grid[best]))
+    found = minimize_scalar(
+        lambda g: curve(g)[1], bounds=(lo, hi), method="bounded", options={"xatol": 1e-10}
+    )
+    pick = found.x if found.fun < curve(grid[best])[1] else grid[best]
+    tangent, cut = curve(pick)
+    return cut, tangent
+
+
+def least_cut(turn):
+    return least_curve(turn)[0]
+
+
+@functools.cache
+def least_cut_table(min_radius, transitions):
+    """:func:`least_curve` over turns from 0.5 to 178 degrees, read at the next larger turn
+    (the cut and the tangent length grow with the turn, so this errs on the loose side by
+    at most a 0.5-degree step's worth)."""
+    turns = np.radians(np.arange(0.5, 178.01, 0.5))
+    cuts, tangents = np.array([least_curve(t, min_radius, transitions) for t in turns]).T
+
+    def at(turn):
+        i = min(int(np.searchsorted(turns, abs(turn) - 1e-12)), turns.size - 1)
+        return cuts[i], tangents[i]
+
+    return at
 
 
 @pytest.mark.parametrize("degrees", [10, 45, 90, 135])
