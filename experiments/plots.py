@@ -51,7 +51,7 @@ def thesis_figures(results, path: Path, out_dir) -> list[FsPath]:
 
     fig, ax = plt.subplots(figsize=(7, 4))
     for r in results:
-        ax.plot(r.trace.t[:, 0], r.trace.v[:, 0], label=r.name)
+        ax.plot(r.trace.t, r.trace.v[:, 0], label=r.name)
     ax.set(xlabel="Time (s)", ylabel="Speed (m/s)", title="Fig. 19: vehicle speed")
     ax.legend(fontsize=8)
     written.append(_save(fig, out / "fig19_speed.png"))

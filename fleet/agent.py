@@ -211,7 +211,9 @@ class AgentParams:
         ``vmax``, itself by default the preset's), then ``scheduled`` with speed (see
         ``design_speed`` in the class's attributes)."""
         car = _preset(vehicle_preset)
-        speed = float(values.get("vmax", car.vmax)) if design_speed is None else float(design_speed)
+        if design_speed is None and np.ndim(values.get("vmax", car.vmax)):
+            raise ValueError("agents with their own vmax need one design_speed for their gains")
+        speed = float(values.get("vmax", car.vmax) if design_speed is None else design_speed)
         mass = values.get("mass") or car.mass
         k_path, k_heading = steering.design_gains(overshoot, settling_time, mass, speed)
         return cls.broadcast(
@@ -742,10 +744,15 @@ def _crossing_time(s_old, s_new, goal, v_old, accel, moving_time):
     return np.clip(np.nan_to_num(tau, nan=moving_time), 0.0, moving_time)
 
 
-@dataclass
+@dataclass(frozen=True)
 class Trace:
-    """Per-step records of chosen agents, shape ``(steps, k)`` each."""
+    """Per-step records of chosen agents, from :func:`simulate` or :meth:`Fleet.run
+    <fleet.fleet.Fleet.run>` with ``trace_agents``: ``agents`` their indices ``(k,)``,
+    ``t`` the batch clock ``(steps,)`` [s], the rest ``(steps, k)``: the true pose and
+    speed, the truth's station and cross-track error, whether on the road and (a fleet's)
+    the route stretch, else ``None``."""
 
+    agents: np.ndarray
     t: np.ndarray
     x: np.ndarray
     y: np.ndarray
@@ -753,7 +760,31 @@ class Trace:
     v: np.ndarray
     s: np.ndarray
     e: np.ndarray
-    lateral_accel: np.ndarray
+    on_road: np.ndarray
+    stretch: np.ndarray | None = None
+
+
+class TraceRecorder:
+    """Collects a :class:`Trace` of ``agents`` (indices, or ``None``: records nothing)."""
+
+    def __init__(self, agents):
+        self.idx = None if agents is None else np.asarray(agents, dtype=np.int64)
+        self.rows = []
+
+    def add(self, state: AgentState, on_road, stretch=None) -> None:
+        if self.idx is None:
+            return
+        i = self.idx
+        pose = (state.x[i], state.y[i], state.heading[i], state.v[i], state.truth.s[i], state.truth.e[i])
+        self.rows.append((state.t, *pose, on_road[i], None if stretch is None else stretch[i]))
+
+    def trace(self) -> Trace | None:
+        if not self.rows:
+            return None
+        *columns, stretch = zip(*self.rows)
+        return Trace(
+            self.idx, *(np.asarray(c) for c in columns), None if stretch[0] is None else np.asarray(stretch)
+        )
 
 
 def simulate(batch: AgentBatch, state: AgentState, max_time: float, trace_agents=None):
@@ -762,26 +793,15 @@ def simulate(batch: AgentBatch, state: AgentState, max_time: float, trace_agents
     Returns ``(state, trace)``; ``trace`` holds the agents in ``trace_agents``
     (indices) from the initial state on, or is ``None``.
     """
-    idx = None if trace_agents is None else np.asarray(trace_agents, dtype=np.int64)
-    rows = []
-
-    def record(st, lat):
-        rows.append((st.t, st.x[idx], st.y[idx], st.heading[idx], st.v[idx], st.s[idx], st.e[idx], lat))
-
-    if idx is not None:
-        record(state, np.zeros(idx.size))
+    recorder = TraceRecorder(trace_agents)
+    recorder.add(state, ~state.arrived)
     n_steps = int(np.ceil(max_time / batch.controller.dt - 1e-9))
     for _ in range(n_steps):
         if state.arrived.all():
             break
-        state, info = batch.step(state)
-        if idx is not None:
-            record(state, info.lateral_accel[idx])
-    if idx is None:
-        return state, None
-    cols = list(zip(*rows))
-    t = np.repeat(np.asarray(cols[0])[:, None], idx.size, axis=1)
-    return state, Trace(t, *(np.asarray(c) for c in cols[1:]))
+        state, _ = batch.step(state)
+        recorder.add(state, ~state.arrived)
+    return state, recorder.trace()
 
 
 __all__ = [
@@ -791,5 +811,6 @@ __all__ = [
     "Controller",
     "StepInfo",
     "Trace",
+    "TraceRecorder",
     "simulate",
 ]

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from fleet.agent import AgentBatch, AgentParams, AgentState, Controller
+from fleet.agent import AgentBatch, AgentParams, AgentState, Controller, Trace, TraceRecorder
 from fleet.sensors import SensorModel
 
 #: Stretch index scale in the key ``stretch*_STRETCH_KEY + station`` of the lane maps [m].
@@ -86,7 +86,7 @@ class FleetResult:
     columns: dict
     collision_events: int
     steps: int
-    trace: object = None
+    trace: Trace | None = None
     meta: dict = field(default_factory=dict)
 
     def to_pandas(self):
@@ -290,14 +290,14 @@ class Fleet:
     def run(self, max_time: float, trace_agents=None, state: FleetState | None = None) -> FleetResult:
         """Step until every agent has arrived or ``max_time`` [s]; per-agent results."""
         state = self.initial_state() if state is None else state
-        recorder = _Recorder(trace_agents)
+        recorder = TraceRecorder(trace_agents)
         steps = int(np.ceil(max_time / self.controller.dt - 1e-9))
         if self.traffic is None:
             for _ in range(steps):
                 if (state.agents.arrived | _diverged(state)).all():
                     break
                 state = self.step(state)
-                recorder.add(state, self.on_road(state))
+                recorder.add(state.agents, self.on_road(state), state.stretch)
             return FleetResult(self.results(state), 0, state.steps, recorder.trace())
         from fleet.traffic import run_coupled
 
@@ -338,41 +338,6 @@ class Fleet:
             "max_estimate_error_m": m.max_estimate_error,
             "collisions": collisions,
         }
-
-
-class _Recorder:
-    """The trace of chosen agents, step by step (``Fleet.run(trace_agents=...)``)."""
-
-    NAMES = ("t", "x", "y", "heading", "v", "s", "e", "on_road", "stretch")
-
-    def __init__(self, agents):
-        self.idx = None if agents is None else np.asarray(agents, dtype=np.int64)
-        self.rows = []
-
-    def add(self, state: FleetState, on_road) -> None:
-        if self.idx is None:
-            return
-        a, i = state.agents, self.idx
-        self.rows.append(
-            (
-                a.t,
-                a.x[i],
-                a.y[i],
-                a.heading[i],
-                a.v[i],
-                a.truth.s[i],
-                a.truth.e[i],
-                on_road[i],
-                state.stretch[i],
-            )
-        )
-
-    def trace(self) -> dict | None:
-        if not self.rows:
-            return None
-        out = {name: np.asarray(col) for name, col in zip(self.NAMES, zip(*self.rows))}
-        out["agents"] = self.idx
-        return out
 
 
 def _diverged(state: FleetState) -> np.ndarray:

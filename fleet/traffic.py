@@ -432,7 +432,7 @@ def run_coupled(fleet, state, steps: int, recorder):
             a = state.agents
             traffic.count_overlaps(idx, a.x[idx], a.y[idx], a.heading[idx], a.v[idx])
             state = replace(state, lost=state.lost | traffic.lost)
-            recorder.add(state, on_road)
+            recorder.add(state.agents, on_road, state.stretch)
     totals = {
         "teleports": traffic.teleports,
         "sumo_collisions": traffic.sumo_collisions,

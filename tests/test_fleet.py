@@ -27,7 +27,10 @@ def grid():
 
 def car_params(n, **kw):
     """The passenger car at its own limits, gains for 5 % overshoot and a 3 s settling time."""
-    return AgentParams.designed(n, 0.05, 3.0, vehicle_preset="passenger", scheduled=False, **kw)
+    car = preset("passenger")
+    return AgentParams.designed(
+        n, 0.05, 3.0, vehicle_preset=car, design_speed=car.vmax, scheduled=False, **kw
+    )
 
 
 def staggered_fleet(grid, n, headway):
@@ -44,10 +47,10 @@ def test_a_fleet_of_one_drives_exactly_like_the_single_agent(grid):
     result = fleet.run(200.0, trace_agents=[0])
     batch = AgentBatch([route.path], [0], car_params(1), Controller(dt=0.1))
     _, trace = simulate(batch, batch.initial_state(), 200.0, trace_agents=[0])
-    n = result.trace["x"].shape[0]
+    n = result.trace.x.shape[0]
     assert n == trace.x.shape[0] - 1  # the single-agent trace also holds the initial state
-    assert np.max(np.abs(result.trace["x"][:, 0] - trace.x[1:, 0])) <= 1e-12
-    assert np.max(np.abs(result.trace["y"][:, 0] - trace.y[1:, 0])) <= 1e-12
+    assert np.max(np.abs(result.trace.x[:, 0] - trace.x[1:, 0])) <= 1e-12
+    assert np.max(np.abs(result.trace.y[:, 0] - trace.y[1:, 0])) <= 1e-12
     assert result.columns["completed"][0]
 
 

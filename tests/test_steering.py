@@ -71,7 +71,7 @@ def closed_loop(k_path, k_heading, plant, offset=0.05, dt=0.002, duration=8.0):
     params = constant_speed(SPEED, k_path, k_heading, MASS, max_steer=1.2, max_steer_rate=50.0)
     batch = AgentBatch([path], [0], params, Controller(dt=dt, plant=plant))
     _, trace = simulate(batch, batch.initial_state(lateral_offset=offset), duration, trace_agents=[0])
-    return response_metrics(trace.t[:, 0], trace.e[:, 0])
+    return response_metrics(trace.t, trace.e[:, 0])
 
 
 @pytest.mark.parametrize("plant", ["point-mass", "bicycle"])
