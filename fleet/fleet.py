@@ -67,8 +67,10 @@ class RouteGeometry:
         )
 
 
-@dataclass
+@dataclass(frozen=True)
 class FleetState:
+    """The fleet between steps, arrays over agents; a step returns a new one (``replace``)."""
+
     agents: AgentState
     departed: np.ndarray
     depart_time: np.ndarray  # [s], the fleet's clock (SUMO's, when coupled)
