@@ -29,6 +29,7 @@ import numpy as np
 from fleet.jit import inline, kernel
 from fleet.path import half_turn_sinc
 from fleet.sensors import Readings, SensorModel
+from fleet.vehicle import point_mass_step
 
 #: Chi-square gate for a 2-D position innovation at 99.9 % (and 1-D heading).
 GATE_2D = 13.8155
@@ -88,9 +89,9 @@ class ThesisFilter:
 
     def step(self, state: ThesisFilterState, readings: Readings, curvature_cmd, ds) -> ThesisFilterState:
         # The vehicle model, Appendix B step 16: turn, then move along the new heading.
-        heading = state.heading_model + curvature_cmd * ds
-        x_model = state.x_model + ds * np.cos(heading)
-        y_model = state.y_model + ds * np.sin(heading)
+        x_model, y_model, heading = point_mass_step(
+            state.x_model, state.y_model, state.heading_model, curvature_cmd, ds
+        )
         # Predict, eqs. (36)-(37): Phi = I, Q = 0, so nothing changes.
         info = 1.0 / state.p
         weighted = state.err * info[:, None]
