@@ -530,12 +530,6 @@ class AgentBatch:
         span = ahead - nav.s
         return np.where(span > 1e-9, turn / np.where(span > 1e-9, span, 1.0), here)
 
-    def planned_speed(self, nav: Tracking, agents, station):
-        """Time-optimal profile speed [m/s] of ``agents`` (indices) at ``station`` [m] of their paths."""
-        seg = self.packed.locate(nav.seg[agents], station)
-        v2, _ = self.profiles.speed2(self.packed, seg, station, agents=agents)
-        return np.sqrt(np.maximum(v2, 0.0))
-
     def tracking_errors(self, nav: Tracking, curvature, ds):
         """Cross-track and heading errors the steering law acts on [m, rad].
 

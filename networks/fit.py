@@ -93,10 +93,6 @@ class Transitions:
         """The design rate's share of the vehicle's steering rate."""
         return self.steer_rate / self.max_steer_rate
 
-    def ramp_length(self, radius: float) -> float:
-        """Clothoid length [m] from zero curvature to ``1/radius`` (see :func:`_ramp`)."""
-        return float(_ramp(radius, *self._args))
-
     @property
     def _args(self):
         return self.wheelbase, self.steer_rate, self.vmax, self.amaxlat
