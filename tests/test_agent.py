@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from experiments.thesis import APPENDIX_C, TABLE_3, appendix_c_path, run
+from experiments.thesis import APPENDIX_C, TABLE_3, run
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
-from fleet.path import chain
+from fleet.path import appendix_c_path, chain
 
 
 def mixed_batch(n, controller):

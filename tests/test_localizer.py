@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 from filterpy.kalman import KalmanFilter
 
-from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path, run
+from experiments.thesis import APPENDIX_C, NOISE_CASES, run
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
 from fleet.localizer import GATE_1D, GATE_2D, REACQUIRE, OdometryFilter, ThesisFilter
-from fleet.path import chain, wrap_angle
+from fleet.path import appendix_c_path, chain, wrap_angle
 from fleet.sensors import IMU_PRESET, SensorModel, Sensors
 
 

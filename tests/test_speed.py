@@ -3,9 +3,8 @@
 import numpy as np
 import pytest
 
-from experiments.thesis import appendix_c_path
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
-from fleet.path import chain
+from fleet.path import appendix_c_path, chain
 from fleet.speed import Limits, SpeedProfile, thesis_command, time_optimal_time
 
 
