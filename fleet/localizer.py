@@ -327,7 +327,6 @@ def _predict(x, P, i, d_left, d_right, kappa, yaw_rate, c, floors, dt, x_out, P_
     walk, with ``G`` the slopes in ``(d, phi)``. Agent ``i`` of the batch arrays, indexed
     in place: a view per agent would cost more than its arithmetic."""
     size = x.shape[1]
-    bias = size > GYRO_BIAS
     d, turn, var_turn, var_d, slope_slip, slope_bias = _turn(
         x, i, d_left, d_right, kappa, yaw_rate, c, floors, dt
     )
@@ -344,9 +343,24 @@ def _predict(x, P, i, d_left, d_right, kappa, yaw_rate, c, floors, dt, x_out, P_
     x_out[i, HEADING] += turn
     x_out[i, SPEED] = d / dt
     dx_turn, dy_turn = dchord * cm - 0.5 * chord * sm, dchord * sm + 0.5 * chord * cm
-    fxh, fyh = -chord * sm, chord * cm  # slopes in heading
-    fxs, fys, fhs = dx_turn * slope_slip, dy_turn * slope_slip, slope_slip  # ... in slip
-    fxb, fyb, fhb = dx_turn * slope_bias, dy_turn * slope_bias, slope_bias  # ... in gyro bias
+    # Rows of F for x, y and heading: slopes in heading, slip and gyro bias.
+    fx = (-chord * sm, dx_turn * slope_slip, dx_turn * slope_bias)
+    fy = (chord * cm, dy_turn * slope_slip, dy_turn * slope_bias)
+    fh = (slope_slip, slope_bias)
+    # G = d(x, y, heading, speed)/d(d, turn), with the heading's slope in turn 1.
+    g = (sinc * cm, sinc * sm, 1.0 / dt, dx_turn, dy_turn)
+    _propagate(P, i, fx, fy, fh, g, var_d, var_turn, floors, c.gyro_walk**2 * dt, P_out)
+
+
+@inline
+def _propagate(P, i, fx, fy, fh, g, var_d, var_turn, floors, bias_walk, P_out):
+    """``P_out = F P F^T + Q`` of :func:`_predict` for agent ``i``, written out for the
+    shape of ``F`` (rows ``fx``, ``fy``, ``fh`` of slopes) and ``G`` (``g``)."""
+    bias = P.shape[1] > GYRO_BIAS
+    fxh, fxs, fxb = fx
+    fyh, fys, fyb = fy
+    fhs, fhb = fh
+    gx, gy, gv, dx_turn, dy_turn = g
     pxx, pxy, pxh, pxs = P[i, X, X], P[i, X, Y], P[i, X, HEADING], P[i, X, SLIP]
     pyy, pyh, pys = P[i, Y, Y], P[i, Y, HEADING], P[i, Y, SLIP]
     phh, phs, pss = P[i, HEADING, HEADING], P[i, HEADING, SLIP], P[i, SLIP, SLIP]
@@ -367,8 +381,7 @@ def _predict(x, P, i, d_left, d_right, kappa, yaw_rate, c, floors, dt, x_out, P_
     whh = phh + fhs * phs + fhb * phb
     whs = phs + fhs * pss + fhb * psb
     whb = phb + fhs * psb + fhb * pbb
-    # P_out = u_a . w_b, plus Q through G = d(x, y, heading, speed)/d(d, turn).
-    gx, gy, gv = sinc * cm, sinc * sm, 1.0 / dt
+    # P_out = u_a . w_b, plus Q through G.
     qxy = gx * gy * var_d + dx_turn * dy_turn * var_turn
     P_out[i, X, X] = wxx + fxh * wxh + fxs * wxs + fxb * wxb + gx * gx * var_d + dx_turn**2 * var_turn
     P_out[i, X, Y] = P_out[i, Y, X] = wxy + fyh * wxh + fys * wxs + fyb * wxb + qxy
@@ -393,7 +406,7 @@ def _predict(x, P, i, d_left, d_right, kappa, yaw_rate, c, floors, dt, x_out, P_
         P_out[i, Y, GYRO_BIAS] = P_out[i, GYRO_BIAS, Y] = wyb
         P_out[i, HEADING, GYRO_BIAS] = P_out[i, GYRO_BIAS, HEADING] = whb
         P_out[i, SLIP, GYRO_BIAS] = P_out[i, GYRO_BIAS, SLIP] = psb
-        P_out[i, GYRO_BIAS, GYRO_BIAS] = pbb + c.gyro_walk**2 * dt
+        P_out[i, GYRO_BIAS, GYRO_BIAS] = pbb + bias_walk
 
 
 @kernel
