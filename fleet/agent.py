@@ -1,14 +1,17 @@
 """The batched thesis follower: agent parameters, state and one step (thesis Appendix B).
 
 Every array has a leading agent axis, so one truck and 100,000 agents run the same
-code. :meth:`AgentBatch.step` reads as the thesis's loop, one call per stage:
+code. :meth:`AgentBatch.step` reads as the thesis's loop, one named stage per call:
 
-1. where am I on the path (step 4-5, exact projection, done at the end of the
-   previous step and carried in the state);
-2. speed decision (steps 6-10): the thesis planner or the time-optimal profile;
-3. steering force (steps 11-15): nominal, path and heading terms;
-4. plant (step 16): the thesis point mass or the kinematic bicycle;
-5. project the new pose, check arrival, add metrics.
+1. :meth:`~AgentBatch.control` (steps 4-15): where the agent believes it is on the path
+   (steps 4-5, the exact projection carried in the state), its speed (steps 6-10: the
+   thesis planner or the time-optimal profile, chosen once) and its steering (steps
+   11-15: nominal, path and heading terms);
+2. ``_move`` (step 16): the plant, the thesis point mass or the kinematic bicycle
+   (chosen once), for the agents on the road;
+3. ``tracking``: the true pose against the path;
+4. ``_localize``: the sensors read the truth, the filter estimates it;
+5. ``_measure`` and ``_arrive``: the metrics, and who reached the end and when.
 """
 
 from __future__ import annotations
