@@ -184,46 +184,40 @@ def _fit(net, edge_routes, car, geometry: str, junction_tol):
 # ----------------------------------------------------------------------------- agents
 
 
-def gains(point: dict, car, vmax: float):
-    """``(Kpath, Kheading, design speed)``: given, or designed from ``(Mp, ts)`` at ``vmax``
-    (§3.3) and then scheduled with speed."""
-    from fleet.steering import design_gains
-
-    if "Kpath" in point:
-        return float(point["Kpath"]), float(point.get("Kheading", 0.0)), 0.0
-    k_path, k_heading = design_gains(float(point["Mp"]), float(point["ts"]), car.mass, vmax)
-    return k_path, k_heading, vmax
-
-
 def agent_params(point: dict, car, crowd, error_bound: float, coupled: bool):
     """Every agent's :class:`AgentParams`: the vehicle preset's limits unless the point
-    sets them, the gains of :func:`gains`, the vType's speed limit.
+    sets them, the vType's speed limit, and the gains given (``Kpath``, ``Kheading``) or
+    designed from ``(Mp, ts)`` at the point's ``vmax`` (§3.3) and scheduled with speed.
 
     In SUMO's traffic an agent arrives at speed, as SUMO's vehicles do (their default
     ``arrivalSpeed`` is the current one); alone it stops at the route's end, as the
     thesis's profile does (§4.2)."""
     from fleet.agent import AgentParams
 
-    k_path, k_heading, design_speed = gains(point, car, float(point.get("vmax", car.vmax)))
     keys = ("lateral_margin", "steer_rate_margin", "speed_scale")
-    return AgentParams.broadcast(
-        crowd.route_of.size,
+    values = dict(
         vmax=crowd.vmax,
         amaxlat=point.get("amaxlat"),  # None: the preset's
         amaxlon=point.get("amaxlon"),
-        k_path=k_path,
-        k_heading=k_heading,
         vehicle_preset=car,
         error_bound=error_bound,
-        design_speed=design_speed,
         v_end=crowd.vmax if coupled else 0.0,
         **{k: float(point[k]) for k in keys if k in point},
+    )
+    n = crowd.route_of.size
+    if "Kpath" in point:
+        return AgentParams.broadcast(
+            n, k_path=float(point["Kpath"]), k_heading=float(point.get("Kheading", 0.0)), **values
+        )
+    design_speed = float(point.get("vmax", car.vmax))
+    return AgentParams.designed(
+        n, float(point["Mp"]), float(point["ts"]), design_speed=design_speed, **values
     )
 
 
 def sensors(point: dict, car, seed: int):
     """``(SensorModel or None, localizer name)``: a localization grade, or the separate keys."""
-    from fleet.sensors import DEFAULT_SLIP, SensorModel, localization
+    from fleet.sensors import localization, on_vehicle
 
     if "localization" in point:
         model = localization(point["localization"], car, seed)
@@ -231,15 +225,12 @@ def sensors(point: dict, car, seed: int):
     localizer = point.get("localizer", "default")
     if localizer == "truth":
         return None, None
-    model = SensorModel(
+    model = on_vehicle(
+        car,
+        seed=seed,
+        encoder_sigma=float(point.get("encoder_sigma", np.inf)),
         gps_sigma=float(point.get("gps_sigma", 1.0)),
         gps_rate_hz=float(point.get("gps_rate_hz", 4.0)),
-        encoder_sigma=float(point.get("encoder_sigma", np.inf)),
-        encoder_slots=car.encoder_slots,
-        wheel_diameter=car.wheel_diameter,
-        track=car.track,
-        slip_sigma=DEFAULT_SLIP,
-        seed=seed,
     )
     return model, localizer
 

@@ -163,14 +163,16 @@ def localization(grade: str, vehicle, seed: int = 0) -> SensorModel | None:
     return on_vehicle(vehicle, gyro=extra == "imu", seed=seed, **GPS_PRESETS[receiver])
 
 
-def on_vehicle(vehicle, *, gyro: bool = False, seed: int = 0, **receiver) -> SensorModel:
+def on_vehicle(
+    vehicle, *, gyro: bool = False, seed: int = 0, encoder_sigma: float = np.inf, **receiver
+) -> SensorModel:
     """A GPS ``receiver`` (:class:`SensorModel`'s ``gps_*`` settings) with the vehicle's
     rear-wheel encoders (Appendix D), the default slip and, with ``gyro``, the IMU preset's
-    yaw-rate gyro; no encoder-position fix."""
+    yaw-rate gyro; an encoder-position fix of ``encoder_sigma`` [m] (default none)."""
     return SensorModel(
         **receiver,
         **(IMU_PRESET if gyro else {}),
-        encoder_sigma=np.inf,
+        encoder_sigma=encoder_sigma,
         encoder_slots=vehicle.encoder_slots,
         wheel_diameter=vehicle.wheel_diameter,
         track=vehicle.track,
