@@ -569,7 +569,7 @@ class AgentBatch:
             curvature_cmd = np.clip(curvature_cmd, -grip, grip)
         return curvature_cmd
 
-    def control(self, nav: Tracking, v, curvature, speed_cap=None, cap_brake=None) -> Command:
+    def control(self, nav: Tracking, v, curvature, speed_cap=None, cap_brake=None, planned=None) -> Command:
         """The control law alone (Appendix B steps 4-15) on the estimated tracking ``nav``,
         speed ``v`` [m/s] and last driven ``curvature`` [1/m]: speed and steering commands.
 
@@ -578,8 +578,10 @@ class AgentBatch:
         and signals; a cap below what braking at ``cap_brake`` [m/s^2] (default
         ``amaxlon``) can reach is met as closely as that allows. Traffic gives its
         vehicles' emergency deceleration: the car brakes as hard as the car it is.
+        ``planned`` is :meth:`speed_command` of these ``nav`` and ``v`` if the caller
+        has it already (the coupled loop asks SUMO for it first).
         """
-        command = self.speed_command(nav, v)
+        command = self.speed_command(nav, v) if planned is None else planned
         if speed_cap is not None:
             command = self._cap_speed(v, command, speed_cap, cap_brake)
         v_new, ds, moving_time = command
@@ -666,14 +668,15 @@ class AgentBatch:
         return reached, np.where(reached, state.t + crossing, state.arrival_time)
 
     def step(
-        self, state: AgentState, active=None, speed_cap=None, cap_brake=None
+        self, state: AgentState, active=None, speed_cap=None, cap_brake=None, planned=None
     ) -> tuple[AgentState, StepInfo]:
         """Advance every agent by one control period: :meth:`control`, then the plant.
 
-        ``active`` (optional mask) holds back agents that have not departed.
+        ``active`` (optional mask) holds back agents that have not departed; ``planned``
+        as in :meth:`control`.
         """
         active = ~state.arrived if active is None else active & ~state.arrived
-        cmd = self.control(state.nav, state.v, state.curvature, speed_cap, cap_brake)
+        cmd = self.control(state.nav, state.v, state.curvature, speed_cap, cap_brake, planned)
         moved = self._move(state, cmd, active)
         truth = self.tracking(state.truth.seg, moved.x, moved.y, moved.heading)
         sensed = self._localize(state, moved, cmd, truth)

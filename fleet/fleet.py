@@ -257,13 +257,20 @@ class Fleet:
         return state.departed & ~state.agents.arrived & ~state.diverged & ~state.lost
 
     def step(
-        self, state: FleetState, entering=None, speed_cap=None, clock: float | None = None, cap_brake=None
+        self,
+        state: FleetState,
+        entering=None,
+        speed_cap=None,
+        clock: float | None = None,
+        cap_brake=None,
+        planned=None,
     ) -> FleetState:
         """One control period for the whole fleet: departures, the agents' step, arrivals.
 
         Independent agents enter at their departure times; a coupled fleet is told who
         ``entering`` (SUMO inserted them) and each agent's ``speed_cap`` (met braking at
-        up to ``cap_brake``), on ``clock`` (SUMO's time). An agent whose state stops
+        up to ``cap_brake``), on ``clock`` (SUMO's time), and may pass the agents'
+        ``planned`` speed command (:meth:`AgentBatch.control`). An agent whose state stops
         being finite (a diverged plant or filter) leaves the road and is reported as
         ``diverged``.
         """
@@ -275,7 +282,7 @@ class Fleet:
         entering = entering & ~state.departed
         departed = state.departed | entering
         active = departed & ~agents.arrived & ~diverged & ~state.lost
-        new_agents, _ = self.batch.step(agents, active=active, speed_cap=speed_cap, cap_brake=cap_brake)
+        new_agents, _ = self.batch.step(agents, active, speed_cap, cap_brake, planned)
         arrived_now = new_agents.arrived & ~agents.arrived
         arrival = np.where(arrived_now, clock + (new_agents.arrival_time - agents.t), state.arrival_time)
         return replace(

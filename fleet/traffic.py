@@ -406,9 +406,9 @@ def run_coupled(fleet, state, steps: int, recorder):
             distance[idx] = fleet.route_distance(
                 fleet.locate_stretch(state.stretch[idx], front, fleet.route_of_agent[idx]), front
             )
-            far = traffic.command(
-                idx, fleet.batch.speed_command(state.agents.nav, state.agents.v)[0][idx], distance[idx]
-            )
+            # The agents' own plan, once: SUMO's wish now, and the agents' step below.
+            planned = fleet.batch.speed_command(state.agents.nav, state.agents.v)
+            far = traffic.command(idx, planned[0][idx], distance[idx])
             _steer_lane_changes(fleet, state, traffic)
             traffic.resync(fleet, state, far)
             events = traffic.advance()
@@ -421,7 +421,7 @@ def run_coupled(fleet, state, steps: int, recorder):
             entering = np.zeros(fleet.n, bool)
             entering[events.departed] = True
             clock = events.time - fleet.controller.dt  # the step SUMO just made started here
-            state = fleet.step(state, entering, cap, clock, cap_brake=traffic.emergency_decel)
+            state = fleet.step(state, entering, cap, clock, traffic.emergency_decel, planned)
             traffic.remove(np.flatnonzero(state.agents.arrived & ~traffic.gone))  # its end came first
             # A vehicle moved back to its agent: zero its distance now that both have stepped.
             _start_odometers(
