@@ -99,7 +99,8 @@ class SumoRun:
         return args
 
 
-def _first_line(exc: BaseException) -> str:
+def first_line(exc: BaseException) -> str:
+    """The first line of an error SUMO raised (its messages run on), or the error's type."""
     text = str(exc).strip().splitlines()
     return text[0] if text else type(exc).__name__
 
@@ -219,7 +220,7 @@ class SumoTraffic:
             s.simulationStep()
         except Exception as exc:
             when = f"t = {s.simulation.getTime():g} s"
-            raise TrafficError(f"SUMO failed at {when}: {_first_line(exc)}") from None
+            raise TrafficError(f"SUMO failed at {when}: {first_line(exc)}") from None
         sim = s.simulation.getSubscriptionResults()
         departed = self._departures(sim.get(s.VAR_DEPARTED_VEHICLES_IDS, ()))
         arrived = self._arrivals(sim.get(s.VAR_ARRIVED_VEHICLES_IDS, ()))
@@ -584,5 +585,5 @@ def start_with(run: SumoRun, extra: list[str]):
     try:
         libsumo.start(run.arguments() + extra)
     except Exception as exc:  # libsumo raises its own kinds; the text is SUMO's
-        raise TrafficError(f"{run.route_file}: SUMO refused the scenario: {_first_line(exc)}") from None
+        raise TrafficError(f"{run.route_file}: SUMO refused the scenario: {first_line(exc)}") from None
     return libsumo

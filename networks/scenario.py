@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path as FsPath
 from xml.sax.saxutils import quoteattr
 
+from fleet.traffic import first_line
 from networks.route_files import Demand
 from networks.sumo import NetworkError
 
@@ -173,12 +174,6 @@ def write_route_file(
     lines.append("</routes>")
     file.write_text("\n".join(lines) + "\n")
     return file
-
-
-def first_line(exc: BaseException) -> str:
-    """The first line of an error SUMO raised (its messages run on), or the error's type."""
-    text = str(exc).strip().splitlines()
-    return text[0] if text else type(exc).__name__
 
 
 def sumo_router(net_file, additional_files=()):
