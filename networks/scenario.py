@@ -10,6 +10,7 @@ for validation.
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path as FsPath
 from xml.sax.saxutils import quoteattr
@@ -176,37 +177,32 @@ def write_route_file(
     return file
 
 
+@contextmanager
 def sumo_router(net_file, additional_files=()):
     """A trip router that is SUMO's own (``simulation.findRoute``, free-flow travel times),
     as a context manager giving ``router(origin, destination, vtype) -> edges``."""
-    from contextlib import contextmanager
+    import libsumo
 
-    @contextmanager
-    def running():
-        import libsumo
+    args = ["sumo", "-n", str(net_file), "--no-step-log", "true", "--no-warnings", "true"]
+    vtype_files = [str(f) for f in additional_files]
+    if vtype_files:
+        args += ["-a", ",".join(vtype_files)]
+    try:
+        libsumo.start(args)
+    except Exception as exc:
+        raise NetworkError(f"{net_file}: SUMO could not load the network: {first_line(exc)}") from None
 
-        args = ["sumo", "-n", str(net_file), "--no-step-log", "true", "--no-warnings", "true"]
-        vtype_files = [str(f) for f in additional_files]
-        if vtype_files:
-            args += ["-a", ",".join(vtype_files)]
+    def route(origin: str, destination: str, vtype: str):
         try:
-            libsumo.start(args)
+            found = libsumo.simulation.findRoute(origin, destination, vType=vtype)
         except Exception as exc:
-            raise NetworkError(f"{net_file}: SUMO could not load the network: {first_line(exc)}") from None
+            why = first_line(exc)
+            raise NetworkError(f"no route from edge {origin!r} to {destination!r}: {why}") from None
+        if not found.edges:
+            raise NetworkError(f"no route from edge {origin!r} to {destination!r} (SUMO's router)")
+        return tuple(found.edges)
 
-        def route(origin: str, destination: str, vtype: str):
-            try:
-                found = libsumo.simulation.findRoute(origin, destination, vType=vtype)
-            except Exception as exc:
-                why = first_line(exc)
-                raise NetworkError(f"no route from edge {origin!r} to {destination!r}: {why}") from None
-            if not found.edges:
-                raise NetworkError(f"no route from edge {origin!r} to {destination!r} (SUMO's router)")
-            return tuple(found.edges)
-
-        try:
-            yield route
-        finally:
-            libsumo.close()
-
-    return running()
+    try:
+        yield route
+    finally:
+        libsumo.close()
