@@ -131,6 +131,7 @@ class SumoTraffic:
         self.run = run
         self.fcd_file, self.fcd = fcd_file, None
         self.agent_ids = list(agent_ids)
+        self._id_array = np.array(self.agent_ids, dtype=object)  # for gathering by index
         self.index = {vid: i for i, vid in enumerate(self.agent_ids)}
         n = len(self.agent_ids)
         self.front_offset = np.broadcast_to(np.asarray(front_offset, float), (n,)).copy()
@@ -351,8 +352,8 @@ class SumoTraffic:
         """New body overlaps this step between any two vehicles: agents ``idx`` at their
         rear-axle poses, and every background vehicle where SUMO has it. The FCD output,
         if any, gets the same vehicles."""
-        names = [self.agent_ids[i] for i in idx.tolist()]
-        bx, by, bh, bl, bw, bv = self._background_fronts(names)
+        bx, by, bh, bl, bw, bv, background = self._background_fronts()
+        names = np.concatenate([self._id_array[idx], background])
         f = self.front_offset[idx]
         fx = np.concatenate([x + f * np.cos(heading), bx])  # front bumpers, as SUMO places vehicles
         fy = np.concatenate([y + f * np.sin(heading), by])
@@ -371,9 +372,9 @@ class SumoTraffic:
                 if k is not None:
                     self.agent_collisions[k] += 1
 
-    def _background_fronts(self, names: list[str]):
-        """Background vehicles' front bumpers, headings [rad], lengths, widths and speeds
-        as SUMO reported them; their ids are appended to ``names``."""
+    def _background_fronts(self):
+        """Background vehicles' front bumpers, headings [rad], lengths, widths, speeds and
+        ids as SUMO reported them."""
         s = self.sumo
         pos_key, angle_key, speed_key = s.VAR_POSITION, s.VAR_ANGLE, s.VAR_SPEED
         rows = [
@@ -382,8 +383,7 @@ class SumoTraffic:
             if vid in self.background and pos_key in values
         ]
         if not rows:
-            return (np.zeros(0),) * 6
-        names += [r[0] for r in rows]
+            return (*(np.zeros(0),) * 6, np.zeros(0, dtype=object))
         dims = np.array([self.background[r[0]] for r in rows])
         return (
             np.array([r[1][0] for r in rows]),
@@ -392,6 +392,7 @@ class SumoTraffic:
             dims[:, 0],
             dims[:, 1],
             np.array([r[3] for r in rows]),
+            np.array([r[0] for r in rows], dtype=object),
         )
 
 
