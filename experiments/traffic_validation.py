@@ -32,12 +32,6 @@ ROOT = Path(__file__).resolve().parents[1]
 NETS = ROOT / "networks" / "data"
 
 
-def game(name: str) -> Path:
-    import sumo
-
-    return Path(sumo.__file__).parent / "tools" / "game" / f"{name}.sumocfg"
-
-
 #: name -> (experiment keys); random routes on the bundled grids, SUMO's own scenarios.
 CASES = {
     "grid": {"network": NETS / "grid.net.xml", "agents": 200},
@@ -72,10 +66,12 @@ MATCHED_POINT = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0,
 
 def experiment(case: str) -> dict:
     """The resolved experiment of a case, as the runner hands it to a run."""
+    from experiments.config import SUMO_PREFIX, scenario_path
     from experiments.fleets import traffic_experiment
 
     spec = CASES[case]
-    scenario = str(game(spec["scenario"])) if "scenario" in spec else None
+    game = f"{SUMO_PREFIX}tools/game/{spec.get('scenario')}.sumocfg"
+    scenario = str(scenario_path(ROOT, game)) if "scenario" in spec else None
     return traffic_experiment(
         network=spec.get("network", ""), scenario=scenario, agents=spec.get("agents", 100)
     )

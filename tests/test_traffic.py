@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from pathfleet_cli import pathfleet
 
-from experiments.traffic_validation import game, run_case
+from experiments.traffic_validation import run_case
 from fleet.bodies import centres, overlapping_pairs
 
 
@@ -90,7 +90,7 @@ def cross_run(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("cross")
     exp = tmp / "cross.toml"
     exp.write_text(
-        f'scenario = "{game("cross")}"\nmax_time_s = 240\n'
+        'scenario = "sumo:tools/game/cross.sumocfg"\nmax_time_s = 240\n'
         "[fleet]\ninteractions = true\nagent_share = 0.3\n"
         '[agent]\nMp = 0.1\nts = 2.0\nlocalization = "rtk"\n[output]\nfcd = true\ntripinfo = true\n'
     )
