@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import shapely
 from pathfleet_cli import pathfleet
 
 from experiments.traffic_validation import run_case
@@ -45,7 +46,6 @@ def test_an_agent_whose_vehicle_sumo_teleports_is_lost_and_sumo_drives_it_on():
 
 
 def test_body_overlaps_are_shapelys_rectangle_intersections():
-    shapely = pytest.importorskip("shapely")  # a dev dependency: installed by make test
     rng = np.random.default_rng(7)
     n = 400
     fx, fy = rng.uniform(0, 120, n), rng.uniform(0, 120, n)
