@@ -104,6 +104,12 @@ def held_error(errors, quantile: float) -> float:
     return float(e[max(math.ceil(quantile * e.size - 1e-9), 1) - 1])
 
 
+def scored_error(df: pd.DataFrame) -> pd.Series:
+    """Each agent's max cross-track error as the bounds judge it: infinite for an agent
+    that did not complete (it exceeds every bound)."""
+    return df["max_cross_track_m"].where(df["completed"], np.inf)
+
+
 def setting_keys(df: pd.DataFrame) -> list[str]:
     """The columns that tell one setting of a grade from another; gains designed from
     ``(Mp, ts)`` are named by the design, not by the gains it gave."""
@@ -151,9 +157,10 @@ def frontier(df: pd.DataFrame, bounds=DEFAULT_BOUNDS, quantile: float = DEFAULT_
 
 def _settings(df: pd.DataFrame, keys: list[str], quantile: float) -> pd.DataFrame:
     """One row per grade and setting: agents, completed share, error quantile, time ratio."""
-    error = df["max_cross_track_m"].where(df["completed"], np.inf)
     ratio = df["time_ratio"].where(df["completed"])  # the mean skips agents that did not complete
-    g = df.assign(error=error, ratio=ratio).groupby(["localization", *keys], dropna=False, sort=False)
+    g = df.assign(error=scored_error(df), ratio=ratio).groupby(
+        ["localization", *keys], dropna=False, sort=False
+    )
     return pd.DataFrame(
         {
             "agents": g.size(),

@@ -21,10 +21,9 @@ import json
 import math
 from dataclasses import dataclass, field
 
-import numpy as np
 import pandas as pd
 
-from experiments.analysis import held_error
+from experiments.analysis import held_error, scored_error
 from experiments.config import Experiment
 from experiments.runner import RUNS, Sweep
 
@@ -139,7 +138,7 @@ def _probe(sweep: Sweep, setting, scale, replicates, bound, quantile) -> Probe |
         frames.append(pd.read_parquet(file))
     df = pd.concat(frames, ignore_index=True)
     completed = int(df["completed"].sum())
-    q = held_error(df["max_cross_track_m"].where(df["completed"], np.inf), quantile)
+    q = held_error(scored_error(df), quantile)
     ratio = float(df.loc[df["completed"], "time_ratio"].mean()) if completed else math.nan
     return Probe(scale, q <= bound, q, ratio, len(df), completed)
 
