@@ -173,7 +173,15 @@ def cmd_tune(args) -> int:
     try:
         tuned = tune(exp, out, args.bound, args.quantile, args.tolerance, args.workers, not args.quiet)
     except Interrupted as stop:
-        flags = ["--bound", str(args.bound), "--quantile", str(args.quantile), "--out", out]
+        flags = [
+            "--bound",
+            str(args.bound),
+            "--quantile",
+            str(args.quantile),
+            "--tolerance",
+            str(args.tolerance),
+        ]
+        flags += ["--out", out] + (["--workers", str(args.workers)] if args.workers != 1 else [])
         resume = " ".join(["pathfleet", "tune", args.experiment, *flags])
         print(f"pathfleet: interrupted ({stop}); probes done are kept in {out}; resume with: {resume}")
         return stop.code

@@ -126,3 +126,26 @@ def test_a_tune_whose_every_agent_fails_says_why_and_exits_1(tmp_path):
     assert done.returncode == 1
     assert "no scale holds the bound: no scale tried lets 95% of agents finish" in done.stdout
     assert "raise max_time_s" in done.stdout
+
+
+def test_an_interrupted_tune_prints_a_resume_with_every_setting_it_ran_with(monkeypatch, capsys):
+    import signal
+
+    import experiments.tune
+    from experiments.cli import build_parser, main
+    from experiments.runner import Interrupted
+
+    def interrupted(*_args, **_kwargs):
+        raise Interrupted(signal.SIGINT)
+
+    monkeypatch.setattr(experiments.tune, "tune", interrupted)
+    argv = ["tune", str(TUNE), "--bound", "0.2", "--quantile", "0.9", "--tolerance", "0.05", "--workers", "2"]
+    assert main([*argv, "--out", "somewhere"]) == 130
+    resume = capsys.readouterr().out.split("resume with: ")[1].split()
+    assert resume[0] == "pathfleet"
+    given, resumed = (
+        build_parser().parse_args([*argv, "--out", "somewhere"]),
+        build_parser().parse_args(resume[1:]),
+    )
+    for key in ("experiment", "bound", "quantile", "tolerance", "workers", "out"):
+        assert getattr(resumed, key) == getattr(given, key), key
