@@ -184,6 +184,11 @@ def _fit(net, edge_routes, car, geometry: str, junction_tol):
 # ----------------------------------------------------------------------------- agents
 
 
+def point_limit(point: dict, car, name: str) -> float:
+    """A limit (``vmax``, ``amaxlat``, ``amaxlon``) as the point sets it, else the preset's."""
+    return float(point.get(name, getattr(car, name)))
+
+
 def agent_params(point: dict, car, crowd, error_bound: float, coupled: bool):
     """Every agent's :class:`AgentParams`: the vehicle preset's limits unless the point
     sets them, the vType's speed limit, and the gains given (``Kpath``, ``Kheading``) or
@@ -209,7 +214,7 @@ def agent_params(point: dict, car, crowd, error_bound: float, coupled: bool):
         return AgentParams.broadcast(
             n, k_path=float(point["Kpath"]), k_heading=float(point.get("Kheading", 0.0)), **values
         )
-    design_speed = float(point.get("vmax", car.vmax))
+    design_speed = point_limit(point, car, "vmax")
     return AgentParams.designed(
         n, float(point["Mp"]), float(point["ts"]), design_speed=design_speed, **values
     )
@@ -254,7 +259,7 @@ def agents(exp: dict, point: dict, routes: RouteSet, seed: int, car) -> Agents:
     ``width``), or ``agents`` agents on random routes departing ``depart_every_s`` apart."""
     from networks.route_files import Demand
 
-    vmax = float(point.get("vmax", car.vmax))
+    vmax = point_limit(point, car, "vmax")
     if routes.demands is None:
         n = int(point["agents"])
         route_of = np.random.default_rng(seed).integers(0, len(routes.geometries), n)
@@ -353,8 +358,9 @@ def traffic_for(exp: dict, point: dict, built: PointFleet, seed: int, outputs: d
     routes, crowd, car = built.routes, built.crowd, built.car
     vtypes = dict(routes.vtypes)
     if routes.demands is None:
-        vmax = float(point.get("vmax", car.vmax))
-        vtypes[AGENT_VTYPE] = agent_vtype(car, vmax, float(point.get("amaxlon", car.amaxlon)))
+        vtypes[AGENT_VTYPE] = agent_vtype(
+            car, point_limit(point, car, "vmax"), point_limit(point, car, "amaxlon")
+        )
     lanes = {vid: built.fleet.start_lane(int(r)) for vid, r in zip(crowd.ids, crowd.route_of)}
     work = Path(tempfile.mkdtemp(prefix="pathfleet-sumo-")) if work is None else Path(work)
     defined = vtype_ids(routes.additional_files)
