@@ -125,6 +125,8 @@ def cmd_run(args) -> int:
             dask_local=args.dask_local,
             progress=not args.quiet,
             force_new=args.force_new,
+            retry_failed=args.retry_failed,
+            watchdog_s=args.watchdog,
         )
     except Interrupted as stop:
         resume = " ".join(["pathfleet", "run", args.experiment, "--out", out, *_pool_flags(args)])
@@ -133,9 +135,16 @@ def cmd_run(args) -> int:
     failed = f"{counts['failed']} failed"
     if counts["reasons"]:
         failed += " (" + "; ".join(f"{n}x {why}" for why, n in counts["reasons"].most_common()) + ")"
-    trips = f", {counts['trips_skipped']} trips skipped (manifest.json)" if counts["trips_skipped"] else ""
+    if counts["failed_before"]:
+        failed += f", {counts['failed_before']} of them before (--retry-failed reruns them)"
+    trips = f", {counts['trips_skipped']} vehicles skipped (manifest.json)" if counts["trips_skipped"] else ""
+    warned = sum(counts["warnings"].values())
+    warnings = ""
+    if warned:
+        warnings = f", {warned} with a warning (" + "; ".join(
+            f"{n}x {why}" for why, n in counts["warnings"].most_common()) + ")"  # fmt: skip
     done = f"{counts['done']} runs done, {counts['skipped']} already complete"
-    print(f"{exp.name}: {done}, {failed}{trips} -> {out}")
+    print(f"{exp.name}: {done}, {failed}{warnings}{trips} -> {out}")
     return 1 if counts["failed"] else 0
 
 
@@ -304,9 +313,12 @@ def _thesis_parser(sub) -> None:
 
 def _run_parser(sub) -> None:
     run = sub.add_parser("run", help="run an experiment file: a sweep of fleet runs to parquet")
-    run.add_argument("experiment", metavar="EXP.toml")
+    run.add_argument("experiment", metavar="EXP.toml", help="the experiment file (TOML; see the README)")
     run.add_argument("--out", metavar="DIR", help="results directory (default results/<name>)")
-    run.add_argument("--workers", type=count(1, 256), default=1, help="local processes (default 1)")
+    run.add_argument(
+        "--workers", type=count(1, 256), default=1,
+        help="runs at once, each in a process of its own (default 1)",
+    )  # fmt: skip
     where = run.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask scheduler")
     where.add_argument(
@@ -316,12 +328,22 @@ def _run_parser(sub) -> None:
     run.add_argument(
         "--force-new", action="store_true", help="move another experiment's runs in --out aside first"
     )
+    run.add_argument(
+        "--retry-failed", action="store_true",
+        help="run again the runs that failed before (a resume otherwise reports them as failed)",
+    )  # fmt: skip
+    run.add_argument(
+        "--watchdog", type=positive(7 * 86400.0), metavar="S",
+        help="kill a run that makes no progress for S seconds (default 900) and record it as failed",
+    )  # fmt: skip
     run.set_defaults(func=cmd_run)
 
 
 def _drive_parser(sub) -> None:
     drive = sub.add_parser("drive", help="drive the RC truck (or a simulated one with --hil)")
-    drive.add_argument("config", nargs="?", metavar="CONFIG.toml")
+    drive.add_argument(
+        "config", nargs="?", metavar="CONFIG.toml", help="the drive config; with --hil, default the example"
+    )
     drive.add_argument("--hil", action="store_true", help="a simulated truck behind pseudo-terminals")
     drive.add_argument("--json", action="store_true", help="print the summary as JSON")
     drive.add_argument(
@@ -338,7 +360,7 @@ def _report_parser(sub) -> None:
     report = sub.add_parser(
         "report", help="write frontier.csv, summary.md and plots for an experiment directory"
     )
-    report.add_argument("dir", metavar="DIR")
+    report.add_argument("dir", metavar="DIR", help="a results directory that pathfleet run wrote")
     report.add_argument(
         "--bounds", type=positive(1e3), nargs="+", metavar="B", help="error bounds [m] (default: [report])"
     )
@@ -350,7 +372,7 @@ def _report_parser(sub) -> None:
 
 def _tune_parser(sub) -> None:
     tune = sub.add_parser("tune", help="the largest speed scale whose agents hold an error bound")
-    tune.add_argument("experiment", metavar="EXP.toml")
+    tune.add_argument("experiment", metavar="EXP.toml", help="the experiment file (TOML; see the README)")
     tune.add_argument("--bound", type=positive(1e3), required=True, metavar="B", help="error bound [m]")
     tune.add_argument("--quantile", type=share, default=0.95, help="share of agents within B (default 0.95)")
     tune.add_argument(
@@ -364,7 +386,9 @@ def _tune_parser(sub) -> None:
 
 
 def _net_parser(sub) -> None:
-    net = sub.add_parser("net", help="SUMO networks as drivable line/arc routes")
+    net = sub.add_parser(
+        "net", help="SUMO networks as drivable routes: G2 (clothoids) by default, or the thesis's line/arc"
+    )
     net_sub = net.add_subparsers(dest="action", required=True)
     for action, helptext in (
         ("inspect", "fit random routes and report how well they fit"),
@@ -376,7 +400,9 @@ def _net_parser(sub) -> None:
         a.add_argument(
             "--routes", type=count(1, 100_000), default=100, help="random routes to try (default 100)"
         )
-        a.add_argument("--seed", type=count(0, 2**63 - 1), default=0)
+        a.add_argument(
+            "--seed", type=count(0, 2**63 - 1), default=0, help="seed of the random routes (default 0)"
+        )
         radius = a.add_mutually_exclusive_group()
         radius.add_argument(
             "--vehicle",
@@ -393,9 +419,10 @@ def _net_parser(sub) -> None:
             help="g2: clothoid transitions (default); g1: the thesis's lines and arcs",
         )
         if action == "inspect":
-            a.add_argument("--json", action="store_true")
+            a.add_argument("--json", action="store_true", help="print the summary as JSON")
         else:
-            a.add_argument("--out", required=True, metavar="FILE")
+            what = "the PNG to write" if action == "plot" else "the JSON file to write"
+            a.add_argument("--out", required=True, metavar="FILE", help=what)
         a.set_defaults(func=cmd_net)
 
 

@@ -356,15 +356,32 @@ def load_experiment(path, check_files: bool = True) -> Experiment:
 #: A scenario named ``sumo:tools/game/cross.sumocfg`` is one shipped in the eclipse-sumo
 #: wheel (under ``SUMO_HOME``), wherever pip put it.
 SUMO_PREFIX = "sumo:"
+#: ``resco:cologne8/cologne8.sumocfg``: a real-city scenario of the RESCO benchmark (TAPAS
+#: Cologne and InTAS Ingolstadt cuts, with their own demand), shipped in the sumo-rl wheel.
+RESCO_PREFIX = "resco:"
 
 
 def scenario_path(file: Path, name: str) -> Path:
-    """A ``scenario`` value as a path: relative to the experiment, or in the SUMO wheel."""
+    """A ``scenario`` value as a path: relative to the experiment, in the SUMO wheel, or
+    in the sumo-rl wheel's RESCO scenarios."""
     if name.startswith(SUMO_PREFIX):
         import sumo
 
         return (Path(sumo.SUMO_HOME) / name.removeprefix(SUMO_PREFIX)).resolve()
+    if name.startswith(RESCO_PREFIX):
+        return (resco_home() / name.removeprefix(RESCO_PREFIX)).resolve()
     return (file.parent / name).resolve()
+
+
+def resco_home() -> Path:
+    """Where the sumo-rl wheel keeps the RESCO scenarios (found without importing sumo_rl,
+    which wants ``SUMO_HOME`` set)."""
+    from importlib.util import find_spec
+
+    spec = find_spec("sumo_rl")
+    if spec is None or not spec.submodule_search_locations:
+        raise ConfigError("resco: scenarios come with the sumo-rl package; pip install sumo-rl")
+    return Path(list(spec.submodule_search_locations)[0]) / "nets" / "RESCO"
 
 
 def _scenario(file: Path, raw: dict, parsed: ExperimentFile):

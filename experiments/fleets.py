@@ -13,7 +13,8 @@ from __future__ import annotations
 import hashlib
 import json
 import tempfile
-from dataclasses import dataclass, field
+from collections import Counter
+from dataclasses import dataclass, field, fields
 from functools import lru_cache
 from pathlib import Path
 
@@ -31,9 +32,11 @@ AGENT_VTYPE = "pathfleet"
 class RouteSet:
     """An experiment's vehicles and their fitted routes (cached per worker process).
 
-    ``geometries[i]`` is fitted route ``i``; ``demands`` are a route file's or scenario's
-    vehicles with the route index each one drives (-1: SUMO drives it, background), or
-    ``None`` for random routes; ``skipped`` names the vehicles left out, and why.
+    ``geometries[i]`` is fitted route ``i``, for the vehicle preset ``presets[i]`` (a
+    route is fitted once per preset that drives it); ``demands`` are a route file's or
+    scenario's vehicles with the route index each one drives (-1: SUMO drives it,
+    background), or ``None`` for random routes; ``skipped`` names the vehicles left out,
+    and why; ``sumo_driven`` the would-be agents SUMO drives instead, and why.
     """
 
     geometries: list
@@ -45,12 +48,15 @@ class RouteSet:
     additional_files: list = field(default_factory=list)
     begin: float = 0.0
     end: float = float("inf")
+    presets: list = field(default_factory=list)
+    sumo_driven: list = field(default_factory=list)
 
 
 def routes_key(exp: dict) -> str:
     """What fixes an experiment's vehicles and routes, as the cache key of ``route_set``."""
     spec = {**exp["routes"], "network": exp["network"], "scenario": exp.get("scenario")}
     spec["agent_share"], spec["agent_seed"] = exp["fleet"].get("agent_share", 1.0), exp["seed"]
+    spec["max_time_s"] = exp["max_time_s"]  # a demand ends with the run's window
     return json.dumps(spec, sort_keys=True)
 
 
@@ -92,52 +98,64 @@ def is_agent(vehicle_id: str, share: float, seed: int) -> bool:
 @lru_cache(maxsize=8)
 def route_set(routes_key: str, vehicle: str, geometry: str, coupled: bool) -> RouteSet:
     """The routes of an experiment (``routes_key``: its resolved ``[routes]``, network and
-    scenario as JSON), fitted for ``vehicle`` with ``geometry``."""
-    from fleet.vehicle import preset
+    scenario as JSON), fitted with ``geometry`` for each vehicle's preset: ``vehicle``
+    for random routes and for a demand's passenger cars, the vClass's own preset for its
+    buses, trucks and delivery vans (:data:`fleet.vehicle.VCLASS_PRESETS`). Other classes
+    are never agents: SUMO drives them (coupled) or they are skipped (independent)."""
+    from fleet.vehicle import preset_for_vclass
     from networks.routes import random_routes
     from networks.sumo import NetworkError, RoadNetwork
 
     spec = json.loads(routes_key)
     sumo = _scenario(spec)
     net_file = sumo.net_file if sumo else spec["network"]
-    turnarounds = spec.get("allow_turnarounds", False) or sumo is not None  # SUMO routes through them
+    # SUMO's router routes a demand's trips through turnarounds where the network has them.
+    from_sumo = sumo is not None or (coupled and "file" in spec)
+    turnarounds = spec.get("allow_turnarounds", False) or from_sumo
     net = RoadNetwork(net_file, allow_turnarounds=turnarounds)
-    car = preset(vehicle)
     tolerance = TRAFFIC_JUNCTION_TOLERANCE if coupled else None
     if "file" not in spec and sumo is None:
-        edge_routes = [tuple(r) for r in random_routes(net, spec["count"], spec["seed"])]
-        geometries, index, failed = _fit(net, edge_routes, car, geometry, tolerance)
+        edge_routes = [(tuple(r), vehicle) for r in random_routes(net, spec["count"], spec["seed"])]
+        geometries, index, failed = _fit(net, edge_routes, geometry, tolerance)
         if not geometries:
             raise NetworkError(f"{net_file}: none of the {len(edge_routes)} routes could be fitted")
-        return RouteSet(geometries, None, None, {}, [], str(net_file))
-    demands, vtypes, skipped = _read_demand(net, spec, sumo)
+        return RouteSet(geometries, None, None, {}, [], str(net_file), presets=[vehicle] * len(geometries))
+    demands, vtypes, skipped = _read_demand(net, spec, sumo, coupled)
     share, seed = float(spec.get("agent_share", 1.0)), int(spec.get("agent_seed", 0))
-    agents = [d for d in demands if is_agent(d.id, share, seed)]
-    geometries, index, failed = _fit(
-        net, list(dict.fromkeys(d.edges for d in agents)), car, geometry, tolerance
-    )
+    wants = {d.id: preset_for_vclass(d.vclass, vehicle) if is_agent(d.id, share, seed) else None
+             for d in demands}  # fmt: skip
+    keys = list(dict.fromkeys((d.edges, wants[d.id]) for d in demands if wants[d.id]))
+    geometries, index, failed = _fit(net, keys, geometry, tolerance)
     if failed and spec.get("on_error") == "fail":
-        edges, why = next(iter(failed.items()))
+        (edges, _), why = next(iter(failed.items()))
         raise NetworkError(f"route {' '.join(edges)} cannot be fitted: {why}")
-    route_of, kept = [], []
+    route_of, kept, sumo_driven = [], [], []
     for d in demands:
-        if is_agent(d.id, share, seed) and d.edges not in index:
+        key = (d.edges, wants[d.id])
+        if not coupled and wants[d.id] is None:  # no SUMO to drive it
+            skipped.append((d.id, f"vClass {d.vclass} has no vehicle preset; it is not an agent"))
+            continue
+        if wants[d.id] and key not in index:
             if not coupled:  # without SUMO a vehicle that cannot be fitted cannot drive
-                skipped.append((d.id, failed[d.edges]))
+                skipped.append((d.id, failed[key]))
                 continue
-            skipped.append((d.id, f"driven by SUMO, not an agent: {failed[d.edges]}"))
+            sumo_driven.append((d.id, failed[key]))
         kept.append(d)
-        route_of.append(index.get(d.edges, -1) if is_agent(d.id, share, seed) else -1)
-    if not coupled:
-        kept, route_of = [d for d, r in zip(kept, route_of) if r >= 0], [r for r in route_of if r >= 0]
+        route_of.append(index.get(key, -1) if wants[d.id] else -1)
     if not geometries:
-        raise NetworkError(f"{net_file}: none of the routes could be fitted ({len(skipped)} skipped)")
+        why = Counter(why for _, why in skipped + sumo_driven).most_common(1)
+        raise NetworkError(
+            f"{net_file}: none of the routes could be fitted ({len(skipped)} skipped, "
+            f"{len(sumo_driven)} left to SUMO{'; most: ' + why[0][0] if why else ''})"
+        )
     extra = (
         {"additional_files": [str(f) for f in sumo.additional_files], "begin": sumo.begin, "end": sumo.end}
         if sumo
         else {}
     )
-    return RouteSet(geometries, kept, np.asarray(route_of, np.int64), vtypes, skipped, str(net_file), **extra)
+    presets = [name for _, name in sorted(((i, name) for (_, name), i in index.items()))]
+    return RouteSet(geometries, kept, np.asarray(route_of, np.int64), vtypes, skipped, str(net_file),
+                    presets=presets, sumo_driven=sumo_driven, **extra)  # fmt: skip
 
 
 def _scenario(spec: dict):
@@ -146,37 +164,49 @@ def _scenario(spec: dict):
     return read_sumocfg(spec["scenario"]) if spec.get("scenario") else None
 
 
-def _read_demand(net, spec: dict, sumo):
-    """A route file's or scenario's vehicles; a scenario's trips routed by SUMO's own router."""
+def _read_demand(net, spec: dict, sumo, coupled: bool):
+    """A route file's or scenario's vehicles. With SUMO's traffic, trips are routed by
+    SUMO's own router for their vType and vClass (the vTypes of every file known), and
+    every vehicle class is kept for SUMO to drive; independent agents' trips take the
+    network's shortest route."""
     from networks.route_files import read_route_file
+    from networks.scenario import sumo_router
 
     on_error, seed = spec.get("on_error", "skip"), spec.get("seed", 0)
-    if sumo is None:
+    if sumo is None and not coupled:
         found = read_route_file(net, spec["file"], on_error, seed)
+        return found.demands, found.vtypes, list(found.skipped)
+    window = float(spec.get("max_time_s", np.inf))  # vehicles that depart within the run's window
+    if sumo is None:
+        additional, route_files, until, since = [], spec["file"], window, -np.inf
     else:
-        from networks.scenario import sumo_router
-
-        files = [*sumo.additional_files, *sumo.route_files]  # vTypes may come with the additional files
-        with sumo_router(sumo.net_file) as router:
-            found = read_route_file(net, files, on_error, seed, router=router, until=sumo.end)
+        additional, route_files, since = sumo.additional_files, sumo.route_files, sumo.begin
+        until = min(sumo.end, sumo.begin + window)
+    files = [*additional, *route_files]  # vTypes may come with the additional files
+    with sumo_router(net.path, additional, route_files) as router:
+        found = read_route_file(
+            net, files, on_error, seed, router=router, until=until, every_class=True, since=since
+        )
     return found.demands, found.vtypes, list(found.skipped)
 
 
-def _fit(net, edge_routes, car, geometry: str, junction_tol):
-    """Each distinct route fitted once: ``(geometries, index by edges, failures by edges)``."""
+def _fit(net, keys, geometry: str, junction_tol):
+    """Each distinct ``(edges, preset name)`` fitted once: ``(geometries, index by key,
+    failures by key)``."""
     from fleet.fleet import RouteGeometry
+    from fleet.vehicle import preset
     from networks.routes import build_route
     from networks.sumo import NetworkError
 
     geometries, index, failed = [], {}, {}
     options = {} if junction_tol is None else {"junction_tol": junction_tol}
-    for edges in edge_routes:
+    for edges, name in keys:
         try:
-            fitted = build_route(net, list(edges), car, geometry, **options)
+            fitted = build_route(net, list(edges), preset(name), geometry, **options)
         except NetworkError as exc:
-            failed[tuple(edges)] = str(exc).split(": ", 1)[-1]
+            failed[(tuple(edges), name)] = str(exc).split(": ", 1)[-1]
             continue
-        index[tuple(edges)] = len(geometries)
+        index[(tuple(edges), name)] = len(geometries)
         geometries.append(RouteGeometry.from_route(fitted))
     return geometries, index, failed
 
@@ -190,48 +220,72 @@ def point_limit(point: dict, car, name: str) -> float:
 
 
 def agent_params(point: dict, car, crowd, error_bound: float, coupled: bool):
-    """Every agent's :class:`AgentParams`: the vehicle preset's limits unless the point
-    sets them, the vType's speed limit, and the gains given (``Kpath``, ``Kheading``) or
-    designed from ``(Mp, ts)`` at the point's ``vmax`` (§3.3) and scheduled with speed.
+    """Every agent's :class:`AgentParams`: its vehicle preset's limits (the point's, for
+    agents of the experiment's own preset ``car``), its own speed limit, and the gains
+    given (``Kpath``, ``Kheading``) or designed from ``(Mp, ts)`` at the preset's ``vmax``
+    (§3.3) and scheduled with speed; agents of several presets get each preset's numbers.
 
     In SUMO's traffic an agent arrives at speed, as SUMO's vehicles do (their default
     ``arrivalSpeed`` is the current one); alone it stops at the route's end, as the
     thesis's profile does (§4.2)."""
     from fleet.agent import AgentParams
+    from fleet.vehicle import preset
 
+    names = np.asarray(crowd.presets, dtype=object)
+    n = crowd.route_of.size
+    groups = [(name, np.flatnonzero(names == name)) for name in dict.fromkeys(crowd.presets)]
+    if len(groups) == 1:
+        return _preset_params(point, preset(groups[0][0]), car, crowd, slice(None), n, error_bound, coupled)
+    parts = [(idx, _preset_params(point, preset(name), car, crowd, idx, idx.size, error_bound, coupled))
+             for name, idx in groups]  # fmt: skip
+    values = {}
+    for f in fields(AgentParams):
+        column = np.empty(n, dtype=getattr(parts[0][1], f.name).dtype)
+        for idx, part in parts:
+            column[idx] = getattr(part, f.name)
+        values[f.name] = column
+    return AgentParams(**values)
+
+
+def _preset_params(point, vehicle, car, crowd, idx, n, error_bound, coupled):
+    """The parameters of agents ``idx``, all of preset ``vehicle``: the point's limits
+    apply to the experiment's own preset ``car``, every other preset keeps its own."""
+    from fleet.agent import AgentParams
+
+    own = vehicle.name == car.name
     keys = ("lateral_margin", "steer_rate_margin", "speed_scale")
     values = dict(
-        vmax=crowd.vmax,
-        amaxlat=point.get("amaxlat"),  # None: the preset's
-        amaxlon=point.get("amaxlon"),
-        vehicle_preset=car,
+        vmax=crowd.vmax[idx],
+        amaxlat=point.get("amaxlat") if own else None,  # None: the preset's
+        amaxlon=point.get("amaxlon") if own else None,
+        vehicle_preset=vehicle,
         error_bound=error_bound,
-        v_end=crowd.vmax if coupled else 0.0,
-        **{k: float(point[k]) for k in keys if k in point},
+        v_end=crowd.vmax[idx] if coupled else 0.0,
+        **{k: float(point[k]) for k in keys if k in point and (own or k == "speed_scale")},
     )
-    n = crowd.route_of.size
     if "Kpath" in point:
         return AgentParams.broadcast(
             n, k_path=float(point["Kpath"]), k_heading=float(point.get("Kheading", 0.0)), **values
         )
-    design_speed = point_limit(point, car, "vmax")
+    design_speed = point_limit(point, vehicle, "vmax") if own else vehicle.vmax
     return AgentParams.designed(
         n, float(point["Mp"]), float(point["ts"]), design_speed=design_speed, **values
     )
 
 
-def sensors(point: dict, car, seed: int):
-    """``(SensorModel or None, localizer name)``: a localization grade, or the separate keys."""
+def sensors(point: dict, vehicle, seed: int):
+    """``(SensorModel or None, localizer name)``: a localization grade, or the separate keys,
+    on ``vehicle`` (a preset, or :func:`fleet.vehicle.stacked` presets, one per agent)."""
     from fleet.sensors import localization, on_vehicle
 
     if "localization" in point:
-        model = localization(point["localization"], car, seed)
+        model = localization(point["localization"], vehicle, seed)
         return model, (None if model is None else point.get("localizer", "default"))
     localizer = point.get("localizer", "default")
     if localizer == "truth":
         return None, None
     model = on_vehicle(
-        car,
+        vehicle,
         seed=seed,
         encoder_sigma=float(point.get("encoder_sigma", np.inf)),
         gps_sigma=float(point.get("gps_sigma", 1.0)),
@@ -242,8 +296,9 @@ def sensors(point: dict, car, seed: int):
 
 @dataclass
 class Agents:
-    """Each agent's route, departure [s], speed limit [m/s], body [m] and vehicle id; with
-    traffic, the background vehicles' demands too."""
+    """Each agent's route, departure [s], speed limit [m/s], body [m], vehicle id, preset
+    name and speed factor (SUMO's ``speedFactor``, written for its vehicle); with traffic,
+    the background vehicles' demands too."""
 
     route_of: np.ndarray
     depart: np.ndarray
@@ -252,42 +307,54 @@ class Agents:
     width: np.ndarray
     ids: list
     demands: list = field(default_factory=list)  # every SUMO vehicle, agents first
+    presets: list = field(default_factory=list)
+    speed_factor: np.ndarray | None = None
 
 
 def agents(exp: dict, point: dict, routes: RouteSet, seed: int, car) -> Agents:
     """A route file's or scenario's agents (departures, vTypes' ``maxSpeed``, ``length``,
-    ``width``), or ``agents`` agents on random routes departing ``depart_every_s`` apart."""
-    from networks.route_files import Demand
+    ``width``, and with traffic each one's ``speedFactor`` drawn as SUMO draws it), or
+    ``agents`` agents on random routes departing ``depart_every_s`` apart."""
+    from fleet.vehicle import preset
+    from networks.route_files import Demand, speed_factor
 
-    vmax = point_limit(point, car, "vmax")
     if routes.demands is None:
+        vmax = point_limit(point, car, "vmax")
         n = int(point["agents"])
         route_of = np.random.default_rng(seed).integers(0, len(routes.geometries), n)
         depart = np.arange(n) * float(exp["fleet"]["depart_every_s"])
         ids = [str(i) for i in range(n)]
         edges = [tuple(routes.geometries[r].edges) for r in route_of]
         demands = [Demand(i, float(t), AGENT_VTYPE, e) for i, t, e in zip(ids, depart, edges)]
-        return Agents(
-            route_of, depart, np.full(n, vmax), np.full(n, car.length), np.full(n, car.width), ids, demands
-        )
+        return Agents(route_of, depart, np.full(n, vmax), np.full(n, car.length), np.full(n, car.width),
+                      ids, demands, [car.name] * n, np.ones(n))  # fmt: skip
     chosen = np.flatnonzero(routes.route_of_demand >= 0)
     if exp["agents_given"]:
         chosen = chosen[: int(point["agents"])]
     picked = [routes.demands[i] for i in chosen]
+    route_of = routes.route_of_demand[chosen]
+    names = [routes.presets[r] for r in route_of]
+    cars = [preset(name) for name in names]
     vtype = [routes.vtypes.get(d.vtype, {}) for d in picked]
+    coupled = bool(exp["fleet"]["interactions"])
+    seed_of_draws = int(exp["seed"])
+    factor = np.array([speed_factor(d, v, seed_of_draws) if coupled else 1.0 for d, v in zip(picked, vtype)])
     cap = np.array([float(v.get("maxSpeed", np.inf)) for v in vtype])
+    top = np.array([point_limit(point, c, "vmax") if c.name == car.name else c.vmax for c in cars])
     depart = np.array([d.depart for d in picked])
-    if not exp["fleet"]["interactions"] and depart.size:
+    if not coupled and depart.size:
         depart -= depart.min()  # a scenario's clock (often hours past midnight) from its first departure
     background = [d for d, r in zip(routes.demands, routes.route_of_demand) if r < 0]
     return Agents(
-        routes.route_of_demand[chosen],
+        route_of,
         depart,
-        np.minimum(vmax, cap),
-        np.array([float(v.get("length", car.length)) for v in vtype]),
-        np.array([float(v.get("width", car.width)) for v in vtype]),
+        np.minimum(top * factor, cap),
+        np.array([float(v.get("length", c.length)) for v, c in zip(vtype, cars)]),
+        np.array([float(v.get("width", c.width)) for v, c in zip(vtype, cars)]),
         [d.id for d in picked],
         picked + background,
+        names,
+        factor,
     )
 
 
@@ -308,7 +375,7 @@ class PointFleet:
     fleet: object  # fleet.fleet.Fleet
     routes: RouteSet
     crowd: Agents
-    car: object  # the vehicle preset
+    car: object  # the experiment's vehicle preset
     localizer: str | None
     geometry: str
 
@@ -317,7 +384,7 @@ def build(exp: dict, point: dict, seed: int) -> PointFleet:
     """The fleet of one run point: its routes, agents, settings, controller and sensors."""
     from fleet.agent import Controller
     from fleet.fleet import Fleet
-    from fleet.vehicle import preset
+    from fleet.vehicle import preset, stacked
 
     car = preset(exp["fleet"]["vehicle"])
     geometry = point.get("geometry", exp["geometry"])
@@ -326,18 +393,22 @@ def build(exp: dict, point: dict, seed: int) -> PointFleet:
     crowd = agents(exp, point, routes, seed, car)
     params = agent_params(point, car, crowd, exp["error_bound_m"], coupled)
     controller = Controller(dt=exp["dt"], planner=point.get("planner", "time-optimal"))
-    model, localizer = sensors(point, car, seed)
+    kinds = set(crowd.presets)
+    vehicle = car if kinds <= {car.name} else stacked([preset(name) for name in crowd.presets])
+    model, localizer = sensors(point, vehicle, seed)
     fleet = Fleet(routes.geometries, crowd.route_of, params, controller, depart=crowd.depart,
                   sensors=model, localizer=localizer)  # fmt: skip
     return PointFleet(fleet, routes, crowd, car, localizer, geometry)
 
 
-def run_in_traffic(exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None):
+def run_in_traffic(
+    exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None, journal=None
+):
     """A coupled run of a built fleet (:func:`traffic_for`, then the run); ``work`` holds
     the route file written for SUMO. Each agent starts where SUMO inserts its vehicle
     (``departPos`` ``base``: the rear bumper at the route's start, :func:`start_state`)."""
     fleet = built.fleet
-    fleet.traffic, work = traffic_for(exp, point, built, seed, outputs, work)
+    fleet.traffic, work = traffic_for(exp, point, built, seed, outputs, work, journal)
     return fleet.run(exp["max_time_s"], state=start_state(built)), work
 
 
@@ -345,12 +416,16 @@ def start_state(built: PointFleet):
     """A coupled fleet's first state: each agent with its rear bumper at its route's start."""
     from fleet.vehicle import rear_overhang
 
-    return built.fleet.initial_state(station=rear_overhang(built.crowd.length, built.car.wheelbase))
+    wheelbase = built.fleet.params.wheelbase
+    return built.fleet.initial_state(station=rear_overhang(built.crowd.length, wheelbase))
 
 
-def traffic_for(exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None):
+def traffic_for(
+    exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None, journal=None
+):
     """The SUMO side of a coupled run: the route file written for SUMO (every vehicle with
-    its route; agents on the lane their path starts on) and the :class:`SumoTraffic`."""
+    its route; agents on the lane their path starts on, with their speed factor) and the
+    :class:`SumoTraffic`."""
     from fleet.traffic import SumoRun, SumoTraffic
     from fleet.vehicle import front_reach
     from networks.scenario import vtype_ids, write_route_file
@@ -362,9 +437,10 @@ def traffic_for(exp: dict, point: dict, built: PointFleet, seed: int, outputs: d
             car, point_limit(point, car, "vmax"), point_limit(point, car, "amaxlon")
         )
     lanes = {vid: built.fleet.start_lane(int(r)) for vid, r in zip(crowd.ids, crowd.route_of)}
+    factors = {} if routes.demands is None else dict(zip(crowd.ids, crowd.speed_factor.tolist()))
     work = Path(tempfile.mkdtemp(prefix="pathfleet-sumo-")) if work is None else Path(work)
     defined = vtype_ids(routes.additional_files)
-    route_file = write_route_file(work / "vehicles.rou.xml", crowd.demands, vtypes, lanes, defined)
+    route_file = write_route_file(work / "vehicles.rou.xml", crowd.demands, vtypes, lanes, defined, factors)
     run = SumoRun(
         Path(routes.net_file),
         route_file,
@@ -375,6 +451,6 @@ def traffic_for(exp: dict, point: dict, built: PointFleet, seed: int, outputs: d
         seed=seed % 2**31,
         tripinfo_file=outputs.get("tripinfo"),
     )
-    front = front_reach(crowd.length, car.wheelbase)
-    traffic = SumoTraffic(run, crowd.ids, front, crowd.length, crowd.width, outputs.get("fcd"))
+    front = front_reach(crowd.length, built.fleet.params.wheelbase)
+    traffic = SumoTraffic(run, crowd.ids, front, crowd.length, crowd.width, outputs.get("fcd"), journal)
     return traffic, work

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
 import platform
 import signal
@@ -25,7 +26,6 @@ import tempfile
 import time
 import traceback
 from collections import Counter
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from contextlib import contextmanager
 from importlib import metadata
 from pathlib import Path
@@ -100,24 +100,33 @@ def _version(pkg):
 # ----------------------------------------------------------------------------- one run
 
 
-def run_point(exp: dict, point: dict):
-    """One fleet run: ``(run id, DataFrame)``, one row per agent, the settings as columns."""
+def run_point(exp: dict, point: dict, journal=None):
+    """One fleet run: ``(run id, DataFrame)``, one row per agent, the settings as columns
+    (``agents``: the run's own count of agents). ``journal`` (a
+    :class:`fleet.traffic.Journal`) hears where the run is."""
     import pandas as pd
 
     from experiments import fleets
+    from fleet.traffic import Journal
 
+    journal = Journal() if journal is None else journal
     rid = run_id(point, exp["identity"])
     seed = run_seed(exp["seed"], rid)
+    journal.phase("fitting routes")
     built = fleets.build(exp, point, seed)
     start = time.perf_counter()
+    journal.phase("running")
     if exp["fleet"]["interactions"]:
-        result = _run_coupled(exp, point, built, seed, rid)
+        result = _run_coupled(exp, point, built, seed, rid, journal)
     else:
         result = built.fleet.run(exp["max_time_s"])
     df = pd.DataFrame(result.columns)
     df["vehicle_id"] = built.crowd.ids
     for key, value in sorted(point.items()):
         df[key] = value
+    df["agents"] = len(df)  # the point's ``agents`` is a cap; a demand may have fewer
+    df["sumo_driven"] = len(built.routes.sumo_driven)
+    df["warning"] = run_warning(df)
     params = built.fleet.params
     df["Kpath"], df["Kheading"] = params.k_path, params.k_heading
     df["planner"], df["localizer"] = point.get("planner", "time-optimal"), built.localizer or "truth"
@@ -130,7 +139,18 @@ def run_point(exp: dict, point: dict):
     return rid, df
 
 
-def _run_coupled(exp, point, built, seed, rid):
+def run_warning(df) -> str:
+    """A run's warning, or ``""``: no agent departed, or none arrived."""
+    if not len(df):
+        return "no agents"
+    if not df["depart_s"].notna().any():
+        return "no agent departed in max_time_s; raise max_time_s"
+    if not df["completed"].any():
+        return "no agent arrived in max_time_s; raise max_time_s"
+    return ""
+
+
+def _run_coupled(exp, point, built, seed, rid, journal):
     """A run in SUMO's traffic; its outputs (FCD, tripinfo) go beside the run's parquet."""
     import shutil
 
@@ -146,7 +166,11 @@ def _run_coupled(exp, point, built, seed, rid):
         runs.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="pathfleet-sumo-"))
     try:
-        result, _ = fleets.run_in_traffic(exp, point, built, seed, outputs, work)
+        result, _ = fleets.run_in_traffic(exp, point, built, seed, outputs, work, journal)
+    except BaseException:
+        for tmp in outputs.values():  # no partial output stays behind
+            tmp.unlink(missing_ok=True)
+        raise
     finally:
         shutil.rmtree(work, ignore_errors=True)
     for tmp in outputs.values():  # complete files only, as the parquet
@@ -154,7 +178,7 @@ def _run_coupled(exp, point, built, seed, rid):
     return result
 
 
-def _reason(exc: BaseException) -> str:
+def failure_reason(exc: BaseException) -> str:
     """A failure's reason in one line: its kind and its message's first line."""
     text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
     return f"{type(exc).__name__}: {text}"[:200]
@@ -165,13 +189,7 @@ def _guarded(exp: dict, point: dict):
     try:
         return run_point(exp, point)
     except Exception as exc:  # one failed run must not lose the others
-        return run_id(point, exp["identity"]), (_reason(exc), traceback.format_exc())
-
-
-def _worker_init():
-    # Workers leave interrupts to the sweep, which stops them.
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        return run_id(point, exp["identity"]), (failure_reason(exc), traceback.format_exc())
 
 
 # ----------------------------------------------------------------------------- the folder
@@ -185,17 +203,23 @@ def _write_run(out: Path, rid: str, df) -> None:
     os.replace(tmp, runs / f"{rid}.parquet")  # atomic: a file that exists is complete
 
 
-def _write_error(out: Path, rid: str, point: dict, reason: str, trace: str) -> None:
+def _write_error(out: Path, rid: str, point: dict, reason: str, details) -> None:
+    """``<id>.error.json``: the reason, and a Python traceback (``details`` as text) or a
+    dead process's record (a dict: the signal, its journal of SUMO's time, the step and
+    the last SUMO calls, and its native stack)."""
     runs = out / RUNS
     runs.mkdir(parents=True, exist_ok=True)
-    (runs / f"{rid}.error.json").write_text(
-        json.dumps({"run_id": rid, "point": point, "reason": reason, "error": trace}, indent=2)
-    )
+    record = {"run_id": rid, "point": point, "reason": reason}
+    record.update(details if isinstance(details, dict) else {"error": details})
+    tmp = runs / f".{rid}.error.json.tmp"
+    tmp.write_text(json.dumps(record, indent=2, default=str))
+    os.replace(tmp, runs / f"{rid}.error.json")
+    _clean_partial(out, rid)
 
 
-def _clean_partial(out: Path) -> None:
-    """Remove temporary files a killed sweep left behind."""
-    for tmp in (out / RUNS).glob(".*.tmp") if (out / RUNS).is_dir() else ():
+def _clean_partial(out: Path, rid: str = "") -> None:
+    """Remove the hidden partial files (``.<id>.*``) a killed run or sweep left behind."""
+    for tmp in (out / RUNS).glob(f".{rid}*") if (out / RUNS).is_dir() else ():
         tmp.unlink(missing_ok=True)
 
 
@@ -215,7 +239,7 @@ def _git_revision():
         return None
 
 
-def manifest(exp: Experiment, points: list[dict], ident: dict, skipped) -> dict:
+def manifest(exp: Experiment, points: list[dict], ident: dict, skipped, sumo_driven=()) -> dict:
     return {
         "experiment": str(exp.file),
         "identity": ident,
@@ -227,6 +251,7 @@ def manifest(exp: Experiment, points: list[dict], ident: dict, skipped) -> dict:
             for p in points
         ],
         "skipped": [{"vehicle": vid, "reason": why} for vid, why in skipped],
+        "sumo_driven": [{"vehicle": vid, "reason": why} for vid, why in sumo_driven],
         "packages": {
             p: _version(p)
             for p in ("pathfleet", "numpy", "pandas", "pyarrow", "sumolib", "filterpy", "dask", "distributed")
@@ -248,7 +273,9 @@ def _differences(old: dict, new: dict, prefix: str = "") -> list[str]:
     return keys
 
 
-def claim_folder(out: Path, exp: Experiment, points, ident: dict, skipped, force_new: bool) -> None:
+def claim_folder(
+    out: Path, exp: Experiment, points, ident: dict, skipped, force_new: bool, sumo_driven=()
+) -> None:
     """Write the manifest of a new folder; check an existing one holds this experiment.
 
     A folder whose manifest describes another experiment is refused (a
@@ -256,7 +283,7 @@ def claim_folder(out: Path, exp: Experiment, points, ident: dict, skipped, force
     to ``replaced-<time>/`` first: nothing is overwritten or lost.
     """
     path = out / "manifest.json"
-    fresh = manifest(exp, points, ident, skipped)
+    fresh = manifest(exp, points, ident, skipped, sumo_driven)
     if path.exists():
         try:
             old = json.loads(path.read_text())
@@ -314,12 +341,23 @@ def run_experiment(
     progress: bool = True,
     force_new: bool = False,
     say=print,
+    retry_failed: bool = False,
+    watchdog_s: float | None = None,
 ) -> dict:
-    """Run every point not yet done; returns ``{"done", "skipped", "failed", "reasons",
-    "trips_skipped"}`` (``reasons``: failures counted by reason). Raises
-    :class:`Interrupted` on SIGINT or SIGTERM, after the completed runs are saved."""
-    sweep = Sweep.open(exp, out, exp.points(), force_new, say)
-    return sweep.run(exp.points(), workers, scheduler, dask_local, progress)
+    """Run every point not yet done (nor failed, unless ``retry_failed``); returns
+    ``{"done", "skipped", "failed", "failed_before", "reasons", "trips_skipped",
+    "warnings"}`` (``reasons``: failures counted by reason). Raises :class:`Interrupted`
+    on SIGINT or SIGTERM, after the completed runs are saved."""
+    points = exp.points()
+    sweep = Sweep.open(exp, out, points, force_new, say)
+    return sweep.run(points, workers, scheduler, dask_local, progress, retry_failed, watchdog_s)
+
+
+def skip_summary(skipped) -> str:
+    """Skipped vehicles counted by reason, the commonest first."""
+    counts = Counter(why for _, why in skipped)
+    shown = "; ".join(f"{n}x {why}" for why, n in counts.most_common(3))
+    return shown + ("; ..." if len(counts) > 3 else "")
 
 
 class Sweep:
@@ -332,60 +370,107 @@ class Sweep:
     @classmethod
     def open(cls, exp: Experiment, out, points: list[dict], force_new: bool = False, say=print, extra=None):
         """Fit the routes, claim ``out`` for the experiment (``extra``: more identity, such as
-        a tune's bound) and report the trips skipped."""
+        a tune's bound) and report the trips skipped and the vehicles left to SUMO."""
         out, ident = Path(out), {**identity(exp), **(extra or {})}
-        skipped = []
+        skipped, sumo_driven = [], []
         if exp.kind == "fleet":
             from experiments.fleets import route_set, routes_key
 
             key = routes_key(exp_as_dict(exp, ident, out))
-            skipped = route_set(
-                key, exp.fleet["vehicle"], exp.geometry, bool(exp.fleet["interactions"])
-            ).skipped
-        claim_folder(out, exp, points, ident, skipped, force_new)
+            routes = route_set(key, exp.fleet["vehicle"], exp.geometry, bool(exp.fleet["interactions"]))
+            skipped, sumo_driven = routes.skipped, routes.sumo_driven
+        claim_folder(out, exp, points, ident, skipped, force_new, sumo_driven)
         _clean_partial(out)
         if skipped:
-            names = ", ".join(vid for vid, _ in skipped[:5]) + (" ..." if len(skipped) > 5 else "")
-            say(f"{exp.name}: {len(skipped)} trips skipped, as SUMO would ({names}); see manifest.json")
+            say(f"{exp.name}: {len(skipped)} vehicles skipped ({skip_summary(skipped)}); see manifest.json")
+        if sumo_driven:
+            say(f"{exp.name}: {len(sumo_driven)} vehicles driven by SUMO, not agents "
+                f"({skip_summary(sumo_driven)}); see manifest.json")  # fmt: skip
         return cls(exp, out, ident, skipped, say)
 
     def run_id(self, point: dict) -> str:
         return run_id(point, self.ident)
 
-    def done_ids(self) -> set[str]:
+    def _ids(self, suffix: str) -> set[str]:
         runs = self.out / RUNS
-        return {p.stem for p in runs.glob("*.parquet")} if runs.is_dir() else set()
+        return {p.name.removesuffix(suffix) for p in runs.glob(f"*{suffix}")} if runs.is_dir() else set()
 
-    def run(self, points, workers=1, scheduler=None, dask_local=None, progress=True) -> dict:
-        """Run the points not yet done, each into its own parquet file."""
-        done_ids = self.done_ids()
-        todo = [p for p in points if self.run_id(p) not in done_ids]
-        counts = {"done": 0, "skipped": len(points) - len(todo), "failed": 0, "reasons": Counter()}
+    def done_ids(self) -> set[str]:
+        return self._ids(".parquet")
+
+    def failed_ids(self) -> set[str]:
+        return self._ids(".error.json")
+
+    def run(self, points, workers=1, scheduler=None, dask_local=None, progress=True, retry_failed=False,
+            watchdog_s=None, started=None) -> dict:  # fmt: skip
+        """Run the points not yet done, each into its own parquet file. A point that
+        failed before is reported as failed again, not rerun, unless ``retry_failed``.
+        ``started(job)`` hears each run's :class:`experiments.isolation.Job` as it starts."""
+        done_ids, failed_ids = self.done_ids(), set() if retry_failed else self.failed_ids()
+        todo = [p for p in points if self.run_id(p) not in done_ids | failed_ids]
+        failed_before = [p for p in points if self.run_id(p) in failed_ids - done_ids]
+        counts = {"done": 0, "skipped": len(points) - len(todo) - len(failed_before), "failed": 0}
+        counts.update(failed_before=len(failed_before), reasons=Counter(), warnings=Counter())
         counts["trips_skipped"] = len(self.skipped)
+        for point in failed_before:
+            rid = self.run_id(point)
+            reason = _error_reason(self.out / RUNS / f"{rid}.error.json")
+            counts["failed"] += 1
+            counts["reasons"][reason] += 1
+            self.say(f"run {rid} failed before ({reason}); --retry-failed runs it again")
         bar = _progress(len(todo), progress, self.exp.name)
+        write = bar.write if hasattr(bar, "write") else self.say
 
         def settle(rid, outcome, point):
             if isinstance(outcome, tuple):
-                reason, trace = outcome
-                _write_error(self.out, rid, point, reason, trace)
+                reason, details = outcome
+                _write_error(self.out, rid, point, reason, details)
                 counts["failed"] += 1
                 counts["reasons"][reason] += 1
-                (bar.write if hasattr(bar, "write") else self.say)(f"run {rid} failed: {reason}")
+                write(f"run {rid} failed: {reason}")
             else:
                 _write_run(self.out, rid, outcome)
                 (self.out / RUNS / f"{rid}.error.json").unlink(missing_ok=True)
                 counts["done"] += 1
+                warning = outcome["warning"].iloc[0] if "warning" in outcome and len(outcome) else ""
+                if warning:
+                    counts["warnings"][warning] += 1
+                    write(f"run {rid}: warning: {warning}")
             bar.update(1)
 
         try:
             with _signals_raise_interrupted():
-                _execute(self.exp_dict, todo, settle, workers, scheduler, dask_local)
+                _execute(self, todo, settle, workers, scheduler, dask_local, started, bar, watchdog_s)
         except (Interrupted, KeyboardInterrupt) as exc:
             _clean_partial(self.out)
             raise exc if isinstance(exc, Interrupted) else Interrupted(signal.SIGINT) from None
         finally:
             bar.close()
         return counts
+
+
+def _error_reason(file: Path) -> str:
+    try:
+        return json.loads(file.read_text())["reason"]
+    except (OSError, ValueError, KeyError):
+        return "unreadable error record"
+
+
+def _show_running(bar, jobs) -> None:
+    """The progress bar's note: each running run's phase, or SUMO's time in its window and
+    the vehicles on the road."""
+    notes = []
+    for job in jobs:
+        j = job.journal()
+        begin, end = j["window_s"]
+        if j["sumo_time_s"] is None or not math.isfinite(begin):
+            notes.append(f"{job.rid[:6]} {j['phase'] or 'starting'}")
+        else:
+            window = f"/{end - begin:.0f}" if math.isfinite(end) else ""
+            clock = f"{j['sumo_time_s'] - begin:.0f}{window} s"
+            notes.append(f"{job.rid[:6]} {clock}, {j['vehicles_on_road']} on road")
+    if hasattr(bar, "set_postfix_str"):
+        bar.set_postfix_str("; ".join(notes), refresh=True)
 
 
 @contextmanager
@@ -408,26 +493,15 @@ def _signals_raise_interrupted():
             signal.signal(sig, handler)
 
 
-def _execute(exp_dict, todo, settle, workers, scheduler, dask_local) -> None:
+def _execute(sweep, todo, settle, workers, scheduler, dask_local, started, bar, watchdog_s) -> None:
+    """Local runs each in a process of their own (:mod:`experiments.isolation`), or Dask's."""
     if scheduler or dask_local:
-        _execute_dask(exp_dict, todo, settle, scheduler, dask_local)
-    elif workers > 1:
-        pool = ProcessPoolExecutor(max_workers=workers, initializer=_worker_init)
-        try:
-            futures = {pool.submit(_guarded, exp_dict, p): p for p in todo}
-            for fut in as_completed(futures):
-                rid, outcome = fut.result()
-                settle(rid, outcome, futures[fut])
-        except BaseException:
-            for process in list(getattr(pool, "_processes", {}).values()):
-                process.terminate()  # running points are lost, completed ones are saved
-            pool.shutdown(wait=False, cancel_futures=True)
-            raise
-        pool.shutdown()
-    else:
-        for p in todo:
-            rid, outcome = _guarded(exp_dict, p)
-            settle(rid, outcome, p)
+        _execute_dask(sweep.exp_dict, todo, settle, scheduler, dask_local)
+        return
+    from experiments.isolation import WATCHDOG_S, Isolated
+
+    pool = Isolated(sweep.exp_dict, workers, WATCHDOG_S if watchdog_s is None else watchdog_s)
+    pool.run(todo, sweep.run_id, settle, started, lambda jobs: _show_running(bar, jobs))
 
 
 def _execute_dask(exp_dict, todo, settle, scheduler, dask_local) -> None:
@@ -439,8 +513,13 @@ def _execute_dask(exp_dict, todo, settle, scheduler, dask_local) -> None:
     try:
         futures = {client.submit(_guarded, exp_dict, p, pure=False): p for p in todo}
         for fut in dask_completed(futures):
-            rid, outcome = fut.result()
-            settle(rid, outcome, futures[fut])
+            point = futures[fut]
+            try:
+                rid, outcome = fut.result()
+            except Exception as exc:  # the worker died (a native crash): that run fails alone
+                rid = run_id(point, exp_dict["identity"])
+                outcome = (failure_reason(exc), traceback.format_exc())
+            settle(rid, outcome, point)
     finally:
         client.close()
         if cluster:

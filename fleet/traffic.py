@@ -35,7 +35,9 @@ libsumo holds one simulation per process: parallel runs use processes.
 
 from __future__ import annotations
 
+import json
 import math
+from collections import Counter, deque
 from dataclasses import dataclass, field, replace
 from pathlib import Path as FsPath
 
@@ -105,6 +107,31 @@ def first_line(exc: BaseException) -> str:
     return text[0] if text else type(exc).__name__
 
 
+class Journal:
+    """What a run reports as it goes: its phase, SUMO's time against the window, the
+    vehicles on the road, the steps made and the last SUMO calls (each stamped with SUMO's
+    time), for the progress display and a crash's record. This one keeps them in memory;
+    the sweep's runner mirrors them where they outlive a crashed process."""
+
+    def __init__(self, keep: int = 24):
+        self.calls: deque[str] = deque(maxlen=keep)
+        self.current_phase = ""
+        self.time, self.begin, self.end = math.nan, math.nan, math.nan
+        self.vehicles = self.steps = 0
+
+    def phase(self, name: str) -> None:
+        self.current_phase = name
+
+    def window(self, begin: float, end: float) -> None:
+        self.begin, self.end = begin, end
+
+    def step(self, sumo_time: float, vehicles: int) -> None:
+        self.time, self.vehicles, self.steps = sumo_time, vehicles, self.steps + 1
+
+    def call(self, text: str) -> None:
+        self.calls.append(f"t={self.time:.2f} {text}")
+
+
 #: The distance feedback's time constant [s]: a gap between vehicle and agent closes in about this.
 SYNC_TIME = 1.0
 #: A vehicle this far [m] from its agent along the route is put back at the agent.
@@ -127,8 +154,9 @@ class SumoTraffic:
         length, width: each agent's body [m].
     """
 
-    def __init__(self, run: SumoRun, agent_ids, front_offset, length, width, fcd_file=None):
+    def __init__(self, run: SumoRun, agent_ids, front_offset, length, width, fcd_file=None, journal=None):
         self.run = run
+        self.journal = Journal() if journal is None else journal
         self.fcd_file, self.fcd = fcd_file, None
         self.agent_ids = list(agent_ids)
         self._id_array = np.array(self.agent_ids, dtype=object)  # for gathering by index
@@ -149,6 +177,7 @@ class SumoTraffic:
         self.lost = np.zeros(n, bool)  # SUMO removed the agent's vehicle before it arrived
         self.gone = np.zeros(n, bool)  # the agent's vehicle has left SUMO (arrived or removed)
         self.resyncs = 0
+        self.resyncs_refused: Counter = Counter()  # resyncs the guard did not make, by reason
         self.vehicle_steps = 0  # vehicles in SUMO, summed over steps
         self.teleports = 0
         self.sumo_collisions = 0
@@ -160,7 +189,11 @@ class SumoTraffic:
     # -- lifecycle ----------------------------------------------------------------------
 
     def __enter__(self):
+        self.journal.phase("starting SUMO")
         self.sumo = start_with(self.run, [])
+        self.errors = self.sumo.TraCIException
+        self.journal.window(self.run.begin, self.run.end)
+        self.journal.phase("running")
         if self.fcd_file is not None:
             from fleet.fcd import FcdStream
 
@@ -195,31 +228,62 @@ class SumoTraffic:
         for i, v in zip(np.asarray(idx).tolist(), ask.tolist()):
             try:
                 set_speed(self.agent_ids[i], v)
-            except Exception:  # SUMO no longer has the vehicle
+            except self.errors:  # SUMO no longer has the vehicle
                 self.lost[i] = self.gone[i] = True
+        self.journal.call(f"vehicle.setSpeed x {len(ask)}")
         return np.asarray(idx)[far]
 
     def resync(self, fleet, state, idx) -> None:
-        """Put agents ``idx``'s vehicles, far from their agents, back at them (a stall)."""
+        """Put agents ``idx``'s vehicles, far from their agents, back at them (a stall),
+        where :meth:`resync_refusal` finds it safe; a refused move is counted by reason."""
         if not len(idx):
             return
         lanes, pos = front_lanes(fleet, state, idx, self.front_offset[idx])
         for i, lane, p in zip(idx.tolist(), lanes, pos.tolist()):
+            vid = self.agent_ids[i]
             try:
-                self.sumo.vehicle.moveTo(
-                    self.agent_ids[i], lane, min(max(p, 0.0), self.sumo.lane.getLength(lane))
-                )
-                self.resyncs += 1
-                self.odometer_zero[i] = np.nan  # a move restarts SUMO's distance: zero it again
-            except Exception:
-                pass
+                refused = self.resync_refusal(i, lane, p)
+                if refused is None:
+                    self.journal.call(f"vehicle.moveTo({vid!r}, {lane!r}, {p:.2f})")
+                    self.sumo.vehicle.moveTo(vid, lane, p)
+                    self.resyncs += 1
+                    self.odometer_zero[i] = np.nan  # a move restarts SUMO's distance: zero it again
+            except self.errors as exc:
+                refused = f"SUMO refused: {first_line(exc)}"[:60]
+            if refused is not None:
+                self.resyncs_refused[refused] += 1
+
+    def resync_refusal(self, i: int, lane: str, pos: float) -> str | None:
+        """Why agent ``i``'s vehicle must not be moved to ``pos`` [m] on ``lane``, or ``None``.
+
+        The guard against a SUMO 1.28 crash: a ``moveTo`` of a vehicle in a continuous
+        lane change (``--lanechange.duration`` > 0) to a position clamped to its lane's end
+        lands it on the junction's internal lane mid-manoeuvre, and a second such move, then
+        a sideways step, segfaults SUMO. So a vehicle is never moved while it changes lanes
+        (SUMO reports it off its lane's centre) or while it is on a junction's internal lane,
+        never to a position off the lane, and never into a gap SUMO's own insertion would
+        refuse (a vehicle on the lane within a car length and its gap)."""
+        vehicle = self.sumo.vehicle
+        vid = self.agent_ids[i]
+        if self.maneuver[i] >= 0 or abs(vehicle.getLateralLanePosition(vid)) > MANEUVER_STARTED:
+            return "in a lane change"
+        if vehicle.getLaneID(vid).startswith(":") or lane.startswith(":"):
+            return "on a junction"
+        if not 0.0 <= pos <= self.sumo.lane.getLength(lane):
+            return "off the lane"
+        gap = self.length[i] + vehicle.getMinGap(vid)
+        for other in self.sumo.lane.getLastStepVehicleIDs(lane):
+            if other != vid and abs(vehicle.getLanePosition(other) - pos) < gap + vehicle.getLength(other):
+                return "no gap"
+        return None
 
     def advance(self) -> StepEvents:
         """One SUMO step, and what it reported (stage 2)."""
         s = self.sumo
+        self.journal.call("simulationStep()")
         try:
             s.simulationStep()
-        except Exception as exc:
+        except (s.TraCIException, s.FatalTraCIError) as exc:
             when = f"t = {s.simulation.getTime():g} s"
             raise TrafficError(f"SUMO failed at {when}: {first_line(exc)}") from None
         sim = s.simulation.getSubscriptionResults()
@@ -237,6 +301,7 @@ class SumoTraffic:
             i = self.index.get(vid)
             if i is not None and speed in values:
                 self.speed[i], self.distance[i] = values[speed], values[dist]
+        self.journal.step(s.simulation.getTime(), len(self.reported))
         return StepEvents(s.simulation.getTime(), departed, arrived, self.speed.copy())
 
     def _departures(self, ids) -> np.ndarray:
@@ -270,7 +335,8 @@ class SumoTraffic:
                 s.vehicle.setSpeed(vid, -1)  # SUMO's car following again
                 s.vehicle.setLaneChangeMode(vid, SUMO_LANE_CHANGE_MODE)
                 s.vehicle.subscribe(vid, [s.VAR_POSITION, s.VAR_ANGLE, s.VAR_SPEED])
-            except Exception:  # SUMO no longer has the vehicle
+                self.journal.call(f"handed {vid!r} back to SUMO (teleported)")
+            except self.errors:  # SUMO no longer has the vehicle
                 self.background.pop(vid, None)
 
     def _arrivals(self, ids) -> np.ndarray:
@@ -300,8 +366,8 @@ class SumoTraffic:
                     self.sumo.vehicle.getLaneIndex(vid),
                     self.sumo.vehicle.getLateralLanePosition(vid),
                 )
-            except Exception:
-                pass
+            except self.errors:  # SUMO no longer has the vehicle: lane -1
+                continue
         return lane, lateral
 
     def request_lane(self, i: int, lane_index: int, stretch: int, lane_now: int) -> None:
@@ -309,11 +375,12 @@ class SumoTraffic:
         gaps allow (SUMO's own check), for the lane change of its path's ``stretch``."""
         self.maneuver[i] = stretch
         self.change_side[i] = 1.0 if lane_index > lane_now else -1.0  # SUMO's left: +
+        self.journal.call(f"vehicle.changeLane({self.agent_ids[i]!r}, {lane_index}, 1e6)")
         try:
             self.sumo.vehicle.setMaxSpeedLat(self.agent_ids[i], MIN_SPEED_LAT)
             self.sumo.vehicle.changeLane(self.agent_ids[i], lane_index, 1e6)
-        except Exception:  # SUMO no longer has the vehicle
-            pass
+        except self.errors:  # SUMO no longer has the vehicle; its arrival ends the agent
+            self.maneuver[i] = -1
 
     def front_poses(self, idx):
         """SUMO's front bumpers ``(x, y)`` [m] and headings [rad] of agents ``idx``'s
@@ -323,7 +390,7 @@ class SumoTraffic:
             try:
                 x, y = self.sumo.vehicle.getPosition(self.agent_ids[i])
                 out[:, n] = x, y, math.radians(90.0 - self.sumo.vehicle.getAngle(self.agent_ids[i]))
-            except Exception:  # SUMO no longer has the vehicle
+            except self.errors:  # SUMO no longer has the vehicle
                 out[:, n] = np.nan
         return out
 
@@ -332,17 +399,20 @@ class SumoTraffic:
         for i, v in zip(np.asarray(idx).tolist(), np.asarray(speed).tolist()):
             try:
                 self.sumo.vehicle.setMaxSpeedLat(self.agent_ids[i], v)
-            except Exception:
-                pass
+            except self.errors:  # SUMO no longer has the vehicle; its arrival ends the agent
+                self.maneuver[i] = -1
+        if len(idx):
+            self.journal.call(f"vehicle.setMaxSpeedLat x {len(idx)}")
 
     def remove(self, idx) -> None:
         """Take agents' vehicles out of SUMO, as arrived (pathfleet's end came first)."""
         for i in np.asarray(idx).tolist():
+            self.journal.call(f"vehicle.remove({self.agent_ids[i]!r})")
             try:
                 self.sumo.vehicle.unsubscribe(self.agent_ids[i])
                 self.sumo.vehicle.remove(self.agent_ids[i], self.sumo.REMOVE_ARRIVED)
-            except Exception:  # already gone
-                pass
+            except self.errors:  # already gone
+                self.journal.call(f"{self.agent_ids[i]!r} was gone already")
             self.gone[i] = True
             self.speed[i] = np.inf
 
@@ -439,6 +509,8 @@ def run_coupled(fleet, state, steps: int, recorder):
         "teleports": traffic.teleports,
         "sumo_collisions": traffic.sumo_collisions,
         "resyncs": traffic.resyncs,
+        "resyncs_refused": int(sum(traffic.resyncs_refused.values())),
+        "resyncs_refused_by_reason": json.dumps(dict(traffic.resyncs_refused.most_common())),
         "vehicle_steps": traffic.vehicle_steps,
     }
     return state, totals
@@ -585,6 +657,6 @@ def start_with(run: SumoRun, extra: list[str]):
 
     try:
         libsumo.start(run.arguments() + extra)
-    except Exception as exc:  # libsumo raises its own kinds; the text is SUMO's
+    except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:  # the text is SUMO's
         raise TrafficError(f"{run.route_file}: SUMO refused the scenario: {first_line(exc)}") from None
     return libsumo

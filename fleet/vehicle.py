@@ -109,7 +109,95 @@ PRESETS = {
         # 5 % (0.077 against 0.089 m, RTK, 1,000 routes of curvy) for 0.45 % more time.
         lateral_margin=0.10,
     ),
+    # The heavier road vehicles SUMO's scenarios bring. Body (length, width) and amaxlon are
+    # SUMO 1.28's defaults for the vClass (its vType defaults: bus 12 x 2.5 m, accel 1.2;
+    # truck 7.1 x 2.4 m, 1.3; delivery 6.5 x 2.16 m, 2.6), so that an agent is the body SUMO
+    # gives its vehicle; wheelbase and steering from makers' data sheets: a 12 m city bus
+    # (Mercedes-Benz Citaro: 5.845 m wheelbase, 21.2 m kerb-to-kerb turning circle, about 37
+    # degrees at the inner wheel), a 7.5 t rigid truck (MAN TGL, 3.6-4.5 m, about 35 degrees)
+    # and a long-wheelbase van (Mercedes-Benz Sprinter 3.665 m, 13.6 m circle, about 37
+    # degrees). Steering rates are slower than the car's (heavier power steering). amaxlat:
+    # 1.5 m/s^2 for a bus with standing passengers, 2.0 for a truck, 2.5 for a van.
+    "bus": VehiclePreset(
+        name="bus",
+        mass=15000.0,
+        wheelbase=5.845,
+        track=2.1,
+        wheel_diameter=0.96,
+        max_steer=np.deg2rad(37.0),
+        max_steer_rate=0.3,
+        length=12.0,
+        width=2.5,
+        encoder_slots=48,
+        vmax=13.9,
+        amaxlat=1.5,
+        amaxlon=1.2,
+        lateral_margin=0.10,
+    ),
+    "truck": VehiclePreset(
+        name="truck",
+        mass=7500.0,
+        wheelbase=4.0,
+        track=1.8,
+        wheel_diameter=0.9,
+        max_steer=np.deg2rad(35.0),
+        max_steer_rate=0.4,
+        length=7.1,
+        width=2.4,
+        encoder_slots=48,
+        vmax=13.9,
+        amaxlat=2.0,
+        amaxlon=1.3,
+        lateral_margin=0.10,
+    ),
+    "delivery": VehiclePreset(
+        name="delivery",
+        mass=3500.0,
+        wheelbase=3.665,
+        track=1.7,
+        wheel_diameter=0.7,
+        max_steer=np.deg2rad(37.0),
+        max_steer_rate=0.5,
+        length=6.5,
+        width=2.16,
+        encoder_slots=48,
+        vmax=13.9,
+        amaxlat=2.5,
+        amaxlon=2.6,
+        lateral_margin=0.10,
+    ),
 }
+
+#: The preset an agent of each SUMO vehicle class drives with (a scenario's or route file's
+#: vehicles); ``passenger`` stands for the experiment's ``fleet.vehicle``. Every other class
+#: (bicycles, pedestrians, rail, emergency, ...) stays SUMO's own background vehicle.
+VCLASS_PRESETS = {"passenger": "passenger", "bus": "bus", "truck": "truck", "delivery": "delivery"}
+
+
+def preset_for_vclass(vclass: str, passenger: str = "passenger") -> str | None:
+    """The preset name an agent of SUMO vehicle class ``vclass`` drives with, or ``None``:
+    that class is not an agent (SUMO drives it)."""
+    name = VCLASS_PRESETS.get(vclass)
+    return passenger if name == "passenger" else name
+
+
+@dataclass(frozen=True)
+class StackedPresets:
+    """Several agents' presets as per-agent arrays of the numbers their sensors need
+    (:func:`fleet.sensors.on_vehicle`): encoder slots, rear wheel diameter [m], track [m]."""
+
+    encoder_slots: np.ndarray
+    wheel_diameter: np.ndarray
+    track: np.ndarray
+
+
+def stacked(presets) -> StackedPresets:
+    """One preset per agent, stacked for a batch of mixed vehicles."""
+    return StackedPresets(
+        np.array([p.encoder_slots for p in presets]),
+        np.array([p.wheel_diameter for p in presets], float),
+        np.array([p.track for p in presets], float),
+    )
 
 
 def preset(name: str) -> VehiclePreset:

@@ -20,6 +20,7 @@ element): an edge not in the network, an undefined route or vType, a malformed f
 
 from __future__ import annotations
 
+import hashlib
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -30,12 +31,19 @@ import numpy as np
 from networks.sumo import NetworkError, RoadNetwork
 
 #: Elements of a SUMO route file that pathfleet reads.
-DEMAND_ELEMENTS = ("vType", "route", "vehicle", "trip", "flow")
+DEMAND_ELEMENTS = ("vType", "vTypeDistribution", "route", "vehicle", "trip", "flow")
 #: More vehicles than this in one experiment is not a sweep this machine can run.
 MAX_DEMANDS = 1_000_000
 #: vClasses that are not road vehicles: their trips are skipped.
 NOT_DRIVEN = ("pedestrian", "bicycle", "rail", "rail_urban", "rail_electric", "rail_fast", "tram", "ship")
 DEFAULT_VTYPE = "DEFAULT_VEHTYPE"
+#: SUMO's vehicle classes (``vClass``), as SUMO 1.28 knows them.
+VCLASSES = (
+    "ignoring", "private", "emergency", "authority", "army", "vip", "pedestrian", "passenger", "hov",
+    "taxi", "bus", "coach", "delivery", "truck", "trailer", "motorcycle", "moped", "bicycle", "evehicle",
+    "tram", "rail_urban", "rail", "rail_electric", "rail_fast", "ship", "container", "cable_car", "subway",
+    "aircraft", "wheelchair", "scooter", "drone", "custom1", "custom2",
+)  # fmt: skip
 
 
 @dataclass
@@ -48,6 +56,7 @@ class Demand:
     vtype: str
     edges: tuple[str, ...]
     attributes: dict = field(default_factory=dict, repr=False)  # the element's other attributes
+    vclass: str = "passenger"  # its vType's vehicle class
 
 
 @dataclass
@@ -78,17 +87,23 @@ def read_route_file(
     seed: int = 0,
     router: Router | None = None,
     until: float = np.inf,
+    every_class: bool = False,
+    since: float = -np.inf,
 ) -> RouteFile:
     """The vehicles of one SUMO route file or several (a path or a list of paths) that
-    depart before ``until`` [s] (a scenario's end).
+    depart in ``[since, until)`` [s] (a scenario's begin and its window's end; one that
+    departs before ``since`` is skipped and named: SUMO never inserts it).
 
     Trips are routed by ``router`` (default the network's shortest route without
-    turnarounds). A trip that cannot be driven is skipped and named unless ``on_error``
-    is ``"fail"``.
+    turnarounds). A vehicle of a ``vTypeDistribution`` gets a member vType by a seeded
+    draw with the distribution's probabilities, as SUMO draws one at insertion. A trip
+    that cannot be driven is skipped and named unless ``on_error`` is ``"fail"``; with
+    ``every_class`` (SUMO drives the traffic) vehicles that are not road vehicles are
+    kept too, for SUMO to drive.
     """
     files = [FsPath(p) for p in ([paths] if isinstance(paths, (str, FsPath)) else paths)]
     router = router or (lambda origin, destination, vtype: net.shortest_route(origin, destination))
-    reader = _Reader(net, on_error, np.random.default_rng(seed), router, until)
+    reader = _Reader(net, on_error, np.random.default_rng(seed), router, until, every_class, since)
     for file in files:
         reader.read(file)
     if not reader.demands and not reader.skipped:
@@ -101,10 +116,12 @@ def read_route_file(
 class _Reader:
     """Route files' elements, one at a time, into demands and skips."""
 
-    def __init__(self, net: RoadNetwork, on_error: str, rng, router: Router, until: float):
+    def __init__(self, net, on_error: str, rng, router: Router, until: float, every_class=False,
+                 since=-np.inf):  # fmt: skip
         self.net, self.on_error, self.rng = net, on_error, rng
-        self.router, self.until = router, until
+        self.router, self.until, self.every_class, self.since = router, until, every_class, since
         self.vtypes: dict[str, dict] = {DEFAULT_VTYPE: {}}
+        self.distributions: dict[str, tuple[list[str], np.ndarray]] = {}  # id -> (members, probabilities)
         self.named: dict[str, tuple[str, ...]] = {}
         self.demands: list[Demand] = []
         self.skipped: list[tuple[str, str]] = []
@@ -122,7 +139,9 @@ class _Reader:
             for elem in sumolib.xml.parse(str(file), list(DEMAND_ELEMENTS)):
                 get = _getter(elem)
                 if elem.name == "vType":
-                    self.vtypes[get("id")] = dict(elem.getAttributes())
+                    self._vtype(get)
+                elif elem.name == "vTypeDistribution":
+                    self._distribution(elem, get)
                 elif elem.name == "route":
                     self._route(get)
                 else:
@@ -131,6 +150,46 @@ class _Reader:
             raise
         except Exception as exc:
             raise NetworkError(f"{file}: not a readable SUMO route file ({exc})") from None
+
+    def _vtype(self, get) -> None:
+        vclass = get("vClass", "passenger")
+        if vclass not in VCLASSES:
+            raise NetworkError(
+                f"{self.file}: vType {get('id')!r} has vClass {vclass!r}, which SUMO does not know; "
+                f"use one of {', '.join(VCLASSES)}"
+            )
+        self.vtypes[get("id")] = dict(get.element.getAttributes())
+
+    def _distribution(self, elem, get) -> None:
+        """A ``vTypeDistribution``: nested vTypes with their ``probability``, or ``vTypes``
+        ids with ``probabilities`` (default equal)."""
+        did = get("id")
+        children = elem.getChildList() or []
+        nested = [dict(child.getAttributes()) for child in children if child.name == "vType"]
+        if nested:
+            members = [v["id"] for v in nested]
+            weights = [v.get("probability", "1") for v in nested]
+        else:
+            members = get("vTypes", "").split()
+            weights = get("probabilities", " ".join(["1"] * len(members))).split()
+        for member in members:
+            if member not in self.vtypes:
+                raise NetworkError(
+                    f"{self.file}: vTypeDistribution {did!r} names vType {member!r}, which no file "
+                    "before it defines; define the vType first"
+                )
+        try:
+            p = np.array([float(w) for w in weights], float)
+        except ValueError:
+            p = np.array([np.nan])
+        usable = len(p) == len(members) and members and np.all(np.isfinite(p)) and np.all(p >= 0)
+        if not usable or p.sum() <= 0:
+            raise NetworkError(
+                f"{self.file}: vTypeDistribution {did!r}: probabilities {' '.join(weights) or '(none)'} "
+                f"for {len(members)} vTypes; give one non-negative probability per vType, "
+                "summing to more than 0"
+            )
+        self.distributions[did] = (members, p / p.sum())
 
     def _route(self, get) -> None:
         edges = self._edges(get("edges", "").split(), f"route {get('id', '(a vehicle)')!r}")
@@ -143,10 +202,10 @@ class _Reader:
         """A ``<vehicle>``, ``<trip>`` or ``<flow>``: its route (or trip ends), then each
         departure it makes."""
         vid, vtype = get("id"), get("type", DEFAULT_VTYPE)
-        if vtype not in self.vtypes:
+        if vtype not in self.vtypes and vtype not in self.distributions:
             raise NetworkError(
-                f"{self.file}: {vid!r} has type {vtype!r}, which the file does not define; "
-                "list the file that defines it first in routes.file"
+                f"{self.file}: {vid!r} has type {vtype!r}, which no file before it defines; "
+                "define the vType (or vTypeDistribution) first, or list the file that does first"
             )
         edges, self.anonymous = self._route_of(kind, vid, get), None
         departs = self._flow_departs(get) if kind == "flow" else [get("depart", "0")]
@@ -172,12 +231,20 @@ class _Reader:
         return self.anonymous
 
     def _add(self, name: str, depart, vtype: str, edges, get, attributes: dict) -> None:
+        if vtype in self.distributions:  # SUMO draws a member for each vehicle
+            members, p = self.distributions[vtype]
+            vtype = members[int(self.rng.choice(len(members), p=p))]
         vclass = self.vtypes[vtype].get("vClass", "passenger")
+        if _is_time(depart) and float(depart) < self.since:  # not an error: SUMO never inserts it
+            why = f"departs at {float(depart):g} s, before the scenario begins at {self.since:g} s"
+            self.skipped.append((name, why))
+            return
         reason = None
-        if vclass in NOT_DRIVEN:
+        if vclass in NOT_DRIVEN and not self.every_class:
             reason = f"vClass {vclass} is not a road vehicle"
         elif not _is_time(depart):
             reason = f"depart {depart!r} is not a time"
+
         elif edges is None and (get("attr_from") is None or get("to") is None):
             reason = "no from/to edges (a taxi, or a trip by its stops); give from= and to="
         elif edges is None:
@@ -191,7 +258,7 @@ class _Reader:
                 raise NetworkError(f"{self.file}: {name!r} cannot be driven: {reason}")
             self.skipped.append((name, reason))
             return
-        self.demands.append(Demand(name, float(depart), vtype, edges, attributes))
+        self.demands.append(Demand(name, float(depart), vtype, edges, attributes, vclass))
         if len(self.demands) > MAX_DEMANDS:
             raise NetworkError(f"{self.file}: more than {MAX_DEMANDS:,} vehicles; split the demand")
 
@@ -254,6 +321,46 @@ class _Reader:
                 return times
             t = float(arrivals[-1])
         return times
+
+
+#: SUMO 1.28's default ``speedDev`` by vClass (read from ``vehicletype.getSpeedDeviation``
+#: of a vType that gives only its class); 0.1 for the others.
+DEFAULT_SPEED_DEV = {"bus": 0.0, "truck": 0.05, "trailer": 0.05, "delivery": 0.05, "coach": 0.05}
+#: SUMO's default bounds of a drawn speed factor (``normc(mean, dev, 0.2, 2)``).
+SPEED_FACTOR_BOUNDS = (0.2, 2.0)
+
+
+def speed_factor(demand: Demand, vtype: dict, seed: int) -> float:
+    """A vehicle's ``speedFactor`` (its multiplier of lane speed limits) drawn as SUMO draws
+    it: the vehicle's own ``speedFactor`` if it gives one, else from its vType's
+    ``speedFactor`` (a mean, or ``norm(mean, dev)`` / ``normc(mean, dev, min, max)``) and
+    ``speedDev`` (default by vClass), a normal distribution re-drawn outside its bounds.
+    Seeded by the vehicle's id, rounded to 0.01 (agents with the same route and factor share
+    a speed profile)."""
+    own = demand.attributes.get("speedFactor")
+    if own is not None:
+        return round(float(own), 2)
+    spec = str(vtype.get("speedFactor", "1")).strip()
+    mean, dev = 1.0, DEFAULT_SPEED_DEV.get(demand.vclass, 0.1)
+    low, high = SPEED_FACTOR_BOUNDS
+    if (found := re.fullmatch(r"normc?\(([^)]*)\)", spec)) is not None:
+        numbers = [float(x) for x in found.group(1).split(",")]
+        mean, dev = numbers[0], numbers[1] if len(numbers) > 1 else dev
+        if len(numbers) >= 4:
+            low, high = numbers[2], numbers[3]
+    else:
+        mean = float(spec)
+    if "speedDev" in vtype:
+        dev = float(vtype["speedDev"])
+    if dev <= 0:
+        return round(mean, 2)
+    digest = int.from_bytes(hashlib.sha256(f"{seed}:{demand.id}".encode()).digest()[:8], "big")
+    rng = np.random.default_rng(digest)
+    for _ in range(100):
+        draw = rng.normal(mean, dev)
+        if low <= draw <= high:
+            return round(float(draw), 2)
+    return round(float(np.clip(mean, low, high)), 2)
 
 
 def _is_time(depart) -> bool:

@@ -146,16 +146,19 @@ KEPT_ATTRIBUTES = ("departLane", "departPos", "departSpeed", "arrivalLane", "arr
 
 
 def write_route_file(
-    path, demands: list[Demand], vtypes: dict[str, dict], lanes: dict[str, int], defined=frozenset()
+    path, demands: list[Demand], vtypes: dict[str, dict], lanes: dict[str, int], defined=frozenset(),
+    speed_factors: dict[str, float] | None = None,
 ) -> FsPath:
     """Every demand as a ``<vehicle>`` with its own ``<route>``, in order of departure.
 
     ``lanes`` gives an agent's start lane (its fitted path starts there), which replaces
     the demand's ``departLane``; an agent departs at rest with its rear bumper at the
-    route's start (``departPos`` ``base``), where its follower starts. The others keep
-    their own attributes. vTypes in ``defined`` (by the scenario's additional
-    files) are not written again.
+    route's start (``departPos`` ``base``), where its follower starts, and with the speed
+    factor its agent drives with (``speed_factors``). The others keep their own
+    attributes. vTypes in ``defined`` (by the scenario's additional files) are not
+    written again.
     """
+    speed_factors = speed_factors or {}
     file = FsPath(path)
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>"]
     for vid, attrs in vtypes.items():
@@ -167,6 +170,8 @@ def write_route_file(
         attrs = {k: v for k, v in d.attributes.items() if k in KEPT_ATTRIBUTES}
         if d.id in lanes:  # an agent starts at rest where its path starts
             attrs.update(departLane=str(lanes[d.id]), departPos="base", departSpeed="0")
+        if d.id in speed_factors:
+            attrs["speedFactor"] = f"{speed_factors[d.id]:g}"
         extra = "".join(f" {k}={quoteattr(str(v))}" for k, v in attrs.items())
         lines.append(
             f'    <vehicle id={quoteattr(d.id)} type={quoteattr(d.vtype)} depart="{d.depart:.2f}"{extra}>'
@@ -177,32 +182,62 @@ def write_route_file(
     return file
 
 
+def write_vtypes(path, route_files, defined=frozenset()) -> FsPath | None:
+    """The ``<vType>`` and ``<vTypeDistribution>`` elements of route files, as an additional
+    file SUMO loads before any vehicle (its router needs a trip's vType); ``None`` if the
+    files define none beyond ``defined`` (by the scenario's additional files)."""
+    found = []
+    for file in route_files:
+        try:
+            root = ET.parse(file).getroot()
+        except (ET.ParseError, OSError):
+            continue  # the route reader names what is wrong with it
+        for elem in root:
+            if elem.tag in ("vType", "vTypeDistribution") and elem.get("id") not in defined:
+                found.append(ET.tostring(elem, encoding="unicode").strip())
+    if not found:
+        return None
+    file = FsPath(path)
+    file.write_text("<additional>\n" + "\n".join(found) + "\n</additional>\n")
+    return file
+
+
 @contextmanager
-def sumo_router(net_file, additional_files=()):
-    """A trip router that is SUMO's own (``simulation.findRoute``, free-flow travel times),
-    as a context manager giving ``router(origin, destination, vtype) -> edges``."""
+def sumo_router(net_file, additional_files=(), route_files=()):
+    """A trip router that is SUMO's own (``simulation.findRoute``, free-flow travel times,
+    as SUMO routes a trip at insertion), as a context manager giving ``router(origin,
+    destination, vtype) -> edges``. SUMO knows the vTypes and vTypeDistributions of the
+    ``additional_files`` and the ``route_files``, so a trip is routed for its own vType and
+    vClass."""
+    import tempfile
+
     import libsumo
 
     args = ["sumo", "-n", str(net_file), "--no-step-log", "true", "--no-warnings", "true"]
-    vtype_files = [str(f) for f in additional_files]
-    if vtype_files:
-        args += ["-a", ",".join(vtype_files)]
-    try:
-        libsumo.start(args)
-    except Exception as exc:
-        raise NetworkError(f"{net_file}: SUMO could not load the network: {first_line(exc)}") from None
-
-    def route(origin: str, destination: str, vtype: str):
+    with tempfile.TemporaryDirectory(prefix="pathfleet-router-") as work:
+        defined = vtype_ids(additional_files)
+        from_routes = write_vtypes(FsPath(work) / "vtypes.add.xml", route_files, defined)
+        vtype_files = [str(f) for f in additional_files] + ([str(from_routes)] if from_routes else [])
+        if vtype_files:
+            args += ["-a", ",".join(vtype_files)]
         try:
-            found = libsumo.simulation.findRoute(origin, destination, vType=vtype)
-        except Exception as exc:
-            why = first_line(exc)
-            raise NetworkError(f"no route from edge {origin!r} to {destination!r}: {why}") from None
-        if not found.edges:
-            raise NetworkError(f"no route from edge {origin!r} to {destination!r} (SUMO's router)")
-        return tuple(found.edges)
+            libsumo.start(args)
+        except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
+            raise NetworkError(f"{net_file}: SUMO could not load the network: {first_line(exc)}") from None
 
-    try:
-        yield route
-    finally:
-        libsumo.close()
+        def route(origin: str, destination: str, vtype: str):
+            try:
+                found = libsumo.simulation.findRoute(origin, destination, vType=vtype)
+            except libsumo.TraCIException as exc:
+                why = first_line(exc)
+                raise NetworkError(f"no route from edge {origin!r} to {destination!r}: {why}") from None
+            if not found.edges:
+                raise NetworkError(
+                    f"no route from edge {origin!r} to {destination!r}: SUMO cannot route it either"
+                )
+            return tuple(found.edges)
+
+        try:
+            yield route
+        finally:
+            libsumo.close()

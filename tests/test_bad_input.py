@@ -148,7 +148,26 @@ EXPERIMENTS = [
         "vtype-undefined",
         '[routes]\nfile = "r.rou.xml"\n' + GAINS,
         routes('<vehicle id="v" type="bus" depart="0"><route edges="B1B2"/></vehicle>'),
-        "'v' has type 'bus', which the file does not define",
+        "'v' has type 'bus', which no file before it defines; define the vType",
+    ),
+    (
+        "vtype-distribution-zero",
+        '[routes]\nfile = "r.rou.xml"\n' + GAINS,
+        routes('<vType id="a"/><vType id="b"/><vTypeDistribution id="mix" vTypes="a b" probabilities="0 0"/>'
+               '<vehicle id="v" type="mix" depart="0"><route edges="B1B2"/></vehicle>'),
+        "vTypeDistribution 'mix': probabilities 0 0 for 2 vTypes; give one non-negative probability",
+    ),
+    (
+        "vtype-distribution-unknown-member",
+        '[routes]\nfile = "r.rou.xml"\n' + GAINS,
+        routes('<vTypeDistribution id="mix" vTypes="a"/>'),
+        "vTypeDistribution 'mix' names vType 'a', which no file before it defines",
+    ),
+    (
+        "vclass-unknown",
+        '[routes]\nfile = "r.rou.xml"\n' + GAINS,
+        routes('<vType id="hover" vClass="hovercraft"/>'),
+        "vType 'hover' has vClass 'hovercraft', which SUMO does not know; use one of",
     ),
     (
         "trip-unroutable-fail",
@@ -284,7 +303,7 @@ DRIVES = [
     ("vmax-nan", "vmax = nan", "vmax = nan: must be a finite number"),
     ("baud-fraction", "gps_baud = 9600.5", "gps_baud = 9600.5: must be a whole number"),
     ("steering-scalar", "steering = 3", "steering = 3: must be a table ([steering])"),
-    ("vehicle-typo", 'vehicle = "rc10"', "vehicle = 'rc10': must be 'rc10t3' or 'passenger'"),
+    ("vehicle-typo", 'vehicle = "rc10"', "vehicle = 'rc10': must be 'rc10t3', 'passenger', 'bus', 'truck'"),
     ("backend-unknown", 'servo_backend = "arduino"', "servo_backend = 'arduino': must be"),
     ("not-toml", "vmax = ", "not valid TOML"),
 ]

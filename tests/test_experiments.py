@@ -131,22 +131,23 @@ def test_a_failing_run_is_recorded_and_the_others_land(tmp_path, monkeypatch):
 
     real = runner.run_point
 
-    def flaky(exp_dict, point):
+    def flaky(exp_dict, point, journal=None):
         if point["gps_sigma"] == 0.5 and point["planner"] == "thesis":
             raise RuntimeError("injected failure")
-        return real(exp_dict, point)
+        return real(exp_dict, point, journal)
 
     monkeypatch.setattr(runner, "run_point", flaky)
     counts = run_experiment(load_experiment(SMALL), tmp_path, workers=1, progress=False)
     assert tally(counts) == {"done": 5, "skipped": 0, "failed": 1}
     errors = list((tmp_path / "runs").glob("*.error.json"))
     assert len(errors) == 1 and "injected failure" in errors[0].read_text()
-    monkeypatch.setattr(runner, "run_point", real)  # the rerun retries only the failed point
-    assert tally(run_experiment(load_experiment(SMALL), tmp_path, progress=False)) == {
-        "done": 1,
-        "skipped": 5,
-        "failed": 0,
-    }
+    monkeypatch.setattr(runner, "run_point", real)
+    # A resume reports the failed run as failed, without running it again ...
+    again = run_experiment(load_experiment(SMALL), tmp_path, progress=False)
+    assert tally(again) == {"done": 0, "skipped": 5, "failed": 1} and again["failed_before"] == 1
+    # ... and --retry-failed runs only the failed point again.
+    retried = run_experiment(load_experiment(SMALL), tmp_path, progress=False, retry_failed=True)
+    assert tally(retried) == {"done": 1, "skipped": 5, "failed": 0}
     assert not list((tmp_path / "runs").glob("*.error.json"))
 
 

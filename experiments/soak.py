@@ -1,0 +1,105 @@
+"""The soak: real city scenarios as shipped, every vehicle an agent, against SUMO alone.
+
+``python -m experiments.soak experiments/soak/*.toml [--out DIR] [--workers N] [--json]``
+runs each experiment (a ``.sumocfg`` with its own demand) into ``DIR/<name>``, resuming,
+then SUMO alone on the same ``.sumocfg`` over the same window, its own options and step
+length as the experiment's, and prints per run: crashes and refusals, the vehicles
+skipped against SUMO alone's, arrivals against SUMO alone's and the wall time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pandas as pd
+
+from experiments.tables import format_table
+
+COLUMNS = [
+    ("scenario", "scenario", ""),
+    ("localization", "localization", ""),
+    ("vehicles", "vehicles", ""),
+    ("agents", "agents", ""),
+    ("sumo_driven", "SUMO-driven", ""),
+    ("failed", "crashed/failed", ""),
+    ("skipped", "skipped", ""),
+    ("skipped_alone", "skipped alone", ""),
+    ("arrived", "arrived", ""),
+    ("arrived_alone", "arrived alone", ""),
+    ("arrived_share", "arrived / alone", ".3f"),
+    ("wall_s", "wall [s]", ".0f"),
+]
+
+
+def sumo_alone(sumocfg: Path, begin: float, end: float, dt: float, seed: int) -> dict:
+    """SUMO alone on a scenario's own ``.sumocfg`` over ``[begin, end]`` with step ``dt``:
+    vehicles inserted, arrived (tripinfo) and the trips SUMO could not route."""
+    with tempfile.TemporaryDirectory() as tmp:
+        tripinfo = Path(tmp) / "tripinfo.xml"
+        args = ["-c", str(sumocfg), "--begin", f"{begin:g}", "--end", f"{end:g}", "--step-length", f"{dt:g}"]
+        args += ["--seed", str(seed), "--no-step-log", "true", "--tripinfo-output", str(tripinfo)]
+        args += ["--ignore-route-errors", "true", "--duration-log.statistics", "true"]
+        sumo = str(Path(sys.executable).parent / "sumo")
+        done = subprocess.run([sumo, *args], capture_output=True, text=True)
+        if done.returncode != 0:
+            raise RuntimeError(f"{sumocfg}: SUMO alone failed: {done.stderr.strip().splitlines()[-1:]}")
+        text = done.stdout + done.stderr
+        unroutable = sum(1 for line in text.splitlines() if "No connection between edge" in line)
+        inserted = next((int(line.split()[1]) for line in text.splitlines()
+                         if line.strip().startswith("Inserted:")), None)  # fmt: skip
+        arrived = len(list(ET.parse(tripinfo).getroot().iter("tripinfo")))
+    return {"inserted": inserted, "arrived": arrived, "unroutable": unroutable}
+
+
+def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
+    """One experiment run (resumed) and compared with SUMO alone, a row per run."""
+    from experiments.config import load_experiment
+    from experiments.runner import run_experiment
+    from networks.scenario import read_sumocfg
+
+    exp = load_experiment(exp_file)
+    folder = out / exp.name
+    counts = run_experiment(exp, folder, workers=workers, progress=False, say=lambda *_: None)
+    manifest = json.loads((folder / "manifest.json").read_text())
+    cfg = read_sumocfg(exp.scenario)
+    end = min(cfg.end, cfg.begin + exp.max_time_s)
+    alone = sumo_alone(exp.scenario, cfg.begin, end, exp.dt, exp.seed)
+    rows = []
+    for file in sorted((folder / "runs").glob("*.parquet")):
+        df = pd.read_parquet(file)
+        tripinfo = file.with_name(file.stem + ".tripinfo.xml")
+        arrived = (len(list(ET.parse(tripinfo).getroot().iter("tripinfo"))) if tripinfo.exists()
+                   else int(df["completed"].sum()))  # fmt: skip
+        rows.append({
+            "scenario": exp.name, "localization": df["localization"].iloc[0],
+            "vehicles": len(df) + len(manifest.get("sumo_driven", [])) + len(manifest.get("skipped", [])),
+            "agents": int(df["agents"].iloc[0]), "sumo_driven": len(manifest.get("sumo_driven", [])),
+            "failed": counts["failed"], "skipped": len(manifest.get("skipped", [])),
+            "skipped_alone": alone["unroutable"], "arrived": arrived, "arrived_alone": alone["arrived"],
+            "arrived_share": arrived / max(alone["arrived"], 1), "wall_s": float(df["run_seconds"].iloc[0]),
+            "resyncs": int(df["resyncs"].iloc[0]), "resyncs_refused": int(df["resyncs_refused"].iloc[0]),
+            "warning": df["warning"].iloc[0],
+        })  # fmt: skip
+    return rows
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("experiments", nargs="+", type=Path, metavar="EXP.toml", help="scenario experiments")
+    parser.add_argument("--out", type=Path, default=Path("results/soak"), help="default results/soak")
+    parser.add_argument("--workers", type=int, default=2, help="runs at once (default 2)")
+    parser.add_argument("--json", action="store_true", help="print the rows as JSON")
+    args = parser.parse_args(argv)
+    rows = [row for file in args.experiments for row in soak_rows(file, args.out, args.workers)]
+    print(json.dumps(rows, indent=2) if args.json else format_table(rows, COLUMNS))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,89 @@
+# ruff: noqa: E501 (the child script keeps the reproduction's lines whole)
+"""The guard against SUMO 1.28's lane-change ``moveTo`` segfault, through pathfleet's own
+resync path: a vehicle in a continuous lane change whose agent is far ahead, near its
+lane's end, is never moved (the crash's trigger: a ``moveTo`` mid-manoeuvre to a position
+clamped to the lane's end, a second one, then a sideways step), and SUMO survives the
+sideways steps that follow. Run in a child process, so that a crash fails the test
+instead of killing pytest."""
+
+import json
+import subprocess
+import sys
+import textwrap
+
+SCRIPT = textwrap.dedent(
+    """
+    import json, subprocess, sys
+    from pathlib import Path
+    import numpy as np
+    from experiments import fleets
+    from fleet.traffic import front_lanes
+
+    work = Path(sys.argv[1])
+    bindir = Path(sys.executable).parent
+    # The reproduction's network: AB has two lanes, BC one, and only AB_1 continues.
+    (work / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" x="100" y="0" '
+                                    'type="priority"/><node id="C" x="200" y="0"/></nodes>')
+    (work / "n.edg.xml").write_text('<edges><edge id="AB" from="A" to="B" numLanes="2" speed="13.9"/>'
+                                    '<edge id="BC" from="B" to="C" numLanes="1" speed="13.9"/></edges>')
+    subprocess.run([str(bindir / "netconvert"), "-n", str(work / "n.nod.xml"), "-e", str(work / "n.edg.xml"),
+                    "-o", str(work / "two.net.xml"), "--no-turnarounds", "true"], check=True, capture_output=True)
+    (work / "v.rou.xml").write_text('<routes><vehicle id="v" depart="0"><route edges="AB BC"/></vehicle>'
+                                    '<vehicle id="w" depart="0"><route edges="AB BC"/></vehicle></routes>')
+    exp = fleets.traffic_experiment(network=str(work / "two.net.xml"), max_time_s=60.0)
+    exp["routes"] = {"file": [str(work / "v.rou.xml")], "on_error": "skip", "seed": 1, "allow_turnarounds": False}
+    point = {"Mp": 0.1, "ts": 2.0, "agents": 2, "localization": "truth"}
+    built = fleets.build(exp, point, seed=1)
+    fleet = built.fleet
+    traffic, _ = fleets.traffic_for(exp, point, built, 1, {}, work)
+    fleet.traffic = traffic
+    state = fleets.start_state(built)
+    ls = None
+    with traffic:
+        ls = traffic.sumo
+        for _ in range(3):
+            traffic.advance()
+        v, w = traffic.agent_ids.index("v"), traffic.agent_ids.index("w")
+        # The reproduction's state: v on AB_0 at 40 m, changing left continuously (pathfleet's
+        # own lane-change request and lateral speed); w ahead on AB_1 with room behind it.
+        ls.vehicle.moveTo("v", "AB_0", 40.0)
+        ls.vehicle.moveTo("w", "AB_1", 60.0)
+        traffic.advance()
+        traffic.request_lane(v, 1, 0, 0)
+        traffic.advance()
+        traffic.set_lateral_speed(np.array([v]), np.array([3.0]))
+        traffic.advance()
+        changing = abs(ls.vehicle.getLateralLanePosition("v")) > 0
+        # Both agents far ahead of their vehicles, v's front at its lane's end: resync them.
+        far = fleet.initial_state(station=np.array([88.0, 10.0]))
+        lanes, pos = front_lanes(fleet, far, np.array([v]), traffic.front_offset[[v]])
+        traffic.resync(fleet, far, np.array([v]))  # the first moveTo of the reproduction
+        traffic.advance()
+        traffic.advance()
+        traffic.resync(fleet, far, np.array([v]))  # the second
+        traffic.advance()
+        traffic.set_lateral_speed(np.array([v]), np.array([3.0]))
+        for _ in range(3):  # the sideways steps that crashed SUMO
+            traffic.advance()
+        moved_v = traffic.resyncs
+        past_end = traffic.resync_refusal(w, "AB_1", ls.lane.getLength("AB_1") + 0.5)
+        traffic.resync(fleet, far, np.array([w]))  # not changing lanes, room to move into
+        traffic.advance()
+        print(json.dumps({"changing": changing, "moved_v": moved_v, "moved_w": traffic.resyncs - moved_v,
+                          "refused": dict(traffic.resyncs_refused), "past_end": past_end, "lane": lanes[0], "pos": float(pos[0]),
+                          "w_lane": ls.vehicle.getLaneID("w"), "w_pos": ls.vehicle.getLanePosition("w")}))
+    """
+)
+
+
+def test_pathfleets_resync_never_moves_a_vehicle_mid_lane_change_and_sumo_survives(tmp_path):
+    done = subprocess.run([sys.executable, "-c", SCRIPT, str(tmp_path)], capture_output=True, text=True,
+                          timeout=300)  # fmt: skip
+    assert done.returncode == 0, f"exit {done.returncode}: {done.stderr[-2000:]}"  # -11: SUMO segfaulted
+    out = json.loads(done.stdout.strip().splitlines()[-1])
+    assert out["changing"], out  # the vehicle really was in a continuous lane change
+    assert out["lane"].startswith("AB_") and out["pos"] > 80.0, out  # its agent near the lane's end
+    assert out["moved_v"] == 0 and out["refused"].get("in a lane change", 0) == 2, out
+    assert out["past_end"] == "off the lane", out  # never a position clamped to the lane's end
+    # The guard refuses only what it must: a vehicle in its lane with room is moved.
+    assert out["moved_w"] == 1 and out["w_lane"].startswith("AB_"), out

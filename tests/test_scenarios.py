@@ -1,0 +1,99 @@
+"""Real city scenarios loaded as SUMO loads them: a TAPAS trip file whose vType lives in
+its own route file is routed by SUMO's router, a bus is an agent with the bus preset, the
+presets' bodies are SUMO's vClass defaults, and speed factors are drawn as SUMO draws them."""
+
+import json
+
+import numpy as np
+import pytest
+
+from experiments.config import resco_home
+from experiments.fleets import route_set, routes_key
+from fleet.vehicle import PRESETS, preset_for_vclass
+from networks.route_files import DEFAULT_SPEED_DEV, Demand, speed_factor
+
+
+def scenario_key(name: str, max_time_s: float) -> str:
+    exp = {"routes": {"on_error": "skip", "seed": 0}, "network": "", "scenario": str(resco_home() / name),
+           "fleet": {"agent_share": 1.0}, "seed": 1, "max_time_s": max_time_s}  # fmt: skip
+    return routes_key(exp)
+
+
+def test_a_tapas_trip_file_with_its_own_vtype_is_routed_by_sumo_with_nothing_skipped():
+    """cologne1's 2,015 trips use vType ``pkw``, defined in their own route file: the router
+    pathfleet started knew only the network and skipped every trip ('The vehicle type
+    'pkw' is not known'). SUMO alone routes them all."""
+    routes = route_set(scenario_key("cologne1/cologne1.sumocfg", 600.0), "passenger", "g2", True)
+    assert routes.skipped == []
+    assert len(routes.demands) > 250  # the trips of the first 10 minutes
+    assert all(d.vtype == "pkw" for d in routes.demands)
+    agents = routes.route_of_demand >= 0
+    assert agents.mean() > 0.9, routes.sumo_driven[:3]
+    assert all(why for _, why in routes.sumo_driven)  # each one left to SUMO says why
+
+
+def test_buses_drive_as_agents_with_the_bus_preset():
+    routes = route_set(scenario_key("ingolstadt1/ingolstadt1.sumocfg", 900.0), "passenger", "g2", True)
+    kinds = {d.vclass for d in routes.demands}
+    assert {"passenger", "bus"} <= kinds
+    bus_routes = {routes.presets[r] for d, r in zip(routes.demands, routes.route_of_demand)
+                  if d.vclass == "bus" and r >= 0}  # fmt: skip
+    assert bus_routes == {"bus"}
+
+
+def test_each_vclass_becomes_its_preset_or_stays_sumos():
+    assert [preset_for_vclass(c) for c in ("passenger", "bus", "truck", "delivery")] == [
+        "passenger", "bus", "truck", "delivery"]  # fmt: skip
+    assert preset_for_vclass("passenger", "rc10t3") == "rc10t3"  # the experiment's own vehicle
+    assert all(preset_for_vclass(c) is None for c in ("bicycle", "pedestrian", "rail", "emergency", "tram"))
+
+
+@pytest.fixture(scope="module")
+def sumo_types(tmp_path_factory):
+    """SUMO's own defaults for a vType that gives only its vClass, and its speed-factor draws
+    for 2,000 vehicles of each."""
+    import libsumo
+
+    work = tmp_path_factory.mktemp("vclass")
+    classes = ("passenger", "bus", "truck", "delivery")
+    types = "".join(f'<vType id="{c}" vClass="{c}"/>' for c in classes)
+    (work / "t.add.xml").write_text(f"<additional>{types}</additional>")
+    net = str(resco_home().parent / "2x2grid" / "2x2.net.xml")
+    libsumo.start(["sumo", "-n", net, "-a", str(work / "t.add.xml"), "--no-step-log", "true", "--seed", "5"])
+    try:
+        edge = libsumo.edge.getIDList()[0]
+        libsumo.route.add("r", [edge])
+        found = {}
+        for c in classes:
+            vt = libsumo.vehicletype
+            factors = []
+            for k in range(2000):
+                libsumo.vehicle.add(f"{c}{k}", "r", typeID=c, depart="now")
+                factors.append(libsumo.vehicle.getSpeedFactor(f"{c}{k}"))
+            found[c] = dict(length=vt.getLength(c), width=vt.getWidth(c), accel=vt.getAccel(c),
+                            dev=vt.getSpeedDeviation(c), factors=np.array(factors))  # fmt: skip
+    finally:
+        libsumo.close()
+    return found
+
+
+@pytest.mark.parametrize("vclass", ["passenger", "bus", "truck", "delivery"])
+def test_presets_have_sumos_body_and_acceleration_for_their_class(sumo_types, vclass):
+    car, sumo = PRESETS[vclass], sumo_types[vclass]
+    assert (car.length, car.width) == pytest.approx((sumo["length"], sumo["width"]))
+    if vclass != "passenger":  # the car keeps the thesis study's 3 m/s^2 (SUMO: 2.6)
+        assert car.amaxlon == pytest.approx(sumo["accel"])
+    assert car.min_radius < 12.0  # every preset turns within a city junction
+
+
+@pytest.mark.parametrize("vclass", ["passenger", "bus", "truck", "delivery"])
+def test_speed_factors_are_drawn_as_sumo_draws_them(sumo_types, vclass):
+    sumo = sumo_types[vclass]
+    assert DEFAULT_SPEED_DEV.get(vclass, 0.1) == pytest.approx(sumo["dev"])
+    ours = np.array([speed_factor(Demand(f"v{k}", 0.0, vclass, (), {}, vclass), {}, 7) for k in range(2000)])
+    # Same mean and spread as SUMO's own draws, to their sampling error (2,000 each) and
+    # the 0.01 rounding.
+    assert ours.mean() == pytest.approx(sumo["factors"].mean(), abs=0.01)
+    assert ours.std() == pytest.approx(sumo["factors"].std(), abs=0.01)
+    own = Demand("x", 0.0, vclass, (), {"speedFactor": "1.234"}, vclass)  # a vehicle's own factor wins
+    assert json.dumps(speed_factor(own, {}, 7)) == "1.23"
