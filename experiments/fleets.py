@@ -192,10 +192,11 @@ def _read_demand(net, spec: dict, sumo, coupled: bool):
 
 def _fit(net, keys, geometry: str, junction_tol):
     """Each distinct ``(edges, preset name)`` fitted once: ``(geometries, index by key,
-    failures by key)``."""
+    failures by key)``. In traffic (``junction_tol`` given) a fit must also pass
+    :func:`networks.routes.lane_check` against its own lanes."""
     from fleet.fleet import RouteGeometry
     from fleet.vehicle import preset
-    from networks.routes import build_route
+    from networks.routes import build_route, lane_check
     from networks.sumo import NetworkError
 
     geometries, index, failed = [], {}, {}
@@ -205,6 +206,16 @@ def _fit(net, keys, geometry: str, junction_tol):
             fitted = build_route(net, list(edges), preset(name), geometry, **options)
         except NetworkError as exc:
             failed[(tuple(edges), name)] = str(exc).split(": ", 1)[-1]
+            continue
+        if junction_tol is not None and (why := lane_check(fitted)) is not None:
+            # In traffic a fit off its lanes is SUMO's to drive; a turnaround tighter than the
+            # vehicle's circle is the commonest cause in a city.
+            turn = net.turnaround_in(list(edges))
+            if turn is not None:
+                radius = preset(name).min_radius
+                why = f"a turnaround after edge {turn!r} the {name} cannot make within its lanes " \
+                      f"(turning radius {radius:.1f} m); {why}"  # fmt: skip
+            failed[(tuple(edges), name)] = why
             continue
         index[(tuple(edges), name)] = len(geometries)
         geometries.append(RouteGeometry.from_route(fitted))
@@ -420,6 +431,14 @@ def start_state(built: PointFleet):
     return built.fleet.initial_state(station=rear_overhang(built.crowd.length, wheelbase))
 
 
+def _placed_by_sumo(attributes: dict) -> bool:
+    """Whether a demand's ``departPos`` or ``departSpeed`` is not SUMO's default (the rear
+    bumper at the route's start, at rest): its agent starts where SUMO inserts it."""
+    position = attributes.get("departPos", "base")
+    speed = attributes.get("departSpeed", "0")
+    return position != "base" or not (speed.replace(".", "").strip("0") == "")
+
+
 def traffic_for(
     exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None, journal=None
 ):
@@ -452,5 +471,9 @@ def traffic_for(
         tripinfo_file=outputs.get("tripinfo"),
     )
     front = front_reach(crowd.length, built.fleet.params.wheelbase)
-    traffic = SumoTraffic(run, crowd.ids, front, crowd.length, crowd.width, outputs.get("fcd"), journal)
+    own = {d.id: d.attributes for d in crowd.demands}
+    placed = [_placed_by_sumo(own.get(vid, {})) for vid in crowd.ids]
+    traffic = SumoTraffic(
+        run, crowd.ids, front, crowd.length, crowd.width, outputs.get("fcd"), journal, placed
+    )
     return traffic, work

@@ -33,6 +33,10 @@ COLUMNS = [
     ("arrived", "arrived", ""),
     ("arrived_alone", "arrived alone", ""),
     ("arrived_share", "arrived / alone", ".3f"),
+    ("overlaps_per_1000", "overlaps/1000", ".1f"),
+    ("sumo_collisions", "SUMO collisions", ""),
+    ("separation_p99_m", "separation p99 [m]", ".2f"),
+    ("time_ratio_vs_alone", "time / alone", ".3f"),
     ("wall_s", "wall [s]", ".0f"),
 ]
 
@@ -53,8 +57,21 @@ def sumo_alone(sumocfg: Path, begin: float, end: float, dt: float, seed: int) ->
         unroutable = sum(1 for line in text.splitlines() if "No connection between edge" in line)
         inserted = next((int(line.split()[1]) for line in text.splitlines()
                          if line.strip().startswith("Inserted:")), None)  # fmt: skip
-        arrived = len(list(ET.parse(tripinfo).getroot().iter("tripinfo")))
-    return {"inserted": inserted, "arrived": arrived, "unroutable": unroutable}
+        durations = _durations(tripinfo)
+    return {"inserted": inserted, "arrived": len(durations), "unroutable": unroutable, "durations": durations}
+
+
+def _durations(tripinfo: Path) -> dict:
+    return {t.get("id"): float(t.get("duration")) for t in ET.parse(tripinfo).getroot().iter("tripinfo")}
+
+
+def _time_ratio(tripinfo: Path, alone: dict) -> float:
+    """Mean per-vehicle travel time against SUMO alone's, over vehicles that arrived in both."""
+    if not tripinfo.exists():
+        return float("nan")
+    mine = _durations(tripinfo)
+    both = sorted(set(mine) & set(alone))
+    return sum(mine[v] / alone[v] for v in both) / len(both) if both else float("nan")
 
 
 def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
@@ -76,6 +93,7 @@ def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
         tripinfo = file.with_name(file.stem + ".tripinfo.xml")
         arrived = (len(list(ET.parse(tripinfo).getroot().iter("tripinfo"))) if tripinfo.exists()
                    else int(df["completed"].sum()))  # fmt: skip
+        departed = max(int(df["depart_s"].notna().sum()), 1)
         rows.append({
             "scenario": exp.name, "localization": df["localization"].iloc[0],
             "vehicles": len(df) + len(manifest.get("sumo_driven", [])) + len(manifest.get("skipped", [])),
@@ -84,6 +102,10 @@ def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
             "skipped_alone": alone["unroutable"], "arrived": arrived, "arrived_alone": alone["arrived"],
             "arrived_share": arrived / max(alone["arrived"], 1), "wall_s": float(df["run_seconds"].iloc[0]),
             "resyncs": int(df["resyncs"].iloc[0]), "resyncs_refused": int(df["resyncs_refused"].iloc[0]),
+            "overlaps_per_1000": 1000.0 * df["collision_events"].iloc[0] / departed,
+            "sumo_collisions": int(df["sumo_collisions"].iloc[0]),
+            "separation_p99_m": float(df["separation_p99_m"].iloc[0]),
+            "time_ratio_vs_alone": _time_ratio(tripinfo, alone["durations"]),
             "warning": df["warning"].iloc[0],
         })  # fmt: skip
     return rows

@@ -41,7 +41,13 @@ CASES = {
     "grid6": {"scenario": "grid6"},
     "fkk_in": {"scenario": "fkk_in"},
     "corridor": {"scenario": "corridor"},
+    # Real cities as shipped (RESCO's cuts in the sumo-rl wheel), 15 minutes of their demand.
+    "cologne8": {"resco": "cologne8/cologne8.sumocfg"},
+    "cologne3": {"resco": "cologne3/cologne3.sumocfg"},
+    "ingolstadt21": {"resco": "ingolstadt21/ingolstadt21.sumocfg"},
 }
+#: The cases of ``make test``'s and the README's table (the real cities take minutes each).
+DEFAULT_CASES = ("grid", "grid_priority", "grid_rbl", "cross", "grid6", "fkk_in", "corridor")
 COLUMNS = [
     ("case", "case", ""),
     ("vehicles", "vehicles", ""),
@@ -66,12 +72,14 @@ MATCHED_POINT = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0,
 
 def experiment(case: str) -> dict:
     """The resolved experiment of a case, as the runner hands it to a run."""
-    from experiments.config import SUMO_PREFIX, scenario_path
+    from experiments.config import RESCO_PREFIX, SUMO_PREFIX, scenario_path
     from experiments.fleets import traffic_experiment
 
     spec = CASES[case]
     game = f"{SUMO_PREFIX}tools/game/{spec.get('scenario')}.sumocfg"
     scenario = str(scenario_path(ROOT, game)) if "scenario" in spec else None
+    if "resco" in spec:
+        scenario = str(scenario_path(ROOT, RESCO_PREFIX + spec["resco"]))
     return traffic_experiment(
         network=spec.get("network", ""), scenario=scenario, agents=spec.get("agents", 100)
     )
@@ -110,6 +118,12 @@ def run_case(case: str, work: Path, point: dict | None = None) -> dict:
         "overlaps_per_1000_coupled": overlaps_per_1000(outputs["fcd"], bodies),
         "overlap_events_during_run": result.collision_events,
         "lost": int(np.sum(np.asarray(result.columns["reason"]) == "lost")),
+        "sumo_collisions_sumo": alone["sumo_collisions"],
+        "sumo_collisions_coupled": result.meta["sumo_collisions"],
+        "sumo_driven": len(routes.sumo_driven),
+        "resyncs": result.meta["resyncs"],
+        "resyncs_refused": result.meta["resyncs_refused"],
+        **{k: result.meta[k] for k in ("separation_p50_m", "separation_p99_m", "separation_max_m")},
     }
 
 
@@ -155,7 +169,8 @@ def overlaps_per_1000(fcd: Path, bodies: dict) -> float:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cases", default=",".join(CASES), help="comma-separated, of " + ", ".join(CASES))
+    choices = ", ".join(CASES)
+    parser.add_argument("--cases", default=",".join(DEFAULT_CASES), help=f"comma-separated, of {choices}")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     rows = []

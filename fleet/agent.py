@@ -449,8 +449,12 @@ class AgentBatch:
         sensor_state = loc_state = None
         if self.localizer is not None:
             sensor_state = self.sensors.initial_state(x, y)
-            # The start pose is known, as the thesis's model starts on it.
-            loc_state = self.localizer.initial_state(x, y, heading)
+            # The start pose is known, as the thesis's model starts on it (and the speed, for
+            # the default filter, which has it as a state).
+            if isinstance(self.localizer, OdometryFilter):
+                loc_state = self.localizer.initial_state(x, y, heading, v=v)
+            else:
+                loc_state = self.localizer.initial_state(x, y, heading)
         return AgentState(
             t=0.0,
             x=x,

@@ -15,7 +15,7 @@ every agent). It has no traffic model of its own:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, is_dataclass, replace
 
 import numpy as np
 
@@ -199,6 +199,17 @@ class Fleet:
         """SUMO's distance along the route [m] to path station ``s`` on stretch ``k``."""
         return self.stretch_distance[k] + self.lane_position(k, s) - self.stretch_lane_start[k]
 
+    def station_at(self, k, lane_pos) -> np.ndarray:
+        """The path station [m] of SUMO lane position ``lane_pos`` [m] on stretch ``k``: the
+        inverse of :meth:`lane_position` over the stretch's samples, one metre per metre past
+        them."""
+        first = np.searchsorted(self._map_key, k * _STRETCH_KEY)
+        last = np.searchsorted(self._map_key, (k + 1) * _STRETCH_KEY) - 1
+        s0, s1 = self._map_key[first] - k * _STRETCH_KEY, self._map_key[last] - k * _STRETCH_KEY
+        p0, p1 = self._map_pos[first], self._map_pos[last]
+        inside = s0 + (lane_pos - p0) * (s1 - s0) / np.maximum(p1 - p0, 1e-9)
+        return np.where(lane_pos <= p1, inside, s1 + (lane_pos - p1))
+
     def lane_position(self, k, s, on_lane: bool = False) -> np.ndarray:
         """The SUMO lane position [m] of path station ``s`` on stretch ``k``: interpolated
         from the stretch's samples, continued past the last one at one metre per metre (a
@@ -238,6 +249,21 @@ class Fleet:
         depart = np.zeros(n) if on_road else self.depart.copy()
         no = np.zeros(n, bool)
         return FleetState(agents, np.full(n, bool(on_road)), depart, np.full(n, np.nan), stretch, no, no)
+
+    def place(self, state: FleetState, idx, station, speed) -> FleetState:
+        """Agents ``idx`` restarted at ``station`` [m] of their routes at ``speed`` [m/s] (where
+        and how fast SUMO inserted their vehicles, for a demand's ``departPos`` and
+        ``departSpeed``); the other agents are untouched."""
+        idx = np.asarray(idx, dtype=np.int64)
+        if not idx.size:
+            return state
+        stations, speeds = state.agents.truth.s.copy(), state.agents.v.copy()
+        stations[idx], speeds[idx] = station, speed
+        fresh = self.batch.initial_state(station=stations, speed=speeds)
+        agents = _take_rows(state.agents, fresh, idx, self.n)
+        stretch = state.stretch.copy()
+        stretch[idx] = self._locate_stretch(self.stretch_first[self.route_of_agent[idx]], agents.truth.s[idx])
+        return replace(state, agents=agents, stretch=stretch)
 
     def _locate_stretch(self, k, s):
         return self.locate_stretch(k, s, self.route_of_agent)
@@ -347,6 +373,21 @@ class Fleet:
             "max_estimate_error_m": m.max_estimate_error,
             "collisions": collisions,
         }
+
+
+def _take_rows(old, new, idx, n: int):
+    """``old`` with the rows ``idx`` of every per-agent array (leading axis ``n``) taken from
+    ``new``, through nested state dataclasses; scalars (the clock) stay ``old``'s."""
+    if isinstance(old, np.ndarray):
+        if old.ndim == 0 or old.shape[0] != n:
+            return old
+        out = old.copy()
+        out[idx] = new[idx]
+        return out
+    if is_dataclass(old) and not isinstance(old, type):
+        return replace(old, **{f.name: _take_rows(getattr(old, f.name), getattr(new, f.name), idx, n)
+                               for f in fields(old)})  # fmt: skip
+    return old
 
 
 def _diverged(state: FleetState) -> np.ndarray:

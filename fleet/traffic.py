@@ -132,6 +132,42 @@ class Journal:
         self.calls.append(f"t={self.time:.2f} {text}")
 
 
+class SumoCollisions:
+    """SUMO's own collisions as events: ``simulation.getCollisions()`` reports a lasting
+    contact every step it lasts, so a pair's episode starts when it first appears and ends
+    when a step no longer reports it; ``episodes`` counts episodes, ``pairs`` the distinct
+    pairs, ``steps`` the pair-steps SUMO reported."""
+
+    def __init__(self):
+        self.now: set = set()
+        self.pairs: set = set()
+        self.episodes = self.steps = 0
+
+    def add(self, collisions) -> None:
+        now = {tuple(sorted((c.collider, c.victim))) for c in collisions}
+        self.episodes += len(now - self.now)
+        self.pairs |= now
+        self.steps += len(now)
+        self.now = now
+
+
+#: Bin edges [m] of the agent-to-vehicle separation (front bumpers), 1 cm to 1 km.
+SEPARATION_BINS = np.geomspace(0.01, 1000.0, 101)
+
+
+def separation_quantiles(counts, largest: float) -> dict:
+    """p50 and p99 (the upper edge of their bin) and the max of the binned separations [m]."""
+    total = counts.sum()
+    out = {"separation_max_m": float(largest)}
+    for q in (50, 99):
+        if total == 0:
+            out[f"separation_p{q}_m"] = float("nan")
+            continue
+        k = int(np.searchsorted(np.cumsum(counts), q / 100 * total))
+        out[f"separation_p{q}_m"] = float(SEPARATION_BINS[min(k, SEPARATION_BINS.size - 1)])
+    return out
+
+
 #: The distance feedback's time constant [s]: a gap between vehicle and agent closes in about this.
 SYNC_TIME = 1.0
 #: A vehicle this far [m] from its agent along the route is put back at the agent.
@@ -154,7 +190,8 @@ class SumoTraffic:
         length, width: each agent's body [m].
     """
 
-    def __init__(self, run: SumoRun, agent_ids, front_offset, length, width, fcd_file=None, journal=None):
+    def __init__(self, run: SumoRun, agent_ids, front_offset, length, width, fcd_file=None, journal=None,
+                 placed=None):  # fmt: skip
         self.run = run
         self.journal = Journal() if journal is None else journal
         self.fcd_file, self.fcd = fcd_file, None
@@ -168,6 +205,9 @@ class SumoTraffic:
         self.speed = np.full(n, np.inf)  # each agent's vehicle's speed after the last step [m/s]
         self.distance = np.zeros(n)  # its distance along the route [m]
         self.distance_before = np.zeros(n)  # the same, before the last step
+        self.position = np.full((n, 2), np.nan)  # its front bumper [m] after the last step
+        # Agents whose demand sets departPos or departSpeed: placed where SUMO inserts them.
+        self.placed = np.zeros(n, bool) if placed is None else np.asarray(placed, bool)
         self.reported: dict = {}  # SUMO's subscription results of the last step
         self.maneuver = np.full(n, -1, np.int64)  # the lane-change stretch SUMO is steered through
         self.change_side = np.zeros(n)  # +1: that change goes left, -1 right
@@ -180,7 +220,9 @@ class SumoTraffic:
         self.resyncs_refused: Counter = Counter()  # resyncs the guard did not make, by reason
         self.vehicle_steps = 0  # vehicles in SUMO, summed over steps
         self.teleports = 0
-        self.sumo_collisions = 0
+        self.sumo_collisions = SumoCollisions()
+        self.separation = np.zeros(SEPARATION_BINS.size + 1, np.int64)  # agent-to-vehicle distances, binned
+        self.separation_max = 0.0
         self.overlaps: set[tuple[str, str]] = set()
         self.collision_events = 0
         self.agent_collisions = np.zeros(n, np.int64)
@@ -292,8 +334,8 @@ class SumoTraffic:
         teleported = sim.get(s.VAR_TELEPORT_STARTING_VEHICLES_IDS, ())
         self.teleports += len(teleported)
         self._hand_back(teleported)
-        self.sumo_collisions += len(s.simulation.getCollisions())
-        speed, dist = s.VAR_SPEED, s.VAR_DISTANCE
+        self.sumo_collisions.add(s.simulation.getCollisions())
+        speed, dist, pos = s.VAR_SPEED, s.VAR_DISTANCE, s.VAR_POSITION
         self.distance_before = self.distance.copy()  # where the vehicles were as the agents are now
         self.reported = s.vehicle.getAllSubscriptionResults()
         self.vehicle_steps += len(self.reported)  # every vehicle is subscribed from its insertion
@@ -301,6 +343,7 @@ class SumoTraffic:
             i = self.index.get(vid)
             if i is not None and speed in values:
                 self.speed[i], self.distance[i] = values[speed], values[dist]
+                self.position[i] = values[pos]
         self.journal.step(s.simulation.getTime(), len(self.reported))
         return StepEvents(s.simulation.getTime(), departed, arrived, self.speed.copy())
 
@@ -315,7 +358,7 @@ class SumoTraffic:
             else:
                 agents.append(i)
                 self.emergency_decel[i] = s.vehicle.getEmergencyDecel(vid)
-                s.vehicle.subscribe(vid, [s.VAR_SPEED, s.VAR_DISTANCE])  # every step, read in bulk
+                s.vehicle.subscribe(vid, [s.VAR_SPEED, s.VAR_DISTANCE, s.VAR_POSITION])  # read in bulk
                 s.vehicle.setLaneChangeMode(vid, AGENT_LANE_CHANGE_MODE)
         return np.asarray(agents, dtype=np.int64)
 
@@ -350,6 +393,14 @@ class SumoTraffic:
                 self.gone[i] = True
                 self.speed[i] = np.inf
         return np.asarray(agents, dtype=np.int64)
+
+    def insertions(self, idx):
+        """Agents ``idx``'s vehicles' front lane positions [m] and speeds [m/s] as SUMO
+        inserted them (read for departures that SUMO placed by the demand's own rules)."""
+        vehicle = self.sumo.vehicle
+        ids = [self.agent_ids[i] for i in np.asarray(idx).tolist()]
+        positions = np.array([vehicle.getLanePosition(v) for v in ids])
+        return positions, np.array([vehicle.getSpeed(v) for v in ids])
 
     def finished(self) -> bool:
         """SUMO has no vehicle on the road or still to insert."""
@@ -430,6 +481,7 @@ class SumoTraffic:
         h, length = np.concatenate([heading, bh]), np.concatenate([self.length[idx], bl])
         if self.fcd is not None:
             self.fcd.step(self.sumo.simulation.getTime(), names, fx, fy, h, np.concatenate([speed, bv]))
+        self._measure_separation(idx, fx[: len(idx)], fy[: len(idx)])
         cx, cy = centres(fx, fy, h, length)
         i, j = overlapping_pairs(cx, cy, h, length, np.concatenate([self.width[idx], bw]))
         now = {(names[a], names[b]) for a, b in zip(i.tolist(), j.tolist())}
@@ -441,6 +493,16 @@ class SumoTraffic:
                 k = self.index.get(vid)
                 if k is not None:
                     self.agent_collisions[k] += 1
+
+    def _measure_separation(self, idx, fx, fy) -> None:
+        """How far each agent's front bumper is from its SUMO vehicle's, binned."""
+        sx, sy = self.position[idx, 0], self.position[idx, 1]
+        gap = np.hypot(fx - sx, fy - sy)
+        gap = gap[np.isfinite(gap) & ~self.gone[idx]]
+        if gap.size:
+            binned = np.searchsorted(SEPARATION_BINS, gap)
+            self.separation += np.bincount(binned, minlength=self.separation.size)
+            self.separation_max = max(self.separation_max, float(gap.max()))
 
     def _background_fronts(self):
         """Background vehicles' front bumpers, headings [rad], lengths, widths, speeds and
@@ -487,7 +549,11 @@ def run_coupled(fleet, state, steps: int, recorder):
             state = _sumo_arrivals(state, events)
             if not fleet.on_road(state).any() and traffic.finished():
                 break
+            placed = _place_insertions(fleet, state, traffic, events.departed)
+            if placed is not state:  # restarted agents plan from where they now are
+                state, planned = placed, fleet.batch.speed_command(placed.agents.nav, placed.agents.v)
             _start_odometers(fleet, state, traffic, events.departed)
+            traffic.odometer_zero[events.departed[traffic.placed[events.departed]]] = np.nan  # after the step
             cap = _caps(traffic, events.cap, distance)
             _hold_for_lane_changes(fleet, state, cap)
             entering = np.zeros(fleet.n, bool)
@@ -507,13 +573,31 @@ def run_coupled(fleet, state, steps: int, recorder):
             recorder.add(state.agents, on_road, state.stretch)
     totals = {
         "teleports": traffic.teleports,
-        "sumo_collisions": traffic.sumo_collisions,
+        "sumo_collisions": traffic.sumo_collisions.episodes,
+        "sumo_collision_pairs": len(traffic.sumo_collisions.pairs),
+        "sumo_collision_steps": traffic.sumo_collisions.steps,
+        **separation_quantiles(traffic.separation, traffic.separation_max),
         "resyncs": traffic.resyncs,
         "resyncs_refused": int(sum(traffic.resyncs_refused.values())),
         "resyncs_refused_by_reason": json.dumps(dict(traffic.resyncs_refused.most_common())),
         "vehicle_steps": traffic.vehicle_steps,
     }
     return state, totals
+
+
+def _place_insertions(fleet, state, traffic, departed):
+    """Agents inserted now by their demand's ``departPos`` / ``departSpeed``: restarted where
+    SUMO put their vehicles (front bumper on the path's first lane) at SUMO's speed. A
+    vehicle whose rear SUMO puts before the lane's start has its agent start at the start
+    (the distance feedback closes the gap)."""
+    idx = departed[traffic.placed[departed]]
+    if not idx.size:
+        return state
+    front, speed = traffic.insertions(idx)
+    first = fleet.stretch_first[fleet.route_of_agent[idx]]
+    # SUMO inserted them at the end of its step; the agents' step that follows ends there.
+    station = fleet.station_at(first, front) - traffic.front_offset[idx] - speed * fleet.controller.dt
+    return fleet.place(state, idx, np.maximum(station, 0.0), speed)
 
 
 def _start_odometers(fleet, state, traffic, departed) -> None:
@@ -638,17 +722,21 @@ def run_alone(run: SumoRun, fcd_file, max_steps: int) -> dict:
     """SUMO alone on the same files and options as a coupled run (the peer a traffic
     engineer checks against), writing its FCD if ``fcd_file``; returns its totals."""
     sumo = start_with(run, ["--fcd-output", str(fcd_file)] if fcd_file else [])
-    teleports = collisions = steps = vehicle_steps = 0
+    teleports = steps = vehicle_steps = 0
+    collisions = SumoCollisions()
     try:
         while steps < max_steps and sumo.simulation.getMinExpectedNumber() > 0:
             sumo.simulationStep()
             teleports += sumo.simulation.getStartingTeleportNumber()
-            collisions += len(sumo.simulation.getCollisions())
+            collisions.add(sumo.simulation.getCollisions())
             vehicle_steps += sumo.vehicle.getIDCount()
             steps += 1
     finally:
         sumo.close()
-    return dict(teleports=teleports, sumo_collisions=collisions, steps=steps, vehicle_steps=vehicle_steps)
+    return dict(
+        teleports=teleports, sumo_collisions=collisions.episodes, sumo_collision_pairs=len(collisions.pairs),
+        steps=steps, vehicle_steps=vehicle_steps,
+    )  # fmt: skip
 
 
 def start_with(run: SumoRun, extra: list[str]):

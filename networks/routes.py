@@ -155,3 +155,34 @@ def build_route(
         stretch.lane_map = (np.array([a, b]), np.maximum.accumulate(ends_pos))
         stretches.append(stretch)
     return FittedRoute(list(edges), poly, fit, stretches)
+
+
+#: Flags that say a fit leaves its allowance (``short-ramp`` only slows the profile).
+ALLOWANCE_FLAGS = ("hairpin", "tight-junction", "s-bend")
+#: A fit may leave its stated allowance by at most this much [m] and still be driven as an
+#: agent in traffic: a wider cut puts the body into the next lane or the junction's far side.
+LANE_CHECK_SLACK = 0.5
+
+
+def lane_check(route: FittedRoute, slack: float = LANE_CHECK_SLACK) -> str | None:
+    """Why a fitted route must not be driven as its lanes (``None``: it may).
+
+    The fit against its own lanes, before anything drives it: the greatest distance both
+    ways between the lanes' centre lines and the path must stay within the allowance the
+    fitter states (its flags say by how much it does not), and each stretch's length on
+    the path must match its lane's length within what cutting a corner can change (a
+    stretch the fit collapsed, or one whose lane positions run past its lane, maps the
+    agent to a place its SUMO vehicle is not)."""
+    worst = max((f for f in route.fit.flags if f.cause in ALLOWANCE_FLAGS), key=lambda f: f.excess_m,
+                default=None)  # fmt: skip
+    if worst is not None and worst.excess_m > slack:
+        return (f"the fit leaves its lanes: {worst.cause} {worst.excess_m:.1f} m beyond its allowance "
+                f"near ({worst.x:.0f}, {worst.y:.0f})")  # fmt: skip
+    for st in route.stretches:
+        stations, positions = st.lane_map
+        on_path = float(stations[-1] - stations[0])
+        on_lane = float(positions[-1] - positions[0])
+        if abs(on_path - on_lane) > max(5.0, 0.5 * on_lane):
+            return (f"stretch on lane {st.lane} is {on_path:.1f} m of path for {on_lane:.1f} m of lane; "
+                    "the fit does not follow the lane")  # fmt: skip
+    return None

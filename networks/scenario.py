@@ -152,11 +152,11 @@ def write_route_file(
     """Every demand as a ``<vehicle>`` with its own ``<route>``, in order of departure.
 
     ``lanes`` gives an agent's start lane (its fitted path starts there), which replaces
-    the demand's ``departLane``; an agent departs at rest with its rear bumper at the
-    route's start (``departPos`` ``base``), where its follower starts, and with the speed
-    factor its agent drives with (``speed_factors``). The others keep their own
-    attributes. vTypes in ``defined`` (by the scenario's additional files) are not
-    written again.
+    the demand's ``departLane``; an agent keeps its demand's ``departPos`` and
+    ``departSpeed`` (SUMO's defaults else: the rear bumper at the route's start, at rest;
+    the run places the agent where SUMO inserts it) and gets the speed factor its agent
+    drives with (``speed_factors``). The others keep their own attributes. vTypes in
+    ``defined`` (by the scenario's additional files) are not written again.
     """
     speed_factors = speed_factors or {}
     file = FsPath(path)
@@ -168,8 +168,8 @@ def write_route_file(
         lines.append(f"    <vType id={quoteattr(vid)} {body}/>")
     for d in sorted(demands, key=lambda d: d.depart):
         attrs = {k: v for k, v in d.attributes.items() if k in KEPT_ATTRIBUTES}
-        if d.id in lanes:  # an agent starts at rest where its path starts
-            attrs.update(departLane=str(lanes[d.id]), departPos="base", departSpeed="0")
+        if d.id in lanes:  # an agent starts on its path's first lane, SUMO's defaults else
+            attrs = {"departPos": "base", "departSpeed": "0", **attrs, "departLane": str(lanes[d.id])}
         if d.id in speed_factors:
             attrs["speedFactor"] = f"{speed_factors[d.id]:g}"
         extra = "".join(f" {k}={quoteattr(str(v))}" for k, v in attrs.items())

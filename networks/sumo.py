@@ -137,6 +137,15 @@ class RoadNetwork:
             return False
         return self.allow_turnarounds or conn.getDirection() != "t"
 
+    def turnaround_in(self, edges) -> str | None:
+        """The first edge of ``edges`` that the route leaves by a turnaround (a ``t``
+        connection to the next edge), or ``None``."""
+        for a, b in zip(edges, edges[1:]):
+            conns = self.net.getEdge(a).getOutgoing().get(self.net.getEdge(b), [])
+            if conns and all(c.getDirection() == "t" for c in conns):
+                return a
+        return None
+
     @property
     def lane_count(self) -> int:
         return sum(1 for e in self.edges.values() for lane in e.getLanes() if lane.allows(self.vclass))

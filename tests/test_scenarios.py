@@ -97,3 +97,41 @@ def test_speed_factors_are_drawn_as_sumo_draws_them(sumo_types, vclass):
     assert ours.std() == pytest.approx(sumo["factors"].std(), abs=0.01)
     own = Demand("x", 0.0, vclass, (), {"speedFactor": "1.234"}, vclass)  # a vehicle's own factor wins
     assert json.dumps(speed_factor(own, {}, 7)) == "1.23"
+
+
+def test_in_a_real_city_every_agents_path_stays_on_its_own_lanes_and_turnarounds_are_sumos():
+    """An independent check of every agent's fit on cologne8 (shapely's Hausdorff distance
+    between the path and its lanes' centre lines as sumolib reads them) within 5 m: the 2 m
+    junction allowance, plus a corner's unavoidable cut (under 3 m at the car's turning
+    circle), plus the check's 0.5 m slack. Unchecked, fits here strayed 4 to 600 m (median
+    88 m) from their lanes, cutting out turnarounds' legs. And the vehicles whose
+    routes turn around, which a car cannot do within its lanes, are SUMO's, saying so."""
+    import shapely
+    import sumolib
+
+    routes = route_set(scenario_key("cologne8/cologne8.sumocfg", 900.0), "passenger", "g2", True)
+    net = sumolib.net.readNet(routes.net_file, withInternal=True)
+    worst = 0.0
+    for geometry in routes.geometries:
+        s = np.linspace(0.0, geometry.path.length, int(geometry.path.length) + 2)
+        x, y = geometry.path.position(s)
+        path = shapely.LineString(np.column_stack([x, y]))
+        ids = dict.fromkeys(lane for lane in (*geometry.lane, *geometry.from_lane) if lane)  # a change: both
+        lanes = shapely.MultiLineString([net.getLane(lane).getShape() for lane in ids])
+        worst = max(worst, shapely.hausdorff_distance(path, lanes))
+    assert worst <= 5.0, worst
+    turning = [why for _, why in routes.sumo_driven if why.startswith("a turnaround after edge")]
+    assert len(turning) >= 0.8 * len(routes.sumo_driven) > 0
+    assert len(routes.sumo_driven) <= 0.2 * len(routes.demands)
+
+
+def test_sumo_collisions_and_overlaps_count_episodes_not_steps():
+    from types import SimpleNamespace
+
+    from fleet.traffic import SumoCollisions
+
+    hit = [SimpleNamespace(collider="a", victim="b")]
+    counted = SumoCollisions()
+    for step in [hit] * 251 + [[]] + [hit] + [[SimpleNamespace(collider="b", victim="a")]]:
+        counted.add(step)
+    assert (counted.episodes, len(counted.pairs), counted.steps) == (2, 1, 253)

@@ -69,7 +69,7 @@ def test_body_overlaps_are_shapelys_rectangle_intersections():
     assert np.allclose(np.hypot(fx - cx, fy - cy), length / 2)
 
 
-def test_agents_depart_where_their_paths_start_and_the_others_as_their_demand_says(tmp_path):
+def test_agents_depart_on_their_paths_first_lane_and_as_their_demand_says(tmp_path):
     from networks.route_files import Demand
     from networks.scenario import write_route_file
 
@@ -77,11 +77,49 @@ def test_agents_depart_where_their_paths_start_and_the_others_as_their_demand_sa
     demands = [
         Demand("agent", 0.0, "car", ("e1",), dict(keys)),
         Demand("bg", 1.0, "car", ("e1",), dict(keys)),
+        Demand("plain", 2.0, "car", ("e1",), {}),
     ]
-    root = ET.parse(write_route_file(tmp_path / "r.rou.xml", demands, {}, {"agent": 1})).getroot()
-    agent, background = root.findall("vehicle")
-    assert (agent.get("departPos"), agent.get("departSpeed"), agent.get("departLane")) == ("base", "0", "1")
+    lanes = {"agent": 1, "plain": 0}
+    root = ET.parse(write_route_file(tmp_path / "r.rou.xml", demands, {}, lanes)).getroot()
+    agent, background, plain = root.findall("vehicle")
+    assert (agent.get("departPos"), agent.get("departSpeed"), agent.get("departLane")) == ("random", "max", "1")
     assert {k: background.get(k) for k in keys} == keys
+    assert (plain.get("departPos"), plain.get("departSpeed"), plain.get("departLane")) == ("base", "0", "0")
+
+
+def test_an_agent_starts_where_and_as_fast_as_sumo_inserts_its_vehicle(tmp_path):
+    """``departPos`` and ``departSpeed="max"``, as SUMO
+    honours them: each agent starts at its vehicle's front bumper and speed at insertion,
+    not at rest at the route's start."""
+    from experiments import fleets
+
+    net = Path(__file__).resolve().parents[1] / "networks" / "data" / "grid.net.xml"
+    where = ["25", "60", "12", "40", "30", "80"]  # front bumper positions on the first lane [m]
+    trips = "".join(f'<vehicle id="v{k}" depart="{2 * k}" departPos="{p}" departSpeed="max">'
+                    f'<route edges="A0A1 A1A2 A2A3"/></vehicle>' for k, p in enumerate(where))  # fmt: skip
+    (tmp_path / "r.rou.xml").write_text(f"<routes>{trips}</routes>")
+    exp = fleets.traffic_experiment(network=str(net), max_time_s=80.0)
+    exp["routes"] = {"file": [str(tmp_path / "r.rou.xml")], "on_error": "skip", "seed": 1}
+    point = {"Mp": 0.1, "ts": 2.0, "agents": 6, "localization": "truth"}
+    built = fleets.build(exp, point, seed=1)
+    result, _ = fleets.run_in_traffic(exp, point, built, 1, {}, tmp_path)
+    assert result.meta["separation_p99_m"] <= 1.0 and result.meta["resyncs"] == 0, result.meta
+    first = {}
+    for row in ET.parse(tmp_path / "vehicles.rou.xml").getroot().iter("vehicle"):
+        first[row.get("id")] = (row.get("departPos"), row.get("departSpeed"))
+    assert [departure for departure, _ in first.values()] == where
+    assert {speed for _, speed in first.values()} == {"max"}
+    # The same trips as SUMO alone on the same route file drives them (tripinfo durations).
+    from fleet.traffic import run_alone
+
+    run = built.fleet.traffic.run
+    alone_run = type(run)(**{**run.__dict__, "tripinfo_file": tmp_path / "alone.xml"})
+    run_alone(alone_run, None, 800)
+    alone = {t.get("id"): float(t.get("duration")) for t in ET.parse(tmp_path / "alone.xml").getroot()}
+    times = dict(zip(built.crowd.ids, np.asarray(result.columns["traversal_time_s"])))
+    assert set(alone) == set(times) and all(np.isfinite(list(times.values())))
+    ratio = np.array([times[v] / alone[v] for v in alone])
+    assert 0.9 <= ratio.mean() <= 1.1 and 0.8 < ratio.min() and ratio.max() < 1.2, ratio  # issue 21's band
 
 
 @pytest.fixture(scope="module")
