@@ -79,22 +79,22 @@ def read_journal(numbers, calls) -> dict:
     }
 
 
-def _child(exp: dict, point: dict, conn, numbers, calls, fault_file: str) -> None:
-    """A run in its own process: its rows, or its failure, through ``conn``."""
+def _child(exp: dict, point: dict, conn, numbers, calls, fault) -> None:
+    """A run in its own process: its rows, or its failure, through ``conn``. ``fault`` is
+    a file the sweep opened for it (so that it outlives the sweep's scratch folder)."""
     from experiments.runner import failure_reason, run_id, run_point
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the sweep handles interrupts
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, INTERRUPTS)  # held while the sweep forked
-    with open(fault_file, "w") as fault:
-        faulthandler.enable(file=fault)  # a native crash's Python stack, for the error record
-        journal = SharedJournal(numbers, calls)
-        try:
-            outcome = run_point(exp, point, journal)
-        except Exception as exc:  # the run's failure is its result; the sweep records it
-            outcome = (run_id(point, exp["identity"]), (failure_reason(exc), traceback.format_exc()))
-        conn.send(outcome)
-        conn.close()
+    faulthandler.enable(file=fault)  # a native crash's Python stack, for the error record
+    journal = SharedJournal(numbers, calls)
+    try:
+        outcome = run_point(exp, point, journal)
+    except Exception as exc:  # the run's failure is its result; the sweep records it
+        outcome = (run_id(point, exp["identity"]), (failure_reason(exc), traceback.format_exc()))
+    conn.send(outcome)
+    conn.close()
 
 
 @dataclass
@@ -165,10 +165,10 @@ class Isolated:
         receive, send = ctx.Pipe(duplex=False)
         numbers, calls = ctx.RawArray("d", 6), ctx.RawArray("c", CALLS_BYTES)
         fault_file = self.scratch / f"{rid}.fault.txt"
-        process = ctx.Process(
-            target=_child, args=(self.exp, point, send, numbers, calls, str(fault_file)), daemon=True
-        )
-        process.start()
+        with open(fault_file, "w") as fault:  # the child inherits it open
+            args = (self.exp, point, send, numbers, calls, fault)
+            process = ctx.Process(target=_child, args=args, daemon=True)
+            process.start()
         send.close()  # the child holds the sending end: its death ends the pipe
         return Job(rid, point, process, receive, numbers, calls, fault_file)
 

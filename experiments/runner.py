@@ -354,8 +354,9 @@ def run_experiment(
 
 
 def skip_summary(skipped) -> str:
-    """Skipped vehicles counted by reason, the commonest first."""
-    counts = Counter(why for _, why in skipped)
+    """Skipped vehicles counted by the kind of reason (its words before the first quoted
+    name), the commonest first."""
+    counts = Counter(why.split(" '")[0] for _, why in skipped)
     shown = "; ".join(f"{n}x {why}" for why, n in counts.most_common(3))
     return shown + ("; ..." if len(counts) > 3 else "")
 

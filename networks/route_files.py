@@ -122,6 +122,7 @@ class _Reader:
         self.router, self.until, self.every_class, self.since = router, until, every_class, since
         self.vtypes: dict[str, dict] = {DEFAULT_VTYPE: {}}
         self.distributions: dict[str, tuple[list[str], np.ndarray]] = {}  # id -> (members, probabilities)
+        self.recent_vtypes: list[str] = []  # vType ids in the order read
         self.named: dict[str, tuple[str, ...]] = {}
         self.demands: list[Demand] = []
         self.skipped: list[tuple[str, str]] = []
@@ -159,16 +160,17 @@ class _Reader:
                 f"use one of {', '.join(VCLASSES)}"
             )
         self.vtypes[get("id")] = dict(get.element.getAttributes())
+        self.recent_vtypes.append(get("id"))
 
     def _distribution(self, elem, get) -> None:
-        """A ``vTypeDistribution``: nested vTypes with their ``probability``, or ``vTypes``
-        ids with ``probabilities`` (default equal)."""
+        """A ``vTypeDistribution``: nested vTypes with their ``probability`` (sumolib yields
+        them, read in full, just before their distribution), or ``vTypes`` ids with
+        ``probabilities`` (default equal)."""
         did = get("id")
-        children = elem.getChildList() or []
-        nested = [dict(child.getAttributes()) for child in children if child.name == "vType"]
+        nested = sum(1 for child in (elem.getChildList() or []) if child.name == "vType")
         if nested:
-            members = [v["id"] for v in nested]
-            weights = [v.get("probability", "1") for v in nested]
+            members = self.recent_vtypes[-nested:]
+            weights = [self.vtypes[v].get("probability", "1") for v in members]
         else:
             members = get("vTypes", "").split()
             weights = get("probabilities", " ".join(["1"] * len(members))).split()

@@ -254,3 +254,13 @@ def test_an_interrupt_mid_sweep_keeps_the_done_runs_and_a_resume_gives_the_unint
     assert resumed.returncode == 0, resumed.stderr
     assert f"{6 - kept} runs done, {kept} already complete" in resumed.stdout
     pd.testing.assert_frame_equal(rows(out), rows(reference))
+
+
+def test_a_run_in_which_no_agent_arrives_warns_and_counts_its_own_agents(tmp_path):
+    exp = load_experiment(SMALL)
+    exp.max_time_s, exp.grid = 1.0, {}
+    counts = run_experiment(exp, tmp_path, progress=False, say=lambda *_: None)
+    assert counts["warnings"] == {"no agent arrived in max_time_s; raise max_time_s": 1}
+    df = load(tmp_path)
+    assert set(df["warning"]) == {"no agent arrived in max_time_s; raise max_time_s"}
+    assert set(df["agents"]) == {len(df)} == {40}

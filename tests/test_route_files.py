@@ -67,10 +67,14 @@ def test_the_scenario_runs_and_reports_its_skipped_trips(tmp_path):
     out = tmp_path / "out"
     done = pathfleet("run", exp, "--out", out, "--quiet")
     assert done.returncode == 0, done.stderr
-    assert "fokr: 7 trips skipped, as SUMO would (1695568534732474" in done.stdout
-    assert "1 runs done, 0 already complete, 0 failed, 7 trips skipped" in done.stdout
+    # Without SUMO a motorcycle has no vehicle preset to drive with, and a trip with no route
+    # but through a turnaround cannot be driven: both are skipped, each kind counted.
+    assert "fokr: 92 vehicles skipped (85x vClass motorcycle has no vehicle preset" in done.stdout
+    assert "7x no route from edge" in done.stdout
+    assert "1 runs done, 0 already complete, 0 failed, 92 vehicles skipped" in done.stdout
     manifest = json.loads((out / "manifest.json").read_text())
-    assert len(manifest["skipped"]) == 7 and "without turnarounds" in manifest["skipped"][0]["reason"]
+    unroutable = [s for s in manifest["skipped"] if s["reason"].startswith("no route")]
+    assert len(unroutable) == 7 and all("without turnarounds" in s["reason"] for s in unroutable)
     import pandas as pd
 
     df = pd.read_parquet(next((out / "runs").glob("*.parquet")))
@@ -85,6 +89,17 @@ def test_the_scenario_runs_and_reports_its_skipped_trips(tmp_path):
 def test_allow_turnarounds_routes_the_trips_that_need_one():
     net = RoadNetwork(FOKR / "fokr_bs.net.xml.gz", allow_turnarounds=True)
     assert read_route_file(net, FOKR_FILES).skipped == []
+
+
+def test_a_vtype_distribution_draws_its_members_with_their_probabilities():
+    """``cross``'s vehicles are of a nested ``vTypeDistribution`` (passenger 20, bus 2,
+    truck/trailer 1): each gets a member, drawn in those proportions."""
+    cross = GAME / "cross"
+    demands = read_route_file(RoadNetwork(cross / "cross.net.xml"), cross / "cross.rou.xml").demands
+    counts = {t: sum(d.vtype == t for d in demands) for t in ("passenger", "bus", "truck/trailer")}
+    assert sum(counts.values()) == len(demands) > 10_000
+    for member, p in (("passenger", 20 / 23), ("bus", 2 / 23), ("truck/trailer", 1 / 23)):
+        assert abs(counts[member] / len(demands) - p) < 0.01, counts
 
 
 def test_on_error_fail_names_the_trip(fokr):

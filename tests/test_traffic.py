@@ -82,7 +82,8 @@ def test_agents_depart_on_their_paths_first_lane_and_as_their_demand_says(tmp_pa
     lanes = {"agent": 1, "plain": 0}
     root = ET.parse(write_route_file(tmp_path / "r.rou.xml", demands, {}, lanes)).getroot()
     agent, background, plain = root.findall("vehicle")
-    assert (agent.get("departPos"), agent.get("departSpeed"), agent.get("departLane")) == ("random", "max", "1")
+    departure = ("departPos", "departSpeed", "departLane")
+    assert tuple(agent.get(k) for k in departure) == ("random", "max", "1")
     assert {k: background.get(k) for k in keys} == keys
     assert (plain.get("departPos"), plain.get("departSpeed"), plain.get("departLane")) == ("base", "0", "0")
 
