@@ -52,6 +52,7 @@ class RouteGeometry:
     from_lane: list[str] = field(default_factory=list)
     lane_maps: list = field(default_factory=list)  # per stretch: (stations, lane positions)
     edges: tuple = ()  # the SUMO edges of the route
+    speed_limit: float = np.inf  # the highest speed limit of its lanes [m/s]
 
     @classmethod
     def from_route(cls, route) -> RouteGeometry:
@@ -64,6 +65,7 @@ class RouteGeometry:
             [s.from_lane for s in route.stretches],
             [s.lane_map for s in route.stretches],
             tuple(route.edges),
+            route.speed_limit,
         )
 
 
@@ -262,7 +264,8 @@ class Fleet:
         fresh = self.batch.initial_state(station=stations, speed=speeds)
         agents = _take_rows(state.agents, fresh, idx, self.n)
         stretch = state.stretch.copy()
-        stretch[idx] = self._locate_stretch(self.stretch_first[self.route_of_agent[idx]], agents.truth.s[idx])
+        route = self.route_of_agent[idx]
+        stretch[idx] = self.locate_stretch(self.stretch_first[route], agents.truth.s[idx], route)
         return replace(state, agents=agents, stretch=stretch)
 
     def _locate_stretch(self, k, s):

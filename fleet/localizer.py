@@ -255,7 +255,7 @@ class OdometryFilter:
             P[:, GYRO_BIAS, GYRO_BIAS] = np.asarray(self.model.gyro_bias_sigma, float) ** 2
         history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps, axis=1)
         zeros = np.zeros(n, dtype=np.int64)
-        return OdometryFilterState(state, P, history, zeros, zeros)
+        return OdometryFilterState(state, P, history, zeros, zeros, zeros)
 
     def step(self, state: OdometryFilterState, readings: Readings, curvature_cmd, ds=None):
         """Predict (:func:`_predict`), then the gated GPS, encoder-position and heading

@@ -669,7 +669,7 @@ def _hold_for_lane_changes(fleet, state, cap) -> None:
         return
     target = fleet.lane_number[fleet.stretch_lane[nxt[idx]]]
     lane_now, lateral = traffic.lane_states(idx)
-    waiting = (lane_now != target) & (np.abs(lateral) <= MANEUVER_STARTED)  # else the S-curve goes on
+    waiting = ~_change_begun(lane_now, lateral, target)
     idx, target, lane_now, change = idx[waiting], target[waiting], lane_now[waiting], nxt[idx[waiting]]
     v, amax = a.v[idx], fleet.params.amaxlon[idx]
     to_start = fleet.stretch_start[change] - a.truth.s[idx]
@@ -680,6 +680,15 @@ def _hold_for_lane_changes(fleet, state, cap) -> None:
         traffic.request_lane(i, lane, stretch, now)
     stop = np.maximum(to_start - 0.5, 0.0)
     cap[idx] = np.minimum(cap[idx], np.maximum(np.sqrt(2.0 * amax * stop) - amax * fleet.controller.dt, 0.0))
+
+
+def _change_begun(lane_now, lateral, target):
+    """Whether SUMO's vehicle has begun (or made) the change to lane ``target``: it is on
+    it, or on its neighbour and moving sideways towards it. A vehicle still finishing the
+    change before (two in a row, one lane each) has not begun this one: it is a lane
+    short, or moving back to its new lane's centre, away from the target."""
+    toward = np.sign(target - lane_now) * lateral  # SUMO's lateral offset: left is +
+    return (lane_now == target) | ((np.abs(target - lane_now) == 1) & (toward > MANEUVER_STARTED))
 
 
 #: How many stretches ahead an agent looks for its path's next lane change: the change

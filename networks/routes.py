@@ -97,6 +97,7 @@ class FittedRoute:
     polyline: RoutePolyline
     fit: Fit
     stretches: list[LaneStretch]
+    speed_limit: float = float("inf")  # the highest speed limit of its lanes [m/s]
 
     @property
     def path(self):
@@ -154,7 +155,8 @@ def build_route(
         stretch.lane_pos = float(ends_pos[0])
         stretch.lane_map = (np.array([a, b]), np.maximum.accumulate(ends_pos))
         stretches.append(stretch)
-    return FittedRoute(list(edges), poly, fit, stretches)
+    limit = max(net.net.getLane(st.lane).getSpeed() for st in poly.stretches)
+    return FittedRoute(list(edges), poly, fit, stretches, float(limit))
 
 
 #: Flags that say a fit leaves its allowance (``short-ramp`` only slows the profile).

@@ -21,6 +21,8 @@ from pathlib import Path as FsPath
 
 import numpy as np
 
+from networks import best_lanes
+
 
 class NetworkError(ValueError):
     """Bad network input or an impossible route; the message names the item."""
@@ -221,24 +223,30 @@ class RoadNetwork:
             [lane.getIndex() for lane in self.edges[e].getLanes() if lane.allows(self.vclass)] for e in edges
         ]
         conns = [self._connections(edges[i], edges[i + 1]) for i in range(n - 1)]
+        route_lanes = self._route_lanes(edges, conns)
         # best[i][lane] = (cost from arriving on `lane` of edge i to the end, choice)
         best = [dict() for _ in range(n)]
-        for lane in allowed[-1]:
-            best[-1][lane] = (0, None)
         room = [
             polyline_length(self.edges[e].getLanes()[allowed[i][0]].getShape()) for i, e in enumerate(edges)
         ]
+        for lane in allowed[-1]:
+            best[-1][lane] = (0, None)
         for i in range(n - 2, -1, -1):
+            # From each lane, the link SUMO's vehicle on it takes; the path takes the same.
+            taken = best_lanes.next_lanes(best_lanes.window(route_lanes, i))
+            links = {}
+            for c in conns[i]:
+                leave, nxt = c.getFromLane().getIndex(), c.getToLane().getIndex()
+                if taken.get(leave) == nxt and leave in allowed[i] and nxt in best[i + 1]:
+                    links[leave] = c
             for arrive in allowed[i]:
                 options = []
-                for c in conns[i]:
-                    leave, nxt = c.getFromLane().getIndex(), c.getToLane().getIndex()
+                for leave, c in links.items():
                     change = abs(leave - arrive)
                     # On the first edge the start lane is free; elsewhere a change needs room.
                     if i > 0 and change * lane_change_length > room[i]:
                         continue
-                    if leave in allowed[i] and nxt in best[i + 1]:
-                        options.append((change + best[i + 1][nxt][0], leave, c))
+                    options.append((change + best[i + 1][c.getToLane().getIndex()][0], leave, c))
                 if options:
                     cost, leave, c = min(options, key=lambda o: (o[0], o[1] != arrive))
                     best[i][arrive] = (cost, (leave, c))
@@ -262,6 +270,18 @@ class RoadNetwork:
             used.append(c)
             lane = c.getToLane().getIndex()
         return arrive, leave, used
+
+    def _route_lanes(self, edges, conns) -> list[best_lanes.EdgeLanes]:
+        """The route's edges as :mod:`networks.best_lanes` reads them."""
+        out = []
+        for i, eid in enumerate(edges):
+            lanes = self.edges[eid].getLanes()
+            links = conns[i] if i < len(conns) else []
+            pairs = frozenset((c.getFromLane().getIndex(), c.getToLane().getIndex()) for c in links)
+            allowed = tuple(lane.allows(self.vclass) for lane in lanes)
+            length = self.edges[eid].getLength()
+            out.append(best_lanes.EdgeLanes(length, lanes[0].getLength(), allowed, pairs, i < len(conns)))
+        return out
 
     def route_polyline(self, edges: list[str], lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH):
         """The polyline driven along ``edges``: lanes, lane changes and internal lanes."""
@@ -299,9 +319,12 @@ class RoadNetwork:
                     )
                 lanes_crossed = abs(a.getIndex() - b.getIndex())
                 comfortable = min(COMFORT_LANE_CHANGE_LENGTH * lanes_crossed, LANE_CHANGE_SHARE * length)
-                first, middle, last = lane_change(a.getShape(), b.getShape(), max(need, comfortable))
+                step = 1 if b.getIndex() > a.getIndex() else -1
+                crossed = [lanes[k] for k in range(a.getIndex(), b.getIndex() + step, step)]
+                first, middles, last = lane_change([ln.getShape() for ln in crossed], max(need, comfortable))
                 add(first, a.getID(), False)
-                add(middle, b.getID(), False, from_lane=a.getID())
+                for left, entered, middle in zip(crossed, crossed[1:], middles):
+                    add(middle, entered.getID(), False, from_lane=left.getID())
                 add(last, b.getID(), False)
             if i < len(conns):
                 c = conns[i]
@@ -332,27 +355,32 @@ def _resample(shape, stations):
     return np.column_stack([np.interp(stations, cum, pts[:, 0]), np.interp(stations, cum, pts[:, 1])])
 
 
-def lane_change(shape_from, shape_to, length, samples_per_m: float = 1.0):
-    """Split a lane change over ``length`` metres, starting :data:`LANE_CHANGE_START` of
-    the way along the edge, into three polylines.
+def lane_change(shapes, length, samples_per_m: float = 1.0):
+    """Split a change across the lanes ``shapes`` (the lane left, each lane crossed, the
+    lane entered) over ``length`` metres, starting :data:`LANE_CHANGE_START` of the way
+    along the edge, into the polyline before it, one S-curve per lane crossed, and the
+    polyline after it.
 
-    Before the change the vehicle follows ``shape_from``; over the change it blends
-    to ``shape_to`` with the smooth weight ``(1 - cos(pi*u))/2`` (tangent at both
-    ends); after, it follows ``shape_to``.
+    SUMO changes one lane per manoeuvre, so a change across two lanes is two S-curves in
+    a row, each its own stretch: an agent waits before each until SUMO's vehicle has
+    begun it (a single S-curve across both would leave the vehicle a lane short when the
+    second lane has no gap). Over each S-curve the vehicle blends from one lane to the
+    next with the smooth weight ``(1 - cos(pi*u))/2`` (tangent at both ends).
     """
-    total = polyline_length(shape_from)
-    start = min(LANE_CHANGE_START * total, total - length)
-    stations = np.linspace(start, start + length, max(8, int(length * samples_per_m) + 1))
-    u = (stations - start) / length
-    weight = 0.5 * (1.0 - np.cos(np.pi * u))
-    scale = polyline_length(shape_to) / max(total, 1e-9)
-    blend = (1 - weight)[:, None] * _resample(shape_from, stations) + weight[:, None] * _resample(
-        shape_to, stations * scale
-    )
-    pts_from = np.asarray(shape_from, dtype=float)[:, :2]
-    pts_to = np.asarray(shape_to, dtype=float)[:, :2]
-    cum_from = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts_from, axis=0).T))])
-    cum_to = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts_to, axis=0).T))]) / max(scale, 1e-9)
-    first = [*pts_from[cum_from < start - 1e-6]]
-    last = [*pts_to[cum_to > start + length + 1e-6]]
-    return first, [*blend], last
+    pts = [np.asarray(shape, dtype=float)[:, :2] for shape in shapes]
+    cums = [np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(p, axis=0).T))]) for p in pts]
+    scales = [c[-1] / max(cums[0][-1], 1e-9) for c in cums]  # station on the first lane -> on each
+    start = min(LANE_CHANGE_START * cums[0][-1], cums[0][-1] - length)
+    piece = length / (len(shapes) - 1)
+    middles = []
+    for k in range(len(shapes) - 1):
+        a = start + k * piece
+        stations = np.linspace(a, a + piece, max(8, int(piece * samples_per_m) + 1))
+        weight = 0.5 * (1.0 - np.cos(np.pi * (stations - a) / piece))
+        blend = (1 - weight)[:, None] * _resample(shapes[k], stations * scales[k]) + weight[
+            :, None
+        ] * _resample(shapes[k + 1], stations * scales[k + 1])
+        middles.append([*blend])
+    first = [*pts[0][cums[0] < start - 1e-6]]
+    last = [*pts[-1][cums[-1] / max(scales[-1], 1e-9) > start + length + 1e-6]]
+    return first, middles, last

@@ -3,6 +3,8 @@ its own route file is routed by SUMO's router, a bus is an agent with the bus pr
 presets' bodies are SUMO's vClass defaults, and speed factors are drawn as SUMO draws them."""
 
 import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -135,3 +137,59 @@ def test_sumo_collisions_and_overlaps_count_episodes_not_steps():
     for step in [hit] * 251 + [[]] + [hit] + [[SimpleNamespace(collider="b", victim="a")]]:
         counted.add(step)
     assert (counted.episodes, len(counted.pairs), counted.steps) == (2, 1, 253)
+
+
+def test_a_change_across_two_lanes_is_one_s_curve_per_lane_as_sumo_makes_it():
+    """SUMO changes one lane per manoeuvre. In Ingolstadt, routes that enter a four-lane
+    edge on lane 1 and leave it on lane 3 were one S-curve across both lanes: SUMO's
+    vehicle made the first change, found no gap for the second behind a queue, and stayed
+    a lane short while the agent drove on through the queue (3.2 m from its vehicle, 26
+    overlap events in the first 150 s). Each lane crossed is now its own stretch, from one
+    lane to its neighbour on the same edge, so the agent waits before each."""
+    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), "passenger", "g2", True)
+    crossed, multi = [], 0
+    for geometry in routes.geometries:
+        changes = [(lane, left) for lane, left in zip(geometry.lane, geometry.from_lane) if left]
+        for (lane, left), (_, nxt) in zip(changes, changes[1:] + [("", "")]):
+            edge, index = lane.rsplit("_", 1)
+            left_edge, left_index = left.rsplit("_", 1)
+            assert edge == left_edge
+            crossed.append(abs(int(index) - int(left_index)))
+            multi += nxt == lane  # the next change leaves the lane this one entered
+    assert crossed and set(crossed) == {1}
+    assert multi > 0  # the city has routes that cross two lanes at once
+
+
+def test_sumo_itself_takes_every_link_the_path_takes(tmp_path):
+    """Where a lane has two links to the next edge, SUMO's vehicle takes the one its
+    bestLanes prefer (the longest continuation, then the rightmost), whatever the path
+    took: in Ingolstadt the path took the other and the agent drove a lane away from its
+    vehicle. SUMO alone, with its own lane changes off, drives each fitted route that has
+    no lane change from the path's first lane: every lane it is on is one of the path's."""
+    import subprocess
+    import sys
+
+    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), "passenger", "g2", True)
+    plain = [g for g in routes.geometries if not any(g.from_lane)]
+    assert len(plain) > 30
+    vehicles = "".join(
+        f'<vehicle id="v{n}" type="straight" depart="{2 * n}" departLane="{g.lane[0].rsplit("_", 1)[1]}">'
+        f'<route edges="{" ".join(g.edges)}"/></vehicle>'
+        for n, g in enumerate(plain)
+    )  # fmt: skip
+    no_changes = 'lcStrategic="-1" lcCooperative="0" lcSpeedGain="0" lcKeepRight="0"'
+    (tmp_path / "r.rou.xml").write_text(
+        f'<routes><vType id="straight" vClass="passenger" {no_changes}/>{vehicles}</routes>'
+    )
+    fcd = tmp_path / "fcd.xml"
+    sumo = str(Path(sys.executable).parent / "sumo")
+    args = ["-n", routes.net_file, "-r", str(tmp_path / "r.rou.xml"), "--fcd-output", str(fcd)]
+    args += ["--time-to-teleport", "-1", "--end", "1200", "--no-step-log", "true", "--no-warnings", "true"]
+    subprocess.run([sumo, *args], check=True, capture_output=True)
+    visited = {}
+    for vehicle in ET.parse(fcd).getroot().iter("vehicle"):
+        visited.setdefault(vehicle.get("id"), set()).add(vehicle.get("lane"))
+    assert len(visited) > 0.9 * len(plain)
+    strays = {vid: lanes - set(plain[int(vid[1:])].lane) for vid, lanes in visited.items()}
+    strays = {vid: lanes for vid, lanes in strays.items() if lanes}
+    assert not strays, f"{len(strays)} of {len(visited)}: {list(strays.items())[:3]}"
