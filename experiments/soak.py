@@ -4,7 +4,8 @@
 runs each experiment (a ``.sumocfg`` with its own demand) into ``DIR/<name>``, resuming,
 then SUMO alone on the same ``.sumocfg`` over the same window, its own options and step
 length as the experiment's, and prints per run: crashes and refusals, the vehicles
-skipped against SUMO alone's, arrivals against SUMO alone's and the wall time.
+skipped against SUMO alone's (vehicles that depart before the scenario begins, which
+SUMO drops too, apart), arrivals against SUMO alone's and the wall time.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ COLUMNS = [
     ("failed", "crashed/failed", ""),
     ("skipped", "skipped", ""),
     ("skipped_alone", "skipped alone", ""),
+    ("before_begin", "before begin", ""),
     ("arrived", "arrived", ""),
     ("arrived_alone", "arrived alone", ""),
     ("arrived_share", "arrived / alone", ".3f"),
@@ -87,6 +89,8 @@ def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
     cfg = read_sumocfg(exp.scenario)
     end = min(cfg.end, cfg.begin + exp.max_time_s)
     alone = sumo_alone(exp.scenario, cfg.begin, end, exp.dt, exp.seed)
+    skipped = [s["reason"] for s in manifest.get("skipped", [])]
+    early = sum(1 for why in skipped if "before the scenario begins" in why)  # SUMO alone drops them too
     rows = []
     for file in sorted((folder / "runs").glob("*.parquet")):
         df = pd.read_parquet(file)
@@ -98,7 +102,7 @@ def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
             "scenario": exp.name, "localization": df["localization"].iloc[0],
             "vehicles": len(df) + len(manifest.get("sumo_driven", [])) + len(manifest.get("skipped", [])),
             "agents": int(df["agents"].iloc[0]), "sumo_driven": len(manifest.get("sumo_driven", [])),
-            "failed": counts["failed"], "skipped": len(manifest.get("skipped", [])),
+            "failed": counts["failed"], "skipped": len(skipped) - early, "before_begin": early,
             "skipped_alone": alone["unroutable"], "arrived": arrived, "arrived_alone": alone["arrived"],
             "arrived_share": arrived / max(alone["arrived"], 1), "wall_s": float(df["run_seconds"].iloc[0]),
             "resyncs": int(df["resyncs"].iloc[0]), "resyncs_refused": int(df["resyncs_refused"].iloc[0]),

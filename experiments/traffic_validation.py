@@ -45,6 +45,9 @@ CASES = {
     "cologne8": {"resco": "cologne8/cologne8.sumocfg"},
     "cologne3": {"resco": "cologne3/cologne3.sumocfg"},
     "ingolstadt21": {"resco": "ingolstadt21/ingolstadt21.sumocfg"},
+    # make test's real city: Ingolstadt's first five minutes (multi-lane links, buses).
+    "ingolstadt21_5min": {"resco": "ingolstadt21/ingolstadt21.sumocfg", "max_time_s": 300.0},
+    "cologne8_5min": {"resco": "cologne8/cologne8.sumocfg", "max_time_s": 300.0},
 }
 #: The cases of ``make test``'s and the README's table (the real cities take minutes each).
 DEFAULT_CASES = ("grid", "grid_priority", "grid_rbl", "cross", "grid6", "fkk_in", "corridor")
@@ -58,6 +61,10 @@ COLUMNS = [
     ("teleports_coupled", "teleports coupled", ""),
     ("overlaps_per_1000_sumo", "overlaps/1000 SUMO", ".1f"),
     ("overlaps_per_1000_coupled", "overlaps/1000 coupled", ".1f"),
+    ("sumo_collisions_sumo", "SUMO collisions SUMO", ""),
+    ("sumo_collisions_coupled", "SUMO collisions coupled", ""),
+    ("separation_p99_m", "separation p99 [m]", ".2f"),
+    ("sumo_driven", "SUMO-driven", ""),
 ]
 
 
@@ -81,8 +88,9 @@ def experiment(case: str) -> dict:
     if "resco" in spec:
         scenario = str(scenario_path(ROOT, RESCO_PREFIX + spec["resco"]))
     return traffic_experiment(
-        network=spec.get("network", ""), scenario=scenario, agents=spec.get("agents", 100)
-    )
+        network=spec.get("network", ""), scenario=scenario, agents=spec.get("agents", 100),
+        max_time_s=spec.get("max_time_s", 900.0),
+    )  # fmt: skip
 
 
 def run_case(case: str, work: Path, point: dict | None = None) -> dict:

@@ -193,3 +193,38 @@ def test_sumo_itself_takes_every_link_the_path_takes(tmp_path):
     strays = {vid: lanes - set(plain[int(vid[1:])].lane) for vid, lanes in visited.items()}
     strays = {vid: lanes for vid, lanes in strays.items() if lanes}
     assert not strays, f"{len(strays)} of {len(visited)}: {list(strays.items())[:3]}"
+
+
+@pytest.fixture(scope="module")
+def cologne8_by_grade(tmp_path_factory):
+    """cologne8's first five minutes (TAPAS demand, 146 vehicles), every vehicle an agent,
+    coupled and SUMO alone on the same route file and options, per localization grade."""
+    from experiments.traffic_validation import MATCHED_POINT, experiment, run_case
+
+    agents = experiment("cologne8_5min")["fleet"]["agents"]
+    return {
+        grade: run_case("cologne8_5min", tmp_path_factory.mktemp(grade),
+                        {**MATCHED_POINT, "agents": agents, "localization": grade})
+        for grade in ("truth", "rtk", "gps1m4hz")
+    }  # fmt: skip
+
+
+def test_in_a_real_city_the_coupled_fleet_drives_like_sumo_alone(cologne8_by_grade):
+    """Issue 21's criteria with perfect localization, against SUMO alone: overlap events per
+    1,000 vehicles at most SUMO alone's plus 1, SUMO's distinct collisions at most its own
+    alone, per-vehicle travel time 0.9-1.2 times SUMO's, each agent within 1 m of its SUMO
+    vehicle at the 99th percentile, and 97 % of SUMO alone's arrivals."""
+    truth = cologne8_by_grade["truth"]
+    assert truth["overlaps_per_1000_coupled"] <= truth["overlaps_per_1000_sumo"] + 1.0, truth
+    assert truth["sumo_collisions_coupled"] <= truth["sumo_collisions_sumo"], truth
+    assert 0.9 <= truth["time_ratio"] <= 1.2, truth
+    assert truth["separation_p99_m"] <= 1.0, truth
+    assert truth["arrived_coupled"] >= 0.97 * truth["arrived_sumo"], truth
+    assert truth["resyncs"] == 0 and truth["teleports_coupled"] <= truth["teleports_sumo"], truth
+
+
+def test_in_a_real_city_overlaps_measure_the_localization(cologne8_by_grade):
+    """RTK at most SUMO alone's overlaps plus 2 per 1,000; 1 m GPS more than RTK."""
+    rtk, gps = cologne8_by_grade["rtk"], cologne8_by_grade["gps1m4hz"]
+    assert rtk["overlaps_per_1000_coupled"] <= rtk["overlaps_per_1000_sumo"] + 2.0, rtk
+    assert gps["overlaps_per_1000_coupled"] > rtk["overlaps_per_1000_coupled"], (gps, rtk)
