@@ -97,17 +97,27 @@ def grade_of(df: pd.DataFrame) -> pd.Series:
 
 def held_error(errors, quantile: float) -> float:
     """The smallest error that at least ``quantile`` of the agents are within: the
-    ``ceil(quantile*n)``-th smallest (an agent that did not complete has error inf)."""
+    ``ceil(quantile*n)``-th smallest (an agent that did not complete has error inf; one
+    that never drove, NaN, is not counted)."""
     e = np.sort(np.asarray(errors, dtype=float))
+    e = e[~np.isnan(e)]
     if e.size == 0:
         return math.inf
     return float(e[max(math.ceil(quantile * e.size - 1e-9), 1) - 1])
 
 
+#: The reason of an agent still driving when a traffic run's window closed.
+CENSORED = "window_end"
+
+
 def scored_error(df: pd.DataFrame) -> pd.Series:
     """Each agent's max cross-track error as the bounds judge it: infinite for an agent
-    that did not complete (it exceeds every bound)."""
-    return df["max_cross_track_m"].where(df["completed"], np.inf)
+    that failed (it exceeds every bound: a collision, lost, diverged, or out of time
+    alone); an agent still driving when a traffic window closed (``window_end``) counts
+    with its error so far, and one that never departed is not counted (NaN)."""
+    reason = df["reason"] if "reason" in df else pd.Series("", index=df.index)
+    scored = df["max_cross_track_m"].where(df["completed"] | reason.eq(CENSORED), np.inf)
+    return scored.where(~reason.eq("never departed"), np.nan)
 
 
 def setting_keys(df: pd.DataFrame) -> list[str]:
@@ -124,7 +134,9 @@ def frontier(df: pd.DataFrame, bounds=DEFAULT_BOUNDS, quantile: float = DEFAULT_
 
     A setting (one configuration, replicates pooled) holds bound ``B`` at quantile ``Q``
     when the ``Q`` quantile of its agents' max cross-track error is at most ``B``; an
-    agent that did not complete counts as exceeding every bound. Of the settings that
+    agent that failed counts as exceeding every bound, one still driving when a traffic
+    window closed (censored) with its error so far (:func:`scored_error`); ``agents`` is
+    how many the quantile rests on, ``censored`` how many of them were. Of the settings that
     hold it, the frontier takes the one with the smallest ``time_ratio``: the mean over
     completed agents of traversal time over the time-optimal bound at speed scale 1
     (the vehicle's own limits). A bound no setting holds gets an empty ``time_ratio``
@@ -151,20 +163,24 @@ def frontier(df: pd.DataFrame, bounds=DEFAULT_BOUNDS, quantile: float = DEFAULT_
         part = settings[settings["localization"] == grade]
         for bound in sorted(bounds):
             rows.append(_fastest(grade, part, float(bound), quantile, keys))
-    return pd.DataFrame(rows, columns=["localization", "bound_m", "quantile", "time_ratio",
-                                       "quantile_error_m", "agents", *keys, "reason"])  # fmt: skip
+    columns = ["localization", "bound_m", "quantile", "time_ratio", "quantile_error_m", "agents", "censored"]
+    return pd.DataFrame(rows, columns=[*columns, *keys, "reason"])
 
 
 def _settings(df: pd.DataFrame, keys: list[str], quantile: float) -> pd.DataFrame:
     """One row per grade and setting: agents, completed share, error quantile, time ratio."""
     ratio = df["time_ratio"].where(df["completed"])  # the mean skips agents that did not complete
-    g = df.assign(error=scored_error(df), ratio=ratio).groupby(
+    error = scored_error(df)
+    censored = df["reason"].eq(CENSORED) if "reason" in df else pd.Series(False, index=df.index)
+    g = df.assign(error=error, ratio=ratio, scored=error.notna(), censored=censored).groupby(
         ["localization", *keys], dropna=False, sort=False
     )
     return pd.DataFrame(
         {
-            "agents": g.size(),
-            "completed": g["completed"].mean(),
+            "agents": g["scored"].sum(),  # those that drove: the ones the quantile rests on
+            "censored": g["censored"].sum(),
+            # the share the quantile counts as within some bound: completed, or censored
+            "completed": g["error"].agg(lambda e: float(np.isfinite(e).sum() / max(e.notna().sum(), 1))),
             "quantile_error_m": g["error"].agg(held_error, quantile),
             "time_ratio": g["ratio"].mean(),
         }
@@ -179,9 +195,12 @@ def _fastest(grade: str, part: pd.DataFrame, bound: float, quantile: float, keys
         setting = ", ".join(f"{k}={best[k]}" for k in keys)
         if np.isfinite(best["quantile_error_m"]):
             why = f"the tightest setting ({setting}) holds {best['quantile_error_m']:.3g} m"
-        else:
+        else:  # no setting has the quantile finite: name the one closest to it
+            best = part.loc[part["completed"].idxmax()]
             why = f"under {quantile:.0%} of agents complete in any setting (best {best['completed']:.0%})"
-        return {**row, "time_ratio": np.nan, "quantile_error_m": np.nan, "agents": 0,
+            if best["censored"]:
+                why += ", counting those still driving when the window closed"
+        return {**row, "time_ratio": np.nan, "quantile_error_m": np.nan, "agents": 0, "censored": 0,
                 **dict.fromkeys(keys), "reason": why}  # fmt: skip
     best = held.loc[held["time_ratio"].idxmin()]
     return {
@@ -189,6 +208,7 @@ def _fastest(grade: str, part: pd.DataFrame, bound: float, quantile: float, keys
         "time_ratio": float(best["time_ratio"]),
         "quantile_error_m": float(best["quantile_error_m"]),
         "agents": int(best["agents"]),
+        "censored": int(best["censored"]),
         **{k: best[k] for k in keys},
         "reason": "",
     }

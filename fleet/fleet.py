@@ -29,7 +29,8 @@ REASONS = {
     "arrived": "reached the end of its route",
     "arrived after collision": "reached the end, its body having overlapped another vehicle's on the way",
     "collision": "its body overlapped another vehicle's, and it did not arrive in max_time_s",
-    "timeout": "on the road when max_time_s ran out",
+    "timeout": "on the road when max_time_s ran out (alone: a failure)",
+    "window_end": "in traffic, on the road when the run's window closed: censored, neither done nor failed",
     "never departed": "not yet inserted when max_time_s ran out (SUMO inserts only where there is room)",
     "diverged": "its pose, speed or estimate stopped being a finite number; it left the road",
     "lost": "SUMO teleported its vehicle, stuck, before it arrived; SUMO drove it on as its own",
@@ -351,7 +352,10 @@ class Fleet:
         collisions = (
             self.traffic.agent_collisions.copy() if self.traffic is not None else np.zeros(self.n, np.int64)
         )
-        reason = np.where(a.arrived, "arrived", np.where(state.departed, "timeout", "never departed"))
+        # In traffic the window closes on vehicles still driving, as every city window does:
+        # censored. Alone, max_time_s is the agent's own time limit.
+        ended = "window_end" if self.traffic is not None else "timeout"
+        reason = np.where(a.arrived, "arrived", np.where(state.departed, ended, "never departed"))
         reason = np.where(collisions > 0, np.where(a.arrived, "arrived after collision", "collision"), reason)
         reason = np.where(state.lost & ~a.arrived, "lost", reason)
         reason = np.where(_diverged(state), "diverged", reason)

@@ -149,3 +149,26 @@ def test_an_interrupted_tune_prints_a_resume_with_every_setting_it_ran_with(monk
     )
     for key in ("experiment", "bound", "quantile", "tolerance", "workers", "out"):
         assert getattr(resumed, key) == getattr(given, key), key
+
+
+def test_censored_agents_count_with_their_error_so_far_and_stay_out_of_the_time_ratio():
+    """A hand-made traffic frame with a known answer. At full speed 8 agents complete
+    (errors 1-8 cm, time ratio 1.1), one is still driving when the window closes (15 cm so
+    far, its time ratio 5 must not count), one collided (it exceeds every bound) and one
+    never departed (it is not counted). The 90 % quantile of the 10 that drove is the 9th
+    smallest: 15 cm, so full speed holds 0.2 m; counted as a failure, the censored agent
+    would make it infinite. Half speed: 10 agents complete within 5 cm at ratio 2.0."""
+    def agent(scale, error, reason, ratio):
+        done = reason == "arrived"
+        return {"localization": "rtk", "speed_scale": scale, "max_cross_track_m": error, "completed": done,
+                "reason": reason, "time_ratio": ratio, "run_id": f"r{scale}"}  # fmt: skip
+
+    rows = [agent(1.0, e / 100, "arrived", 1.1) for e in range(1, 9)]
+    rows += [agent(1.0, 0.15, "window_end", 5.0), agent(1.0, 0.03, "collision", np.nan)]
+    rows += [agent(1.0, 0.0, "never departed", np.nan)]
+    rows += [agent(0.5, e / 200, "arrived", 2.0) for e in range(1, 11)]
+    table = frontier(pd.DataFrame(rows), bounds=[0.1, 0.2], quantile=0.9).set_index("bound_m")
+    assert table.loc[0.1, "speed_scale"] == 0.5 and table.loc[0.1, "time_ratio"] == pytest.approx(2.0)
+    assert table.loc[0.2, "speed_scale"] == 1.0 and table.loc[0.2, "time_ratio"] == pytest.approx(1.1)
+    assert table.loc[0.2, "quantile_error_m"] == pytest.approx(0.15)
+    assert (table.loc[0.2, "agents"], table.loc[0.2, "censored"]) == (10, 1)

@@ -158,6 +158,11 @@ def test_a_sumo_scenario_runs_with_its_own_vehicles_as_background(cross_run):
         assert abs(row["arrival_s"] - float(trip.get("arrival"))) < 0.11
     background = set(trips) - set(df["vehicle_id"])
     assert background, "SUMO's own vehicles drove too"
+    # The agents still driving when the 240 s window closed are censored, not failed.
+    still = {v.get("id") for v in _fcd(out).findall("timestep")[-1].iter("vehicle")} & set(df["vehicle_id"])
+    reasons = set(df.set_index("vehicle_id").loc[sorted(still), "reason"])
+    assert still and reasons <= {"window_end", "collision"}, reasons
+    assert "timeout" not in set(df["reason"])
 
 
 def _fcd(out):
