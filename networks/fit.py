@@ -277,9 +277,24 @@ def unavoidable_cuts(turns, min_radius: float, transitions: Transitions | None):
         half = np.minimum(0.5 * turns, math.radians(89.0))
         t = min_radius * np.tan(half)
         return min_radius * (1.0 / np.cos(half) - 1.0), t, t
-    out = [np.empty(turns.shape) for _ in range(3)]
-    _families(turns.reshape(-1), min_radius, *transitions._args, *(o.reshape(-1) for o in out))
-    return tuple(out)
+    # The merge loop asks again for the corners it did not change: each turn's curves are
+    # computed once per vehicle (a corner takes about 0.4 ms: 64 radii, each bisected).
+    known = _FAMILY_CACHE.setdefault((min_radius, *transitions._args), {})
+    flat = turns.reshape(-1).tolist()
+    if len(known) + len(flat) > _FAMILY_CACHE_SIZE:
+        known.clear()
+    fresh = np.array(sorted(t for t in set(flat) if t not in known), dtype=float)
+    if fresh.size:
+        found = [np.empty(fresh.shape) for _ in range(3)]
+        _families(fresh, min_radius, *transitions._args, *found)
+        known.update(zip(fresh.tolist(), zip(*(f.tolist() for f in found))))
+    values = np.array([known[t] for t in flat], dtype=float).reshape(-1, 3)
+    return tuple(values[:, k].reshape(turns.shape) for k in range(3))
+
+
+#: Each vehicle's corner curves by turn [rad] (:func:`unavoidable_cuts`), at most this many.
+_FAMILY_CACHE: dict = {}
+_FAMILY_CACHE_SIZE = 200_000
 
 
 @dataclass
