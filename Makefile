@@ -21,7 +21,8 @@ thesis: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/ruff check .
-	$(BIN)/pytest -q -n 2 --dist loadfile
+	$(BIN)/pytest -q -n 2 --dist loadfile -m "not slow and not realtime"
+	$(BIN)/pytest -q -m "realtime and not slow"  # the truck's real-time loops: with a core to themselves
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

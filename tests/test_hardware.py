@@ -4,6 +4,7 @@ import time
 
 import numpy as np
 import pandas as pd
+import pytest
 
 from fleet.hardware.drive import example_config
 from fleet.hardware.encoders import EncoderReader, encoder_line
@@ -12,6 +13,8 @@ from fleet.hardware.nmea import NmeaReader, sentences
 from fleet.hardware.servos import MaestroDecoder, set_target
 
 DATUM = (42.3601, -71.0942, 10.0)
+#: Real-time loops at twice the truck's rate: they need a core, not a share of one.
+pytestmark = pytest.mark.realtime
 
 
 def test_hil_drives_the_appendix_c_path_within_the_error_bound(tmp_path):
