@@ -115,9 +115,13 @@ def scored_error(df: pd.DataFrame) -> pd.Series:
     that failed (it exceeds every bound: a collision, lost, diverged, or out of time
     alone); an agent still driving when a traffic window closed (``window_end``) counts
     with its error so far, and one that never departed is not counted (NaN)."""
-    reason = df["reason"] if "reason" in df else pd.Series("", index=df.index)
+    reason = _reasons(df)
     scored = df["max_cross_track_m"].where(df["completed"] | reason.eq(CENSORED), np.inf)
     return scored.where(~reason.eq("never departed"), np.nan)
+
+
+def _reasons(df: pd.DataFrame) -> pd.Series:
+    return df["reason"] if "reason" in df else pd.Series("", index=df.index)
 
 
 def setting_keys(df: pd.DataFrame) -> list[str]:
@@ -171,8 +175,7 @@ def _settings(df: pd.DataFrame, keys: list[str], quantile: float) -> pd.DataFram
     """One row per grade and setting: agents, completed share, error quantile, time ratio."""
     ratio = df["time_ratio"].where(df["completed"])  # the mean skips agents that did not complete
     error = scored_error(df)
-    censored = df["reason"].eq(CENSORED) if "reason" in df else pd.Series(False, index=df.index)
-    g = df.assign(error=error, ratio=ratio, scored=error.notna(), censored=censored).groupby(
+    g = df.assign(error=error, ratio=ratio, scored=error.notna(), censored=_reasons(df).eq(CENSORED)).groupby(
         ["localization", *keys], dropna=False, sort=False
     )
     return pd.DataFrame(

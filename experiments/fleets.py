@@ -351,12 +351,9 @@ def agents(exp: dict, point: dict, routes: RouteSet, seed: int, car) -> Agents:
     seed_of_draws = int(exp["seed"])
     factor = np.array([speed_factor(d, v, seed_of_draws) if coupled else 1.0 for d, v in zip(picked, vtype)])
     cap = np.array([float(v.get("maxSpeed", np.inf)) for v in vtype])
-    if coupled:  # SUMO's vehicles drive at speedFactor x each lane's limit: so do the agents
-        roads = np.array([routes.geometries[r].speed_limit for r in route_of])
-        top = np.array([float(point["vmax"]) if "vmax" in point and c.name == car.name else v
-                        for c, v in zip(cars, roads)])  # fmt: skip
-    else:
-        top = np.array([point_limit(point, c, "vmax") if c.name == car.name else c.vmax for c in cars])
+    # In traffic SUMO's vehicles drive at speedFactor x each lane's limit: so do the agents.
+    own = [routes.geometries[r].speed_limit for r in route_of] if coupled else [c.vmax for c in cars]
+    top = np.array([float(point.get("vmax", v)) if c.name == car.name else v for c, v in zip(cars, own)])
     depart = np.array([d.depart for d in picked])
     if not coupled and depart.size:
         depart -= depart.min()  # a scenario's clock (often hours past midnight) from its first departure

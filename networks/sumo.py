@@ -377,10 +377,9 @@ def lane_change(shapes, length, samples_per_m: float = 1.0):
         a = start + k * piece
         stations = np.linspace(a, a + piece, max(8, int(piece * samples_per_m) + 1))
         weight = 0.5 * (1.0 - np.cos(np.pi * (stations - a) / piece))
-        blend = (1 - weight)[:, None] * _resample(shapes[k], stations * scales[k]) + weight[
-            :, None
-        ] * _resample(shapes[k + 1], stations * scales[k + 1])
-        middles.append([*blend])
+        left = _resample(shapes[k], stations * scales[k])
+        entered = _resample(shapes[k + 1], stations * scales[k + 1])
+        middles.append([*((1 - weight)[:, None] * left + weight[:, None] * entered)])
     first = [*pts[0][cums[0] < start - 1e-6]]
     last = [*pts[-1][cums[-1] / max(scales[-1], 1e-9) > start + length + 1e-6]]
     return first, middles, last
