@@ -12,6 +12,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from experiments.runner import OVERLAPS_SUFFIX
+
 #: Columns that identify a configuration (a grid point, replicates pooled).
 CONFIG_COLUMNS = (
     "localization",
@@ -32,6 +34,7 @@ CONFIG_COLUMNS = (
     "steer_rate_margin",
     "geometry",
     "agents",
+    "agent_share",
 )
 #: Error bounds [m] and the quantile of agents the frontier holds them at, by default.
 DEFAULT_BOUNDS = (0.1, 0.2, 0.5, 1.0)
@@ -41,10 +44,27 @@ DEFAULT_QUANTILE = 0.95
 def load(directory) -> pd.DataFrame:
     """All agent rows of an experiment directory (or a directory of parquet files)."""
     root = Path(directory)
-    files = sorted((root / "runs").glob("*.parquet")) or sorted(root.glob("*.parquet"))
+    files = _row_files(root / "runs") or _row_files(root)
     if not files:
         raise FileNotFoundError(f"{root}: no run results (runs/*.parquet); run `pathfleet run` first")
     return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
+
+
+def _row_files(folder: Path) -> list[Path]:
+    """A folder's run files: each run's rows, not its overlap records."""
+    return sorted(f for f in folder.glob("*.parquet") if not f.name.endswith(OVERLAPS_SUFFIX))
+
+
+def load_overlaps(directory) -> pd.DataFrame:
+    """Every overlap episode of an experiment's traffic runs (``runs/*.overlaps.parquet``),
+    one row each with its ``run_id``; empty when the runs had none or had no traffic."""
+    from fleet.traffic import OVERLAP_FIELDS
+
+    files = sorted((Path(directory) / "runs").glob(f"*{OVERLAPS_SUFFIX}"))
+    frames = [pd.read_parquet(f) for f in files]
+    return (
+        pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["run_id", *OVERLAP_FIELDS])
+    )
 
 
 def config_columns(df: pd.DataFrame) -> list[str]:
@@ -124,29 +144,55 @@ def _reasons(df: pd.DataFrame) -> pd.Series:
     return df["reason"] if "reason" in df else pd.Series("", index=df.index)
 
 
+#: Columns that group the frontier's rows besides the grade: a traffic run's share of
+#: agents among SUMO's vehicles is a condition of the answer, not a setting to choose.
+GROUP_COLUMNS = ("agent_share",)
+
+
+def group_keys(df: pd.DataFrame) -> list[str]:
+    """The frontier's groups: the localization grade, and the agent share in traffic."""
+    return ["localization", *[c for c in GROUP_COLUMNS if c in df.columns]]
+
+
 def setting_keys(df: pd.DataFrame) -> list[str]:
     """The columns that tell one setting of a grade from another; gains designed from
     ``(Mp, ts)`` are named by the design, not by the gains it gave."""
-    keys = [c for c in config_columns(df) if c not in ("localization", "run_id")]
+    keys = [c for c in config_columns(df) if c not in ("localization", "run_id", *GROUP_COLUMNS)]
     if "Mp" in keys or "ts" in keys:
         keys = [c for c in keys if c not in ("Kpath", "Kheading")]
     return keys
 
 
-def frontier(df: pd.DataFrame, bounds=DEFAULT_BOUNDS, quantile: float = DEFAULT_QUANTILE) -> pd.DataFrame:
-    """For each localization grade and error bound, the fastest setting that holds it.
+def ratio_column(df: pd.DataFrame) -> str:
+    """The time ratio the frontier ranks by: against SUMO alone's travel time of the same
+    vehicle where a traffic baseline exists (signals and queues cost both alike), else
+    against the time-optimal traversal at the vehicle's own limits."""
+    has_sumo = "time_ratio_vs_sumo" in df.columns and df["time_ratio_vs_sumo"].notna().any()
+    return "time_ratio_vs_sumo" if has_sumo else "time_ratio"
+
+
+def frontier(
+    df: pd.DataFrame,
+    bounds=DEFAULT_BOUNDS,
+    quantile: float = DEFAULT_QUANTILE,
+    max_overlaps: float | None = None,
+) -> pd.DataFrame:
+    """For each localization grade (and agent share) and error bound, the fastest
+    setting that holds it.
 
     A setting (one configuration, replicates pooled) holds bound ``B`` at quantile ``Q``
     when the ``Q`` quantile of its agents' max cross-track error is at most ``B``; an
     agent that failed counts as exceeding every bound, one still driving when a traffic
     window closed (censored) with its error so far (:func:`scored_error`); ``agents`` is
-    how many the quantile rests on, ``censored`` how many of them were. Of the settings that
-    hold it, the frontier takes the one with the smallest ``time_ratio``: the mean over
-    completed agents of traversal time over the time-optimal bound at speed scale 1
-    (the vehicle's own limits). A bound no setting holds gets an empty ``time_ratio``
-    and a ``reason``. Looser bounds admit every setting a tighter one does, so the time
-    ratio never rises along a grade's rows. Grades come best first (by the smallest
-    error any of their settings holds).
+    how many the quantile rests on, ``censored`` how many of them were. In traffic, with
+    ``max_overlaps``, it must also have at most that many overlap episodes per 1,000 km
+    its agents drove. Of the settings that hold it, the frontier takes the one with the
+    smallest mean time ratio over completed agents (:func:`ratio_column`: against SUMO
+    alone in traffic with a baseline, else against the time-optimal bound at speed scale
+    1); ``time_ratio`` and ``time_ratio_vs_sumo`` are both given. A bound no setting
+    holds gets an empty ratio and a ``reason``. Looser bounds admit every setting a
+    tighter one does, so the ratio never rises along a group's rows. Grades come best
+    first (by the smallest error any of their settings holds).
 
     >>> from experiments.analysis import frontier, load
     >>> df = load("results/tradeoff")                   # one row per agent run
@@ -158,27 +204,36 @@ def frontier(df: pd.DataFrame, bounds=DEFAULT_BOUNDS, quantile: float = DEFAULT_
         raise ValueError(f"quantile = {quantile!r}: must lie strictly between 0 and 1")
     if any(not b > 0 for b in bounds):
         raise ValueError(f"bounds = {list(bounds)!r}: every bound must be positive [m]")
+    if max_overlaps is not None and not max_overlaps >= 0:
+        raise ValueError(f"max_overlaps = {max_overlaps!r}: must be at least 0 [overlaps per 1,000 km]")
     df = df.assign(localization=grade_of(df))
-    keys = setting_keys(df)
-    settings = _settings(df, keys, quantile)
+    keys, groups = setting_keys(df), group_keys(df)
+    settings = setting_table(df, keys, quantile)
+    ranked = ratio_column(df)
     rows = []
     best_first = settings.groupby("localization")["quantile_error_m"].min().sort_values().index
     for grade in best_first:
-        part = settings[settings["localization"] == grade]
-        for bound in sorted(bounds):
-            rows.append(_fastest(grade, part, float(bound), quantile, keys))
-    columns = ["localization", "bound_m", "quantile", "time_ratio", "quantile_error_m", "agents", "censored"]
+        for group, part in settings[settings["localization"] == grade].groupby(
+            groups, sort=True, dropna=False
+        ):
+            named = dict(zip(groups, group if isinstance(group, tuple) else (group,)))
+            for bound in sorted(bounds):
+                rows.append({**named, **_fastest(part, float(bound), quantile, keys, ranked, max_overlaps)})
+    columns = [*groups, "bound_m", "quantile", "time_ratio", "time_ratio_vs_sumo", "quantile_error_m",
+               "overlaps_per_1000_km", "agents", "censored"]  # fmt: skip
     return pd.DataFrame(rows, columns=[*columns, *keys, "reason"])
 
 
-def _settings(df: pd.DataFrame, keys: list[str], quantile: float) -> pd.DataFrame:
-    """One row per grade and setting: agents, completed share, error quantile, time ratio."""
-    ratio = df["time_ratio"].where(df["completed"])  # the mean skips agents that did not complete
+def setting_table(df: pd.DataFrame, keys: list[str], quantile: float) -> pd.DataFrame:
+    """One row per group and setting: agents, completed share, error quantile, the mean
+    time ratios over completed agents and the overlap rate (pooled over its runs by km)."""
+    done = df["completed"]
     error = scored_error(df)
-    g = df.assign(error=error, ratio=ratio, scored=error.notna(), censored=_reasons(df).eq(CENSORED)).groupby(
-        ["localization", *keys], dropna=False, sort=False
-    )
-    return pd.DataFrame(
+    extra = {"ratio": df["time_ratio"].where(done), "error": error, "scored": error.notna(),
+             "censored": _reasons(df).eq(CENSORED)}  # fmt: skip
+    extra["ratio_sumo"] = df["time_ratio_vs_sumo"].where(done) if "time_ratio_vs_sumo" in df else np.nan
+    g = df.assign(**extra).groupby([*group_keys(df), *keys], dropna=False, sort=False)
+    table = pd.DataFrame(
         {
             "agents": g["scored"].sum(),  # those that drove: the ones the quantile rests on
             "censored": g["censored"].sum(),
@@ -186,30 +241,40 @@ def _settings(df: pd.DataFrame, keys: list[str], quantile: float) -> pd.DataFram
             "completed": g["error"].agg(lambda e: float(np.isfinite(e).sum() / max(e.notna().sum(), 1))),
             "quantile_error_m": g["error"].agg(held_error, quantile),
             "time_ratio": g["ratio"].mean(),
+            "time_ratio_vs_sumo": g["ratio_sumo"].mean(),
         }
-    ).reset_index()
+    )
+    table["overlaps_per_1000_km"] = _overlap_rates(df, [*group_keys(df), *keys]).reindex(table.index)
+    return table.reset_index()
 
 
-def _fastest(grade: str, part: pd.DataFrame, bound: float, quantile: float, keys: list[str]) -> dict:
-    row = {"localization": grade, "bound_m": bound, "quantile": quantile}
+def _overlap_rates(df: pd.DataFrame, by: list[str]) -> pd.Series:
+    """Overlap episodes per 1,000 agent-km of each group's runs, pooled by the km each drove."""
+    if "overlaps_per_1000_km" not in df or "distance_m" not in df:
+        return pd.Series(np.nan, index=df.groupby(by, dropna=False).size().index)
+    runs = df.groupby([*by, "run_id"], dropna=False).agg(
+        rate=("overlaps_per_1000_km", "first"), km=("distance_m", lambda d: d.sum() / 1000.0)
+    )
+    runs["events"] = runs["rate"].fillna(0.0) * runs["km"] / 1000.0
+    pooled = runs.groupby(by, dropna=False)[["events", "km"]].sum()
+    return (1000.0 * pooled["events"] / pooled["km"]).where(pooled["km"] > 0)
+
+
+def _fastest(part: pd.DataFrame, bound: float, quantile: float, keys: list[str], ranked: str,
+             max_overlaps: float | None) -> dict:  # fmt: skip
+    row = {"bound_m": bound, "quantile": quantile}
     held = part[part["quantile_error_m"] <= bound]
-    if held.empty:
-        best = part.loc[part["quantile_error_m"].idxmin()]
-        setting = ", ".join(f"{k}={best[k]}" for k in keys)
-        if np.isfinite(best["quantile_error_m"]):
-            why = f"the tightest setting ({setting}) holds {best['quantile_error_m']:.3g} m"
-        else:  # no setting has the quantile finite: name the one closest to it
-            best = part.loc[part["completed"].idxmax()]
-            why = f"under {quantile:.0%} of agents complete in any setting (best {best['completed']:.0%})"
-            if best["censored"]:
-                why += ", counting those still driving when the window closed"
-        return {**row, "time_ratio": np.nan, "quantile_error_m": np.nan, "agents": 0, "censored": 0,
-                **dict.fromkeys(keys), "reason": why}  # fmt: skip
-    best = held.loc[held["time_ratio"].idxmin()]
+    safe = held if max_overlaps is None else held[held["overlaps_per_1000_km"].fillna(0.0) <= max_overlaps]
+    safe = safe.dropna(subset=[ranked])
+    empty = {**row, "time_ratio": np.nan, "time_ratio_vs_sumo": np.nan, "quantile_error_m": np.nan,
+             "overlaps_per_1000_km": np.nan, "agents": 0, "censored": 0, **dict.fromkeys(keys)}  # fmt: skip
+    if safe.empty:
+        return {**empty, "reason": _why_none(part, held, bound, quantile, keys, max_overlaps)}
+    best = safe.loc[safe[ranked].idxmin()]
     return {
         **row,
-        "time_ratio": float(best["time_ratio"]),
-        "quantile_error_m": float(best["quantile_error_m"]),
+        **{c: float(best[c]) for c in ("time_ratio", "time_ratio_vs_sumo", "quantile_error_m")},
+        "overlaps_per_1000_km": float(best["overlaps_per_1000_km"]),
         "agents": int(best["agents"]),
         "censored": int(best["censored"]),
         **{k: best[k] for k in keys},
@@ -217,19 +282,48 @@ def _fastest(grade: str, part: pd.DataFrame, bound: float, quantile: float, keys
     }
 
 
+def _why_none(part, held, bound: float, quantile: float, keys: list[str], max_overlaps) -> str:
+    """Why no setting of a group holds a bound, in words."""
+
+    def named(best):
+        return ", ".join(f"{k}={best[k]}" for k in keys) or "the only setting"
+
+    if not held.empty and max_overlaps is not None:
+        best = held.loc[held["overlaps_per_1000_km"].idxmin()]
+        return (f"every setting that holds {bound:g} m has over {max_overlaps:g} overlaps per 1,000 km "
+                f"(fewest: {best['overlaps_per_1000_km']:.3g}, {named(best)})")  # fmt: skip
+    if not held.empty:
+        best = held.loc[held["quantile_error_m"].idxmin()]
+        return (f"{named(best)} holds it ({best['quantile_error_m']:.3g} m over {best['agents']} agents, "
+                f"{best['censored']} still driving when the window closed), but none completed: "
+                "nothing to time")  # fmt: skip
+    best = part.loc[part["quantile_error_m"].idxmin()]
+    if np.isfinite(best["quantile_error_m"]):
+        return f"the tightest setting ({named(best)}) holds {best['quantile_error_m']:.3g} m"
+    best = part.loc[part["completed"].idxmax()]  # no setting has the quantile finite
+    why = f"under {quantile:.0%} of agents complete in any setting (best {best['completed']:.0%})"
+    return why + (", counting those still driving when the window closed" if best["censored"] else "")
+
+
 def frontier_grid(table: pd.DataFrame) -> pd.DataFrame:
-    """The frontier as one row per grade and one column per bound: ``time ratio (speed
-    scale)``, or ``-`` where no setting holds the bound."""
+    """The frontier as one row per grade (and agent share) and one column per bound:
+    ``time ratio (speed scale)``, with the overlap rate in traffic, or ``-`` where no
+    setting holds the bound. The ratio is the one the frontier ranked by."""
+    ranked = (
+        "time_ratio_vs_sumo" if table.get("time_ratio_vs_sumo", pd.Series()).notna().any() else "time_ratio"
+    )
+    traffic = table.get("overlaps_per_1000_km", pd.Series()).notna().any()
 
     def cell(row):
-        if pd.isna(row["time_ratio"]):
+        if pd.isna(row[ranked]):
             return "-"
         scale = row.get("speed_scale")
-        return f"{row['time_ratio']:.3f}" + ("" if scale is None or pd.isna(scale) else f" ({scale:g})")
+        text = f"{row[ranked]:.3f}" + ("" if scale is None or pd.isna(scale) else f" ({scale:g})")
+        return text + (f", {row['overlaps_per_1000_km']:.0f}/1000 km" if traffic else "")
 
-    grid = table.assign(cell=table.apply(cell, axis=1)).pivot(
-        index="localization", columns="bound_m", values="cell"
+    groups = [c for c in ("localization", *GROUP_COLUMNS) if c in table.columns]
+    grid = table.assign(cell=table.apply(cell, axis=1)).pivot_table(
+        index=groups, columns="bound_m", values="cell", aggfunc="first", sort=False
     )
-    grid = grid.reindex(table["localization"].drop_duplicates())
     grid.columns = [f"{b:g} m" for b in grid.columns]
     return grid.reset_index()

@@ -157,9 +157,14 @@ def _pool_flags(args) -> list[str]:
 
 
 def cmd_report(args) -> int:
-    from experiments.report import write_report
+    from experiments.report import NoRuns, write_report
 
-    print(f"wrote {write_report(args.dir, args.bounds, args.quantile)}")
+    try:
+        summary = write_report(args.dirs, args.bounds, args.quantile, args.max_overlaps, args.out)
+    except NoRuns as exc:
+        print(f"pathfleet: {exc}", file=sys.stderr)
+        return 1
+    print(f"wrote {summary}")
     return 0
 
 
@@ -167,6 +172,7 @@ TUNE_COLUMNS = [
     ("speed_scale", "speed_scale", ".2f"),
     ("time_ratio", "time_ratio", ".3f"),
     ("quantile_error_m", "quantile_error_m", ".4f"),
+    ("overlaps_per_1000_km", "overlaps/1000 km", ".1f"),
     ("agents", "agents", ""),
     ("runs", "runs", ""),
 ]
@@ -180,7 +186,8 @@ def cmd_tune(args) -> int:
     exp = load_experiment(args.experiment)
     out = args.out or f"results/{exp.name}-tune"
     try:
-        tuned = tune(exp, out, args.bound, args.quantile, args.tolerance, args.workers, not args.quiet)
+        tuned = tune(exp, out, args.bound, args.quantile, args.tolerance, args.workers, not args.quiet,
+                     max_overlaps=args.max_overlaps)  # fmt: skip
     except Interrupted as stop:
         flags = [
             "--bound",
@@ -190,6 +197,7 @@ def cmd_tune(args) -> int:
             "--tolerance",
             str(args.tolerance),
         ]
+        flags += ["--max-overlaps", str(args.max_overlaps)] if args.max_overlaps is not None else []
         flags += ["--out", out] + (["--workers", str(args.workers)] if args.workers != 1 else [])
         resume = " ".join(["pathfleet", "tune", args.experiment, *flags])
         print(f"pathfleet: interrupted ({stop}); probes done are kept in {out}; resume with: {resume}")
@@ -198,16 +206,20 @@ def cmd_tune(args) -> int:
     if args.json:
         print(json.dumps(rows, indent=2, default=str))
     else:
-        keys = [k for k in rows[0] if k not in {c[0] for c in TUNE_COLUMNS} | {"quantile", "reason"}]
+        keys = [k for k in rows[0] if k not in {c[0] for c in TUNE_COLUMNS} | {"quantile", "reason", "note"}]
         varying = [k for k in keys if len({json.dumps(r[k], default=str) for r in rows}) > 1]
         columns = [(k, k, "") for k in varying] + TUNE_COLUMNS
         held = f"{args.bound:g} m at p{args.quantile * 100:g}"
+        if args.max_overlaps is not None:
+            held += f" with at most {args.max_overlaps:g} overlaps per 1,000 km"
         print(f"{exp.name}: the largest speed scale holding {held} -> {out}")
         print(format_table(rows, columns))
         for r in rows:
+            label = ", ".join(f"{k}={r[k]}" for k in varying) or exp.name
             if r["reason"]:
-                label = ", ".join(f"{k}={r[k]}" for k in varying) or exp.name
                 print(f"{label}: no scale holds the bound: {r['reason']}")
+            if r["note"]:
+                print(f"{label}: note: {r['note']}")
     return 0 if any(t.lo is not None for t in tuned) else 1
 
 
@@ -274,6 +286,17 @@ def positive(hi: float):
         return value
 
     return parse
+
+
+def at_least_zero(text: str) -> float:
+    """An argparse type: a finite number of at least 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (math.isfinite(value) and value >= 0):
+        raise argparse.ArgumentTypeError(f"{value!r} is out of range; give a number of at least 0")
+    return value
 
 
 def share(text: str) -> float:
@@ -360,7 +383,20 @@ def _report_parser(sub) -> None:
     report = sub.add_parser(
         "report", help="write frontier.csv, summary.md and plots for an experiment directory"
     )
-    report.add_argument("dir", metavar="DIR", help="a results directory that pathfleet run wrote")
+    report.add_argument(
+        "dirs",
+        nargs="+",
+        metavar="DIR",
+        help="results directories that pathfleet run wrote "
+        "(several: of one scenario, reported together into --out)",
+    )
+    report.add_argument("--out", metavar="DIR", help="where to write (default: the one DIR)")
+    report.add_argument(
+        "--max-overlaps",
+        type=at_least_zero,
+        metavar="X",
+        help="in traffic, a setting holds a bound only with at most X overlaps per 1,000 agent-km",
+    )
     report.add_argument(
         "--bounds", type=positive(1e3), nargs="+", metavar="B", help="error bounds [m] (default: [report])"
     )
@@ -377,6 +413,12 @@ def _tune_parser(sub) -> None:
     tune.add_argument("--quantile", type=share, default=0.95, help="share of agents within B (default 0.95)")
     tune.add_argument(
         "--tolerance", type=positive(0.5), default=0.01, help="bisection stops within this scale (0.01)"
+    )
+    tune.add_argument(
+        "--max-overlaps",
+        type=at_least_zero,
+        metavar="X",
+        help="in traffic, also at most X overlap episodes per 1,000 agent-km",
     )
     tune.add_argument("--out", metavar="DIR", help="results directory (default results/<name>-tune)")
     tune.add_argument("--workers", type=count(1, 256), default=1, help="local processes (default 1)")

@@ -102,6 +102,7 @@ class AgentSettings(Strict):
     speed_scale: Number(gt=0, le=1) | None = None
     geometry: Literal[GEOMETRIES] | None = None
     agents: Whole(1, MAX_AGENTS) | None = None
+    agent_share: Number(gt=0, le=1) | None = None  # in traffic: of the demand's vehicles, agents
 
 
 class GainDesign(Strict):
@@ -143,7 +144,7 @@ class Fleet(Strict):
     depart_every_s: Number(ge=0, le=3600) = 0.2
     vehicle: Vehicle = "passenger"
     interactions: Flag = True  # SUMO's traffic; false: independent agents, no traffic
-    agent_share: Number(ge=0, le=1) = 1.0  # of a route file's or scenario's vehicles
+    agent_share: Number(gt=0, le=1) = 1.0  # of a route file's or scenario's vehicles (or swept)
 
 
 class Output(Strict):

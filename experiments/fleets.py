@@ -52,10 +52,12 @@ class RouteSet:
     sumo_driven: list = field(default_factory=list)
 
 
-def routes_key(exp: dict) -> str:
-    """What fixes an experiment's vehicles and routes, as the cache key of ``route_set``."""
+def routes_key(exp: dict, point: dict | None = None) -> str:
+    """What fixes an experiment's vehicles and routes (which are agents: the point's
+    ``agent_share``, else the fleet's), as the cache key of ``route_set``."""
     spec = {**exp["routes"], "network": exp["network"], "scenario": exp.get("scenario")}
-    spec["agent_share"], spec["agent_seed"] = exp["fleet"].get("agent_share", 1.0), exp["seed"]
+    spec["agent_share"] = float((point or {}).get("agent_share", exp["fleet"].get("agent_share", 1.0)))
+    spec["agent_seed"] = exp["seed"]
     spec["max_time_s"] = exp["max_time_s"]  # a demand ends with the run's window
     return json.dumps(spec, sort_keys=True)
 
@@ -402,7 +404,7 @@ def build(exp: dict, point: dict, seed: int) -> PointFleet:
     car = preset(exp["fleet"]["vehicle"])
     geometry = point.get("geometry", exp["geometry"])
     coupled = bool(exp["fleet"]["interactions"])
-    routes = route_set(routes_key(exp), car.name, geometry, coupled)
+    routes = route_set(routes_key(exp, point), car.name, geometry, coupled)
     crowd = agents(exp, point, routes, seed, car)
     params = agent_params(point, car, crowd, exp["error_bound_m"], coupled)
     controller = Controller(dt=exp["dt"], planner=point.get("planner", "time-optimal"))

@@ -27,14 +27,26 @@ import time
 import traceback
 from collections import Counter
 from contextlib import contextmanager
+from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
 from experiments.config import ConfigError, Experiment
 
 RUNS = "runs"
+#: A run's rows are ``runs/<id>.parquet``; in traffic its overlap episodes, ``runs/<id>.overlaps.parquet``.
+OVERLAPS_SUFFIX = ".overlaps.parquet"
 #: Bumped whenever a change to the code changes the rows a run gives.
-RESULTS_VERSION = 2
+RESULTS_VERSION = 3
+
+
+@dataclass
+class RunOutput:
+    """What one run gives: a row per agent, and in traffic a row per overlap episode
+    (:data:`fleet.traffic.OVERLAP_FIELDS`, with the run's id), or ``None`` alone."""
+
+    rows: object  # pandas.DataFrame
+    overlaps: object = None
 
 
 class Interrupted(BaseException):
@@ -101,9 +113,9 @@ def _version(pkg):
 
 
 def run_point(exp: dict, point: dict, journal=None):
-    """One fleet run: ``(run id, DataFrame)``, one row per agent, the settings as columns
-    (``agents``: the run's own count of agents). ``journal`` (a
-    :class:`fleet.traffic.Journal`) hears where the run is."""
+    """One fleet run: ``(run id, RunOutput)``, one row per agent with the settings as
+    columns (``agents``: the run's own count of agents), and in traffic its overlap
+    episodes. ``journal`` (a :class:`fleet.traffic.Journal`) hears where the run is."""
     import pandas as pd
 
     from experiments import fleets
@@ -136,7 +148,49 @@ def run_point(exp: dict, point: dict, journal=None):
     df["collision_events"] = result.collision_events
     for key, value in result.meta.items():
         df[key] = value
-    return rid, df
+    overlaps = None
+    if exp["fleet"]["interactions"]:
+        df["agent_share"] = float(point.get("agent_share", exp["fleet"].get("agent_share", 1.0)))
+        overlaps = overlap_frame(result.overlaps, rid)
+        df["overlaps_per_1000_km"] = overlaps_per_1000_km(overlaps, df["distance_m"].sum())
+    if exp.get("sumo_alone"):
+        _against_sumo_alone(df, exp["sumo_alone"])
+    return rid, RunOutput(df, overlaps)
+
+
+def _against_sumo_alone(df, alone: dict) -> None:
+    """Each agent's travel time against its own vehicle's in SUMO alone (NaN where either
+    did not arrive), and SUMO alone's safety figures beside the run's."""
+    import numpy as np
+
+    df["sumo_alone_time_s"] = df["vehicle_id"].map(alone["durations"]).astype(float)
+    df["time_ratio_vs_sumo"] = (df["traversal_time_s"] / df["sumo_alone_time_s"]).where(
+        df["completed"], np.nan
+    )
+    for key in ("overlaps_per_1000_km", "sumo_collisions", "teleports", "arrived"):
+        df[f"sumo_alone_{key}"] = alone[key]
+
+
+def overlap_frame(records: list, rid: str):
+    """A run's overlap episodes as a frame, typed even when there are none."""
+    import pandas as pd
+
+    from fleet.traffic import OVERLAP_FIELDS
+
+    frame = pd.DataFrame(records, columns=list(OVERLAP_FIELDS))
+    kinds = {"time_s": float, "depth_m": float, "duration_s": float, "relative_speed_mps": float,
+             "a_is_agent": bool, "b_is_agent": bool, "junction": bool}  # fmt: skip
+    frame = frame.astype({**dict.fromkeys(OVERLAP_FIELDS, str), **kinds})
+    frame.insert(0, "run_id", rid)
+    return frame
+
+
+def overlaps_per_1000_km(overlaps, agent_distance_m: float) -> float:
+    """Overlap episodes that involve an agent per 1,000 km its agents drove (NaN for none
+    driven): the safety figure of a run in traffic."""
+    involved = int((overlaps["a_is_agent"] | overlaps["b_is_agent"]).sum())
+    km = agent_distance_m / 1000.0
+    return 1000.0 * involved / km if km > 0 else float("nan")
 
 
 def run_warning(df) -> str:
@@ -195,11 +249,15 @@ def _guarded(exp: dict, point: dict):
 # ----------------------------------------------------------------------------- the folder
 
 
-def _write_run(out: Path, rid: str, df) -> None:
+def _write_run(out: Path, rid: str, output: RunOutput) -> None:
     runs = out / RUNS
     runs.mkdir(parents=True, exist_ok=True)
+    if output.overlaps is not None:  # first: the rows' file says the run is complete
+        tmp = runs / f".{rid}{OVERLAPS_SUFFIX}.tmp"
+        output.overlaps.to_parquet(tmp, index=False)
+        os.replace(tmp, runs / f"{rid}{OVERLAPS_SUFFIX}")
     tmp = runs / f".{rid}.parquet.tmp"
-    df.to_parquet(tmp, index=False)
+    output.rows.to_parquet(tmp, index=False)
     os.replace(tmp, runs / f"{rid}.parquet")  # atomic: a file that exists is complete
 
 
@@ -377,17 +435,41 @@ class Sweep:
         if exp.kind == "fleet":
             from experiments.fleets import route_set, routes_key
 
-            key = routes_key(exp_as_dict(exp, ident, out))
+            widest = max(points, key=lambda p: p.get("agent_share", exp.fleet["agent_share"]), default=None)
+            key = routes_key(exp_as_dict(exp, ident, out), widest)  # the most would-be agents
             routes = route_set(key, exp.fleet["vehicle"], exp.geometry, bool(exp.fleet["interactions"]))
             skipped, sumo_driven = routes.skipped, routes.sumo_driven
         claim_folder(out, exp, points, ident, skipped, force_new, sumo_driven)
         _clean_partial(out)
+        sweep = cls(exp, out, ident, skipped, say)
+        sweep.measure_sumo_alone()
         if skipped:
             say(f"{exp.name}: {len(skipped)} vehicles skipped ({skip_summary(skipped)}); see manifest.json")
         if sumo_driven:
             say(f"{exp.name}: {len(sumo_driven)} vehicles driven by SUMO, not agents "
                 f"({skip_summary(sumo_driven)}); see manifest.json")  # fmt: skip
-        return cls(exp, out, ident, skipped, say)
+        return sweep
+
+    def measure_sumo_alone(self) -> None:
+        """With traffic on a demand of its own, SUMO alone's baseline (cached, run once):
+        its per-vehicle times go to every run, its totals to the manifest."""
+        from experiments.baseline import baseline_spec, summary, sumo_alone
+
+        spec = baseline_spec(self.exp_dict) if self.exp.kind == "fleet" else None
+        if spec is None:
+            return
+        try:
+            alone = sumo_alone(spec, say=lambda text: self.say(f"{self.exp.name}: {text}"))
+        except (RuntimeError, subprocess.TimeoutExpired) as exc:  # the runs go on without it
+            self.say(f"{self.exp.name}: warning: no SUMO-alone baseline: {failure_reason(exc)}")
+            return
+        self.exp_dict["sumo_alone"] = alone
+        path = self.out / "manifest.json"
+        record = json.loads(path.read_text())
+        record["sumo_alone"] = summary(alone)
+        tmp = self.out / ".manifest.json.tmp"
+        tmp.write_text(json.dumps(record, indent=2, default=str))
+        os.replace(tmp, path)
 
     def run_id(self, point: dict) -> str:
         return run_id(point, self.ident)
@@ -397,7 +479,7 @@ class Sweep:
         return {p.name.removesuffix(suffix) for p in runs.glob(f"*{suffix}")} if runs.is_dir() else set()
 
     def done_ids(self) -> set[str]:
-        return self._ids(".parquet")
+        return {i for i in self._ids(".parquet") if not i.endswith(OVERLAPS_SUFFIX.removesuffix(".parquet"))}
 
     def failed_ids(self) -> set[str]:
         return self._ids(".error.json")
@@ -433,7 +515,8 @@ class Sweep:
                 _write_run(self.out, rid, outcome)
                 (self.out / RUNS / f"{rid}.error.json").unlink(missing_ok=True)
                 counts["done"] += 1
-                warning = outcome["warning"].iloc[0] if "warning" in outcome and len(outcome) else ""
+                rows = outcome.rows
+                warning = rows["warning"].iloc[0] if "warning" in rows and len(rows) else ""
                 if warning:
                     counts["warnings"][warning] += 1
                     write(f"run {rid}: warning: {warning}")

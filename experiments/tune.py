@@ -1,18 +1,24 @@
-"""``pathfleet tune EXP --bound B``: the largest speed scale whose agents hold an error bound.
+"""``pathfleet tune EXP --bound B [--max-overlaps X]``: the largest speed scale that holds a bound.
 
-For each setting of the experiment (its grid without ``speed_scale``), bisection on
-``speed_scale`` in (0, 1] finds the largest scale at which the ``quantile`` of agents'
-max cross-track error is at most ``bound`` (an agent that does not complete counts as
-exceeding it). The probes run in lockstep, all settings' probes of one round as one
-batch of ordinary runs in the output folder, so that a tune resumes like a sweep and a
-probe is reused by a later tune of another bound.
+For each setting of the experiment (its grid without ``speed_scale``), the tune finds the
+largest ``speed_scale`` in (0, 1] at which the ``quantile`` of agents' max cross-track
+error is at most ``bound`` (an agent that fails counts as exceeding it; in traffic one
+censored at the window's end counts with its error so far) and, in traffic with
+``max_overlaps``, whose agents have at most that many overlap episodes per 1,000 km.
+The probes run in lockstep, all settings' probes of one round as one batch of ordinary
+runs in the output folder, so that a tune resumes like a sweep and a probe is reused
+by a later tune of another bound.
 
-The bisection assumes that error falls as the scale falls, as it does when the
-follower's errors come from speed (THESIS.md §7.3): it probes 1 first, then halves the
-gap between the largest scale that held (0 until one has) and the smallest that did not,
-on multiples of the tolerance, until the gap is at most the tolerance. A setting that
-never holds ends with the reason: its agents do not finish in ``max_time_s`` at the
-slowest scale tried, or even that scale misses the bound.
+Bisection assumes that the criteria hold below a scale once they hold at it. That is
+true where the follower's errors come from speed (THESIS.md §7.3), not always in
+traffic or with noisy localization: on real city routes with RTK the p95 error was
+0.074 m at full speed and 0.086 m at a quarter of it. So the tune first scans a
+coarse grid (:data:`SCAN`), says where the error is not monotone in speed, and
+bisects only inside the fastest bracket that holds: between the fastest scanned scale
+that holds and the next scanned scale above it, on multiples of the tolerance, until
+the gap is at most the tolerance. A setting that holds nowhere on the scan is bisected
+below its slowest scale, and ends with the reason: its agents do not finish in
+``max_time_s``, or even the slowest scale tried misses the bound.
 """
 
 from __future__ import annotations
@@ -23,12 +29,15 @@ from dataclasses import dataclass, field
 
 import pandas as pd
 
-from experiments.analysis import held_error, scored_error
 from experiments.config import Experiment
 from experiments.runner import RUNS, Sweep
 
 #: Scales are probed on this grid's multiples by default [share of the limits].
 DEFAULT_TOLERANCE = 0.01
+#: The coarse scan before the bisection [share of the limits].
+SCAN = (0.25, 0.5, 0.75, 1.0)
+#: An error larger at a slower scale by more than this share is reported as not monotone.
+MONOTONE_SLACK = 0.05
 
 
 @dataclass
@@ -36,9 +45,10 @@ class Probe:
     speed_scale: float
     holds: bool
     quantile_error_m: float
-    time_ratio: float
+    time_ratio: float  # against SUMO alone's times in traffic with a baseline, else the time-optimal
     agents: int
     completed: int
+    overlaps_per_1000_km: float = math.nan
 
 
 @dataclass
@@ -49,8 +59,9 @@ class Tuned:
     tolerance: float
     probes: list[Probe] = field(default_factory=list)
     lo: Probe | None = None  # the largest scale that held
-    hi: Probe | None = None  # the smallest scale that did not
+    hi: Probe | None = None  # the smallest scale above it that did not
     reason: str = ""
+    note: str = ""  # where the error is not monotone in speed
 
     @property
     def finished(self) -> bool:
@@ -68,9 +79,11 @@ class Tuned:
             "time_ratio": best.time_ratio if best else None,
             "quantile_error_m": best.quantile_error_m if best else None,
             "quantile": quantile,
+            "overlaps_per_1000_km": best.overlaps_per_1000_km if best else None,
             "agents": best.agents if best else 0,
             "runs": len(self.probes),
             "reason": self.reason,
+            "note": self.note,
         }
 
 
@@ -96,19 +109,40 @@ def tune(
     progress: bool = False,
     force_new: bool = False,
     say=print,
+    max_overlaps: float | None = None,
+    scan=SCAN,
 ) -> list[Tuned]:
-    """Bisect every setting's speed scale; returns one :class:`Tuned` per setting."""
+    """Scan, then bisect, every setting's speed scale; one :class:`Tuned` per setting."""
+    if max_overlaps is not None and not max_overlaps >= 0:
+        raise ValueError(f"--max-overlaps {max_overlaps!r}: must be at least 0 [overlaps per 1,000 km]")
     settings = base_settings(exp)
     sweep = Sweep.open(exp, out, settings, force_new, say)
     tuned = [Tuned(s, tolerance) for s in settings]
-    next_scale = {id(t): 1.0 for t in tuned}
+    criteria = (bound, quantile, max_overlaps)
+    scan = sorted(set(float(x) for x in scan))
+    first = [_point(t.setting, x, rep) for t in tuned for x in scan for rep in range(exp.replicates)]
+    counts = sweep.run(first, workers, progress=progress)
+    next_scale = {}
+    for t in tuned:
+        for x in scan:
+            probe = _probe(sweep, t.setting, x, exp.replicates, *criteria)
+            if isinstance(probe, str):
+                t.reason = probe
+                break
+            t.probes.append(probe)
+        if t.reason:
+            continue
+        _bracket(t, quantile)
+        t.note = monotonicity(t.probes, quantile)
+        if not t.finished:
+            next_scale[id(t)] = _next(t, tolerance)
     while next_scale:
         batch = [t for t in tuned if id(t) in next_scale]
         points = [_point(t.setting, next_scale[id(t)], rep) for t in batch for rep in range(exp.replicates)]
         counts = sweep.run(points, workers, progress=progress)
         for t in batch:
             scale = next_scale.pop(id(t))
-            probe = _probe(sweep, t.setting, scale, exp.replicates, bound, quantile)
+            probe = _probe(sweep, t.setting, scale, exp.replicates, *criteria)
             if isinstance(probe, str):
                 t.reason = probe
                 continue
@@ -121,12 +155,43 @@ def tune(
     return tuned
 
 
+def _bracket(t: Tuned, quantile: float) -> None:
+    """The scan's bracket: the fastest scale that held, and the slowest above it that did
+    not (or, with none held, the slowest scale scanned, to bisect below)."""
+    held = [p for p in t.probes if p.holds]
+    t.lo = max(held, key=lambda p: p.speed_scale) if held else None
+    above = [p for p in t.probes if not p.holds and (t.lo is None or p.speed_scale > t.lo.speed_scale)]
+    t.hi = min(above, key=lambda p: p.speed_scale) if above else None
+    if t.lo is None:
+        _why_none_held(t, t.hi, quantile)
+
+
+def monotonicity(probes: list[Probe], quantile: float) -> str:
+    """A line when a slower scale has a clearly larger error than a faster one (beyond
+    :data:`MONOTONE_SLACK`), naming both; ``""`` when the error falls with speed."""
+    ordered = sorted((p for p in probes if math.isfinite(p.quantile_error_m)), key=lambda p: p.speed_scale)
+    worst = None
+    for i, slow in enumerate(ordered):
+        for fast in ordered[i + 1 :]:
+            excess = slow.quantile_error_m / fast.quantile_error_m - 1.0 if fast.quantile_error_m > 0 else 0.0
+            if excess > MONOTONE_SLACK and (worst is None or excess > worst[0]):
+                worst = (excess, slow, fast)
+    if worst is None:
+        return ""
+    _, slow, fast = worst
+    return (f"the {quantile:.0%} error is not monotone in speed: {fast.quantile_error_m:.3g} m at "
+            f"speed_scale {fast.speed_scale:g}, {slow.quantile_error_m:.3g} m at {slow.speed_scale:g}; "
+            "the bisection searched only the fastest bracket that holds")  # fmt: skip
+
+
 def _point(setting: dict, scale: float, replicate: int) -> dict:
     return {**setting, "speed_scale": scale, "replicate": replicate}
 
 
-def _probe(sweep: Sweep, setting, scale, replicates, bound, quantile) -> Probe | str:
+def _probe(sweep: Sweep, setting, scale, replicates, bound, quantile, max_overlaps=None) -> Probe | str:
     """A probe's verdict from its runs' rows, or the reason it has none."""
+    from experiments.analysis import ratio_column, setting_table
+
     frames = []
     for rep in range(replicates):
         rid = sweep.run_id(_point(setting, scale, rep))
@@ -137,22 +202,28 @@ def _probe(sweep: Sweep, setting, scale, replicates, bound, quantile) -> Probe |
             return f"the run at speed_scale {scale:g} failed: {why}"
         frames.append(pd.read_parquet(file))
     df = pd.concat(frames, ignore_index=True)
-    completed = int(df["completed"].sum())
-    q = held_error(scored_error(df), quantile)
-    ratio = float(df.loc[df["completed"], "time_ratio"].mean()) if completed else math.nan
-    return Probe(scale, q <= bound, q, ratio, len(df), completed)
+    pooled = setting_table(df.assign(localization="all"), [], quantile).iloc[0]  # the report's numbers
+    q, ratio = float(pooled["quantile_error_m"]), float(pooled[ratio_column(df)])
+    overlaps = float(pooled["overlaps_per_1000_km"])
+    safe = max_overlaps is None or not overlaps > max_overlaps
+    agents = int(pooled["agents"])  # those the quantile rests on; "completed": within some bound
+    within = round(pooled["completed"] * agents)
+    return Probe(scale, bool(q <= bound and safe), q, ratio, agents, within, overlaps)
 
 
 def _narrow(t: Tuned, probe: Probe, quantile: float) -> None:
-    """Move the bracket to the probe. Nothing held yet and a probe whose agents do not
-    finish in time (slower ones finish fewer), or a bracket below the tolerance, end the
-    setting with the reason."""
+    """Move the bracket to the probe (:func:`_why_none_held` while nothing has held)."""
     if probe.holds and (t.lo is None or probe.speed_scale > t.lo.speed_scale):
         t.lo = probe
     if not probe.holds and (t.hi is None or probe.speed_scale < t.hi.speed_scale):
         t.hi = probe
-    if t.lo is not None:
-        return
+    if t.lo is None:
+        _why_none_held(t, probe, quantile)
+
+
+def _why_none_held(t: Tuned, probe: Probe, quantile: float) -> None:
+    """With nothing held yet: a probe whose agents do not finish in time (slower ones
+    finish fewer), or a bracket below the tolerance, ends the setting with the reason."""
     finished = [p for p in t.probes if p.completed >= quantile * p.agents]
     if probe.completed < quantile * probe.agents:
         if not finished:
@@ -166,9 +237,11 @@ def _narrow(t: Tuned, probe: Probe, quantile: float) -> None:
             f"at {slowest.speed_scale:g} the {quantile:.0%} error is {slowest.quantile_error_m:.3g} m"
         )
     elif t.hi.speed_scale <= t.tolerance + 1e-9:
+        unsafe = f", {probe.overlaps_per_1000_km:.3g} overlaps per 1,000 km" \
+            if math.isfinite(probe.overlaps_per_1000_km) else ""  # fmt: skip
         t.reason = (
             f"even at speed_scale {probe.speed_scale:g} the {quantile:.0%} error is "
-            f"{probe.quantile_error_m:.3g} m; the bound needs better localization or gains"
+            f"{probe.quantile_error_m:.3g} m{unsafe}; the bound needs better localization or gains"
         )
 
 

@@ -653,7 +653,7 @@ class AgentBatch:
         lateral_accel = moved.v_peak**2 * np.abs(moved.curvature)
         metrics = state.metrics.update(
             active, truth.e, moved.v_peak, lateral_accel, np.abs(moved.accel),
-            p.vmax, p.amaxlat, p.amaxlon, sensed.error, p.error_bound,
+            p.vmax, p.amaxlat, p.amaxlon, sensed.error, p.error_bound, moved.ds,
         )  # fmt: skip
         return metrics, lateral_accel
 

@@ -91,3 +91,20 @@ def _pairs(key, x, y, h, length, width):
                     count += 1
                 q += 1
     return out_i, out_j, count
+
+
+def overlap_depths(cx, cy, heading, length, width, i, j) -> np.ndarray:
+    """How deep each overlapping pair ``(i[k], j[k])`` is [m]: the separating-axis
+    penetration, the least shift along any of the four edge directions that parts them."""
+    cx, cy, heading = (np.asarray(a, float) for a in (cx, cy, heading))
+    length = np.broadcast_to(np.asarray(length, float), cx.shape)
+    width = np.broadcast_to(np.asarray(width, float), cx.shape)
+    i, j = np.asarray(i, np.int64), np.asarray(j, np.int64)
+    ha, hb = heading[i], heading[j]
+    dx, dy = cx[j] - cx[i], cy[j] - cy[i]
+    depth = np.full(i.size, np.inf)
+    for angle in (ha, ha + 0.5 * np.pi, hb, hb + 0.5 * np.pi):
+        ra = 0.5 * (length[i] * np.abs(np.cos(ha - angle)) + width[i] * np.abs(np.sin(ha - angle)))
+        rb = 0.5 * (length[j] * np.abs(np.cos(hb - angle)) + width[j] * np.abs(np.sin(hb - angle)))
+        depth = np.minimum(depth, ra + rb - np.abs(dx * np.cos(angle) + dy * np.sin(angle)))
+    return np.maximum(depth, 0.0)

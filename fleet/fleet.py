@@ -86,13 +86,15 @@ class FleetState:
 
 @dataclass
 class FleetResult:
-    """Per-agent results (arrays over agents) and fleet totals."""
+    """Per-agent results (arrays over agents), fleet totals and, in traffic, the overlap
+    episodes (:data:`fleet.traffic.OVERLAP_FIELDS`)."""
 
     columns: dict
     collision_events: int
     steps: int
     trace: Trace | None = None
     meta: dict = field(default_factory=dict)
+    overlaps: list = field(default_factory=list)  # in traffic: each overlap episode's record
 
     def to_pandas(self):
         import pandas as pd
@@ -342,7 +344,8 @@ class Fleet:
 
         state, meta = run_coupled(self, state, steps, recorder)
         collisions = int(self.traffic.collision_events)
-        return FleetResult(self.results(state), collisions, state.steps, recorder.trace(), meta)
+        return FleetResult(self.results(state), collisions, state.steps, recorder.trace(), meta,
+                           list(self.traffic.overlap_records))  # fmt: skip
 
     def results(self, state: FleetState) -> dict:
         """Per-agent metrics: departure, arrival, time, bound, ratio, errors, limits, why it ended."""
@@ -379,6 +382,7 @@ class Fleet:
             "bound_violations": m.bound_violations,
             "max_estimate_error_m": m.max_estimate_error,
             "collisions": collisions,
+            "distance_m": m.distance,
         }
 
 

@@ -24,6 +24,7 @@ FLOAT_FIELDS = (
     "peak_longitudinal_accel",
     "max_estimate_error",
     "sum_sq_estimate_error",
+    "distance",
 )
 COUNT_FIELDS = (
     "steps",
@@ -38,7 +39,7 @@ COUNT_FIELDS = (
 class Metrics:
     """Running truth-based metrics of each agent, arrays of shape ``(N,)`` by name.
 
-    Attributes (properties over two packed arrays, ``floats`` ``(7, N)`` and ``counts``
+    Attributes (properties over two packed arrays, ``floats`` ``(8, N)`` and ``counts``
     ``(5, N)``, rows in the order of :data:`FLOAT_FIELDS` and :data:`COUNT_FIELDS`):
         steps: control steps driven.
         max_abs_cross_track: largest ``|e|`` [m].
@@ -51,6 +52,7 @@ class Metrics:
         max_estimate_error, sum_sq_estimate_error: distance from the localizer's
             estimate to the true position [m], largest and summed squares.
         bound_violations: steps with ``|e|`` over the agent's error bound.
+        distance: distance driven [m], the plant's ``ds`` summed (vehicle-km for safety rates).
         histogram: ``(N, 100)`` counts of ``|e|`` per :data:`HIST_EDGES` bin, for p95.
             It is an accumulator: each update adds to it in place (40 MB a step at
             100,000 agents is too much to copy), so it belongs to the newest state.
@@ -80,6 +82,7 @@ class Metrics:
         amaxlon,
         estimate_error,
         error_bound=np.inf,
+        distance=0.0,
     ) -> Metrics:
         """Add one step for the ``active`` agents (one compiled pass, :func:`_accumulate`):
         new ``floats`` and ``counts``, the histogram added to in place."""
@@ -88,7 +91,7 @@ class Metrics:
             np.ascontiguousarray(np.broadcast_to(np.asarray(v, float), n))
             for v in (
                 cross_track, speed, lateral_accel, longitudinal_accel, estimate_error,
-                vmax, amaxlat, amaxlon, error_bound,
+                vmax, amaxlat, amaxlon, error_bound, distance,
             )
         ]  # fmt: skip
         active = np.ascontiguousarray(np.broadcast_to(active, n), dtype=bool)
@@ -127,7 +130,7 @@ class Metrics:
 
 @kernel
 def _accumulate(
-    active, cross_track, speed, lateral, longitudinal, estimate, vmax, amaxlat, amaxlon, bound,
+    active, cross_track, speed, lateral, longitudinal, estimate, vmax, amaxlat, amaxlon, bound, ds,
     floats, counts, hist,
 ):  # fmt: skip
     """One step of :meth:`Metrics.update`, per agent, into ``floats`` and ``counts`` (rows
@@ -154,6 +157,7 @@ def _accumulate(
         floats[4, i] = _max(floats[4, i], longitudinal[i])
         floats[5, i] = _max(floats[5, i], estimate[i])
         floats[6, i] += estimate[i] * estimate[i]
+        floats[7, i] += ds[i]
         counts[1, i] += speed[i] > vmax[i] * over
         counts[2, i] += lateral[i] > amaxlat[i] * over
         counts[3, i] += longitudinal[i] > amaxlon[i] * over

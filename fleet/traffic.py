@@ -43,7 +43,7 @@ from pathlib import Path as FsPath
 
 import numpy as np
 
-from fleet.bodies import centres, overlapping_pairs
+from fleet.bodies import centres, overlap_depths, overlapping_pairs
 
 
 class TrafficError(ValueError):
@@ -151,6 +151,15 @@ class SumoCollisions:
         self.now = now
 
 
+#: The columns of a run's overlap records (``runs/<id>.overlaps.parquet``): when the episode
+#: began [s, SUMO's clock], both vehicles and which are agents, their lanes (``:``-prefixed:
+#: a junction's internal lane), its deepest penetration [m], how long it lasted [s] (to the
+#: window's end, if it had not ended) and the vehicles' relative speed when it began [m/s].
+OVERLAP_FIELDS = (
+    "time_s", "vehicle_a", "vehicle_b", "a_is_agent", "b_is_agent", "lane_a", "lane_b", "junction",
+    "depth_m", "duration_s", "relative_speed_mps",
+)  # fmt: skip
+
 #: Bin edges [m] of the agent-to-vehicle separation (front bumpers), 1 cm to 1 km.
 SEPARATION_BINS = np.geomspace(0.01, 1000.0, 101)
 
@@ -223,7 +232,8 @@ class SumoTraffic:
         self.sumo_collisions = SumoCollisions()
         self.separation = np.zeros(SEPARATION_BINS.size + 1, np.int64)  # agent-to-vehicle distances, binned
         self.separation_max = 0.0
-        self.overlaps: set[tuple[str, str]] = set()
+        self.overlaps: dict[tuple[str, str], dict] = {}  # the pairs overlapping now: their episode
+        self.overlap_records: list[dict] = []  # every overlap episode (OVERLAP_FIELDS), in order
         self.collision_events = 0
         self.agent_collisions = np.zeros(n, np.int64)
         self.sumo = None
@@ -470,29 +480,57 @@ class SumoTraffic:
     # -- collisions -----------------------------------------------------------------------
 
     def count_overlaps(self, idx, x, y, heading, speed) -> None:
-        """New body overlaps this step between any two vehicles: agents ``idx`` at their
-        rear-axle poses, and every background vehicle where SUMO has it. The FCD output,
-        if any, gets the same vehicles."""
+        """Body overlaps this step between any two vehicles: agents ``idx`` at their
+        rear-axle poses, and every background vehicle where SUMO has it. An episode starts
+        when a pair first overlaps and ends when it parts; it counts once, and its record
+        (:data:`OVERLAP_FIELDS`) keeps its deepest penetration. The FCD output, if any, gets
+        the same vehicles."""
         bx, by, bh, bl, bw, bv, background = self._background_fronts()
         names = np.concatenate([self._id_array[idx], background])
         f = self.front_offset[idx]
         fx = np.concatenate([x + f * np.cos(heading), bx])  # front bumpers, as SUMO places vehicles
         fy = np.concatenate([y + f * np.sin(heading), by])
         h, length = np.concatenate([heading, bh]), np.concatenate([self.length[idx], bl])
+        width, v = np.concatenate([self.width[idx], bw]), np.concatenate([speed, bv])
+        now_s = self.sumo.simulation.getTime()
         if self.fcd is not None:
-            self.fcd.step(self.sumo.simulation.getTime(), names, fx, fy, h, np.concatenate([speed, bv]))
+            self.fcd.step(now_s, names, fx, fy, h, v)
         self._measure_separation(idx, fx[: len(idx)], fy[: len(idx)])
         cx, cy = centres(fx, fy, h, length)
-        i, j = overlapping_pairs(cx, cy, h, length, np.concatenate([self.width[idx], bw]))
-        now = {(names[a], names[b]) for a, b in zip(i.tolist(), j.tolist())}
-        new = now - self.overlaps
+        i, j = overlapping_pairs(cx, cy, h, length, width)
+        depth = overlap_depths(cx, cy, h, length, width, i, j)
+        vx, vy = v * np.cos(h), v * np.sin(h)
+        relative = np.hypot(vx[i] - vx[j], vy[i] - vy[j])
+        now = {}
+        for a, b, d, dv in zip(i.tolist(), j.tolist(), depth.tolist(), relative.tolist()):
+            pair = tuple(sorted((names[a], names[b])))  # the same pair, whichever order SUMO lists them
+            episode = self.overlaps.get(pair) or self._open_episode(pair, now_s, dv)
+            episode["depth_m"] = max(episode["depth_m"], d)
+            episode["duration_s"] = now_s - episode["time_s"] + self.run.dt
+            now[pair] = episode
         self.overlaps = now
-        self.collision_events += len(new)
-        for a, b in new:
-            for vid in (a, b):
-                k = self.index.get(vid)
-                if k is not None:
-                    self.agent_collisions[k] += 1
+
+    def _open_episode(self, pair, time_s: float, relative_speed: float) -> dict:
+        """A new overlap episode's record: both vehicles, which are agents, their lanes."""
+        agents = [vid in self.index for vid in pair]
+        lanes = []
+        for vid in pair:
+            try:
+                lanes.append(self.sumo.vehicle.getLaneID(vid))
+            except self.errors:  # its vehicle has just left SUMO
+                lanes.append("")
+        record = dict(
+            time_s=time_s, vehicle_a=pair[0], vehicle_b=pair[1], a_is_agent=agents[0], b_is_agent=agents[1],
+            lane_a=lanes[0], lane_b=lanes[1], junction=any(lane.startswith(":") for lane in lanes),
+            depth_m=0.0, duration_s=self.run.dt, relative_speed_mps=relative_speed,
+        )  # fmt: skip
+        self.overlap_records.append(record)
+        self.collision_events += 1
+        for vid in pair:
+            k = self.index.get(vid)
+            if k is not None:
+                self.agent_collisions[k] += 1
+        return record
 
     def _measure_separation(self, idx, fx, fy) -> None:
         """How far each agent's front bumper is from its SUMO vehicle's, binned."""

@@ -29,6 +29,24 @@ EXPERIMENTS = [
     ("routes-count-typo", "[routes]\ncont = 10\n" + GAINS, None, "did you mean 'count'?"),
     ("fleet-interaction-typo", "[fleet]\ninteraction = true\n" + GAINS, None, "did you mean 'interactions'?"),
     ("top-level-typo", "sed = 3\n" + GAINS, None, "sed = 3: is not a known key; did you mean 'seed'?"),
+    (
+        "grid-share-zero",
+        GAINS + "[grid]\nagent_share = [0.5, 0.0]\n",
+        None,
+        "grid.agent_share[1] = 0.0: must be greater than 0",
+    ),
+    (
+        "grid-share-over",
+        GAINS + "[grid]\nagent_share = [1.5]\n",
+        None,
+        "grid.agent_share[0] = 1.5: must be less than or equal to 1",
+    ),
+    (
+        "fleet-share-zero",
+        "[fleet]\nagent_share = 0\n" + GAINS,
+        None,
+        "fleet.agent_share = 0: must be greater than 0",
+    ),
     ("seed-fraction", "seed = 1.5\n" + GAINS, None, "seed = 1.5: must be a whole number"),
     ("fleet-scalar", "fleet = 20\n" + GAINS, None, "fleet = 20: must be a table ([fleet])"),
     ("agents-inf", "[fleet]\nagents = inf\n" + GAINS, None, "fleet.agents = inf: must be a whole number"),
@@ -153,8 +171,10 @@ EXPERIMENTS = [
     (
         "vtype-distribution-zero",
         '[routes]\nfile = "r.rou.xml"\n' + GAINS,
-        routes('<vType id="a"/><vType id="b"/><vTypeDistribution id="mix" vTypes="a b" probabilities="0 0"/>'
-               '<vehicle id="v" type="mix" depart="0"><route edges="B1B2"/></vehicle>'),
+        routes(
+            '<vType id="a"/><vType id="b"/><vTypeDistribution id="mix" vTypes="a b" probabilities="0 0"/>'
+            '<vehicle id="v" type="mix" depart="0"><route edges="B1B2"/></vehicle>'
+        ),
         "vTypeDistribution 'mix': probabilities 0 0 for 2 vTypes; give one non-negative probability",
     ),
     (
@@ -238,6 +258,17 @@ CLI = [
     ("max-time-nan", ["drive", "--hil", "--max-time", "nan"], "argument --max-time: nan is out of range"),
     ("bounds-zero", ["report", ".", "--bounds", "0.5", "0"], "argument --bounds: 0.0 is out of range"),
     ("report-quantile", ["report", ".", "--quantile", "1.5"], "argument --quantile: 1.5 is out of range"),
+    (
+        "report-overlaps",
+        ["report", ".", "--max-overlaps", "-1"],
+        "argument --max-overlaps: -1.0 is out of range",
+    ),
+    ("report-two-no-out", ["report", "results/tradeoff", "results/thesis"], "2 folders: give --out DIR"),
+    (
+        "tune-overlaps",
+        ["tune", "tests/data/small.toml", "--bound", "0.2", "--max-overlaps", "-0.5"],
+        "argument --max-overlaps: -0.5 is out of range",
+    ),
     ("tune-no-bound", ["tune", "tests/data/small.toml"], "the following arguments are required: --bound"),
     (
         "tune-bound-negative",
@@ -275,8 +306,14 @@ def test_net_inspect_on_a_corrupt_gzip_network(tmp_path, capsys):
     assert "town.net.xml.gz: not a readable SUMO network" in _fails(capsys, ["net", "inspect", str(bad)])
 
 
-def test_report_on_a_folder_without_runs(tmp_path, capsys):
-    assert "no run results" in _fails(capsys, ["report", str(tmp_path)])
+def test_report_on_a_folder_without_runs_says_so_and_exits_1(tmp_path, capsys):
+    assert main(["report", str(tmp_path)]) == 1
+    out, err = capsys.readouterr()
+    assert (
+        err.strip().splitlines()
+        == [f"pathfleet: {tmp_path}: no run results (runs/*.parquet); run `pathfleet run` first"]
+        and not out
+    )
 
 
 DRIVES = [
@@ -343,17 +380,6 @@ def test_the_shipped_drive_example_is_valid():
 
     config = load_config(ROOT / "experiments" / "drive_example.toml")
     assert abs(config.path.length - (20.0 + pi)) < 1e-9 and config.vehicle.name == "rc10t3"
-
-
-def test_report_on_a_folder_where_no_agent_completed(tmp_path, capsys):
-    from experiments.config import load_experiment
-    from experiments.runner import run_experiment
-
-    exp = load_experiment(ROOT / "tests" / "data" / "small.toml")
-    exp.max_time_s, exp.grid = 1.0, {}
-    run_experiment(exp, tmp_path, progress=False)
-    err = _fails(capsys, ["report", str(tmp_path)])
-    assert "none of the 40 agents completed its route" in err and "raise max_time_s" in err
 
 
 SCENARIO_NET = ROOT / "networks" / "data" / "grid.net.xml"

@@ -194,3 +194,116 @@ def test_the_manifest_names_the_scenario_and_skips_no_trip_of_it(cross_run):
     assert manifest["identity"]["scenario"]["file"] == "cross.sumocfg"
     # every cross vehicle has a route SUMO and the fit can drive: none left out
     assert manifest["skipped"] == [] and "1 runs done, 0 already complete, 0 failed" in stdout
+
+
+def _rows_and_overlaps(out):
+    import pandas as pd
+
+    runs = out / "runs"
+    rows = next(f for f in runs.glob("*.parquet") if not f.name.endswith(".overlaps.parquet"))
+    return pd.read_parquet(rows), pd.read_parquet(rows.with_name(rows.stem + ".overlaps.parquet"))
+
+
+def test_each_overlap_episode_is_recorded_once_as_the_fcd_shows_it(cross_run):
+    """The run's overlap records against its count, and against the episodes found again
+    from its FCD (every vehicle each step, agents at their true poses)."""
+    out, _ = cross_run
+    df, overlaps = _rows_and_overlaps(out)
+    assert len(overlaps) == df["collision_events"].iloc[0] >= 1
+    assert set(overlaps["run_id"]) == set(df["run_id"])
+    agents = set(df["vehicle_id"])
+    assert (overlaps["a_is_agent"] == overlaps["vehicle_a"].isin(agents)).all()
+    assert (overlaps["b_is_agent"] == overlaps["vehicle_b"].isin(agents)).all()
+    assert (overlaps["depth_m"] > 0).all() and (overlaps["duration_s"] >= 0.1 - 1e-9).all()
+    # the same episodes from the FCD, each vehicle's body from its vType: a pair's first
+    # step of overlap (the FCD rounds poses to 1 cm, so a graze shallower may differ)
+    bodies = _cross_bodies(out.parent / "cross.toml")
+    starts, previous = {}, set()
+    for step in _fcd(out).findall("timestep"):
+        rows = step.findall("vehicle")
+        ids = [r.get("id") for r in rows]
+        fx, fy = (np.array([float(r.get(k)) for r in rows]) for k in ("x", "y"))
+        heading = np.radians(90.0 - np.array([float(r.get("angle")) for r in rows]))
+        dims = np.array([bodies[v] for v in ids]).reshape(-1, 2)
+        cx, cy = centres(fx, fy, heading, dims[:, 0])
+        i, j = overlapping_pairs(cx, cy, heading, dims[:, 0], dims[:, 1])
+        now = {tuple(sorted((ids[a], ids[b]))) for a, b in zip(i.tolist(), j.tolist())}
+        for pair in now - previous:
+            starts.setdefault(pair, []).append(float(step.get("time")))
+        previous = now
+    deep = overlaps[overlaps["depth_m"] > 0.02]
+    for r in deep.itertuples():
+        assert any(abs(r.time_s - t) < 0.11 for t in starts[(r.vehicle_a, r.vehicle_b)]), r
+    found = sum(len(v) for v in starts.values())
+    assert len(deep) <= found <= len(overlaps) + (len(overlaps) - len(deep))
+
+
+def _cross_bodies(exp_file) -> dict:
+    """Each vehicle's (length, width) from its vType, as the run had them."""
+    from experiments import fleets
+    from experiments.config import load_experiment
+    from experiments.runner import exp_as_dict, identity
+    from experiments.traffic_validation import _bodies
+
+    exp = load_experiment(exp_file)
+    built = fleets.build(exp_as_dict(exp, identity(exp), exp_file.parent), exp.points()[0], 1)
+    return _bodies(built.crowd, built.routes, built.car)
+
+
+def test_the_baseline_is_sumo_alone_as_its_own_binary_runs_the_scenario(cross_run):
+    """Each agent's ``sumo_alone_time_s`` is its vehicle's tripinfo duration when the
+    ``sumo`` binary runs the scenario's own files with the same options."""
+    import subprocess
+    import sys
+
+    from experiments.baseline import baseline_spec
+    from experiments.config import load_experiment
+    from experiments.runner import exp_as_dict, identity
+    from fleet.traffic import SumoRun
+
+    out, _ = cross_run
+    exp = load_experiment(out.parent / "cross.toml")
+    spec = baseline_spec(exp_as_dict(exp, identity(exp), out))
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["sumo_alone"]["spec"] == spec
+    run = SumoRun(Path(spec["net"]), ",".join(spec["routes"]), [Path(f) for f in spec["additional"]],
+                  begin=spec["begin"], end=spec["end"], dt=spec["dt"], seed=spec["seed"])  # fmt: skip
+    tripinfo = out.parent / "alone.tripinfo.xml"
+    args = [*run.arguments()[1:], "--ignore-route-errors", "true", "--tripinfo-output", str(tripinfo)]
+    subprocess.run([str(Path(sys.executable).parent / "sumo"), *args], check=True, capture_output=True)
+    durations = {t.get("id"): float(t.get("duration")) for t in ET.parse(tripinfo).getroot()}
+    df, _ = _rows_and_overlaps(out)
+    timed = df.dropna(subset=["sumo_alone_time_s"])
+    assert len(timed) > 5 and manifest["sumo_alone"]["arrived"] == len(durations)
+    for row in timed.itertuples():
+        assert abs(row.sumo_alone_time_s - durations[row.vehicle_id]) < 1e-6
+    done = df[df["completed"] & df["sumo_alone_time_s"].notna()]
+    assert np.allclose(done["time_ratio_vs_sumo"], done["traversal_time_s"] / done["sumo_alone_time_s"])
+
+
+def test_the_baseline_is_cached_by_its_files_and_redone_when_one_changes(tmp_path, monkeypatch):
+    import shutil
+
+    import sumo
+
+    from experiments.baseline import cache_key, sumo_alone
+
+    monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
+    game = Path(sumo.SUMO_HOME) / "tools" / "game" / "cross"
+    here = tmp_path / "cross"
+    shutil.copytree(game, here)
+    spec = {"net": str(here / "cross.net.xml"), "routes": [str(here / "cross.rou.xml")],
+            "additional": [str(here / "cross.tls.add.xml")], "begin": 0.0, "end": 90.0, "dt": 0.1,
+            "seed": 3}  # fmt: skip
+    first = sumo_alone(spec)
+    again = sumo_alone(spec)
+    assert not first["cached"] and again["cached"] and again["key"] == first["key"]
+    assert again["durations"] == first["durations"] and first["arrived"] > 0
+    assert len(list((tmp_path / "cache" / "sumo-alone").glob("*.json"))) == 1
+    # an edited route file (every flow departs later) is another baseline
+    routes = here / "cross.rou.xml"
+    routes.write_text(routes.read_text().replace('begin="0"', 'begin="5"'))
+    edited = sumo_alone(spec)
+    assert not edited["cached"] and edited["key"] != first["key"]
+    assert first["key"] == cache_key({**spec, "routes": [str(game / "cross.rou.xml")]})  # contents, not paths
+    assert edited["durations"] != first["durations"]

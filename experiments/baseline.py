@@ -1,0 +1,190 @@
+"""SUMO alone on an experiment's own demand: the traffic baseline, run once and cached.
+
+A traffic engineer checks a coupled run against SUMO alone on the same scenario. For an
+experiment with SUMO's traffic and a demand of its own (a ``.sumocfg``, or a network and
+route files), pathfleet runs SUMO alone once on those files as shipped, with the options
+of its coupled runs (:class:`fleet.traffic.SumoRun`: step length, window, ballistic
+update, ``--lanechange.duration``, collision checks) and the experiment's seed, in a
+child process (a native crash there loses nothing). It measures what the coupled runs
+report, in the same way: each vehicle's travel time (tripinfo's ``duration``: arrival
+less actual departure), teleports, SUMO's collisions as episodes, and body-overlap
+episodes between vehicles (:func:`fleet.bodies.overlapping_pairs` on SUMO's poses) per
+1,000 vehicle-km.
+
+The result is cached under ``$PATHFLEET_CACHE`` (default ``~/.cache/pathfleet``) by the
+SHA-256 of every input file, the options and :data:`BASELINE_VERSION`: a second
+experiment on the same scenario reuses it, and an edited file makes a new one.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+#: Bumped whenever a change here changes what the baseline measures.
+BASELINE_VERSION = 1
+#: SUMO alone must finish within this [s] (a city's hour runs in minutes).
+TIMEOUT_S = 3600.0
+
+
+def cache_dir() -> Path:
+    """Where baselines are kept: ``$PATHFLEET_CACHE``, else ``$XDG_CACHE_HOME/pathfleet``."""
+    given = os.environ.get("PATHFLEET_CACHE")
+    if given:
+        return Path(given) / "sumo-alone"
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    return base / "pathfleet" / "sumo-alone"
+
+
+def baseline_spec(exp: dict) -> dict | None:
+    """What SUMO alone runs for a resolved experiment (``exp_as_dict``'s form): its
+    network, route and additional files, window, step and seed; ``None`` without
+    traffic or without a demand of its own (random routes are pathfleet's, not a
+    scenario's)."""
+    if not exp["fleet"]["interactions"]:
+        return None
+    window = float(exp["max_time_s"])
+    if exp.get("scenario"):
+        from networks.scenario import read_sumocfg
+
+        cfg = read_sumocfg(exp["scenario"])
+        net, routes, additional, begin = cfg.net_file, cfg.route_files, cfg.additional_files, cfg.begin
+        end = min(cfg.end, cfg.begin + window + 1.0)  # as the coupled run's window
+    elif "file" in exp["routes"]:
+        net, routes, additional, begin, end = exp["network"], exp["routes"]["file"], [], 0.0, window + 1.0
+    else:
+        return None
+    return {
+        "net": str(net),
+        "routes": [str(f) for f in routes],
+        "additional": [str(f) for f in additional],
+        "begin": float(begin),
+        "end": float(end),
+        "dt": float(exp["dt"]),
+        "seed": int(exp["seed"]) % 2**31,
+    }
+
+
+def cache_key(spec: dict) -> str:
+    """The baseline's key: every input file's contents, the options and the version."""
+    from experiments.runner import file_digest
+
+    files = [spec["net"], *spec["routes"], *spec["additional"]]
+    blob = {
+        "files": [file_digest(f) for f in files],
+        "options": {k: spec[k] for k in ("begin", "end", "dt", "seed")},
+        "version": BASELINE_VERSION,
+    }
+    return hashlib.sha256(json.dumps(blob, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def sumo_alone(spec: dict, say=None) -> dict:
+    """The baseline of ``spec`` (:func:`baseline_spec`), from the cache or run now:
+    ``{"key", "cached", "durations" (vehicle id -> s), "departed", "arrived",
+    "teleports", "sumo_collisions", "overlap_events", "vehicle_km",
+    "overlaps_per_1000_km", "wall_s"}``."""
+    key = cache_key(spec)
+    file = cache_dir() / f"{key}.json"
+    if file.exists():
+        try:
+            return {**json.loads(file.read_text()), "cached": True}
+        except (OSError, json.JSONDecodeError):
+            file.unlink(missing_ok=True)  # a damaged entry is redone
+    if say:
+        window = spec["end"] - spec["begin"]
+        say(f"SUMO alone on {Path(spec['routes'][0]).name}, {window:g} s: the baseline, once")
+    file.parent.mkdir(parents=True, exist_ok=True)
+    tmp = file.with_name(f".{key}.{os.getpid()}.tmp")
+    done = subprocess.run(
+        [sys.executable, "-m", "experiments.baseline", json.dumps(spec), str(tmp)],
+        capture_output=True, text=True, timeout=TIMEOUT_S, cwd=Path(__file__).resolve().parents[1],
+    )  # fmt: skip
+    if done.returncode != 0 or not tmp.exists():
+        tmp.unlink(missing_ok=True)
+        lines = [line for line in (done.stderr or "").splitlines() if line.strip()]
+        why = lines[-1] if lines else f"exit status {done.returncode}"
+        raise RuntimeError(f"{spec['routes'][0]}: SUMO alone (the baseline) failed: {why}")
+    result = {**json.loads(tmp.read_text()), "key": key}
+    tmp.write_text(json.dumps(result))
+    os.replace(tmp, file)
+    return {**result, "cached": False}
+
+
+def summary(baseline: dict) -> dict:
+    """A baseline without its per-vehicle times: what the manifest records."""
+    return {k: v for k, v in baseline.items() if k != "durations"}
+
+
+def measure(spec: dict) -> dict:
+    """SUMO alone on ``spec``, stepped here with libsumo (run in a child process)."""
+    import numpy as np
+
+    from fleet.bodies import centres, overlapping_pairs
+    from fleet.traffic import SumoCollisions, SumoRun, start_with
+
+    run = SumoRun(Path(spec["net"]), ",".join(spec["routes"]), [Path(f) for f in spec["additional"]],
+                  begin=spec["begin"], end=spec["end"], dt=spec["dt"], seed=spec["seed"])  # fmt: skip
+    start = time.perf_counter()
+    sumo = start_with(run, ["--ignore-route-errors", "true"])
+    keys = [sumo.VAR_POSITION, sumo.VAR_ANGLE, sumo.VAR_SPEED]
+    departed, durations, body = {}, {}, {}
+    collisions, overlapping = SumoCollisions(), set()
+    teleports = overlap_events = 0
+    metres = 0.0
+    steps = math.ceil((spec["end"] - spec["begin"]) / spec["dt"] - 1e-9)
+    try:
+        for _ in range(steps):
+            if sumo.simulation.getMinExpectedNumber() <= 0:
+                break
+            sumo.simulationStep()
+            now = sumo.simulation.getTime()
+            for vid in sumo.simulation.getDepartedIDList():
+                departed[vid] = now
+                body[vid] = (sumo.vehicle.getLength(vid), sumo.vehicle.getWidth(vid))
+                sumo.vehicle.subscribe(vid, keys)
+            for vid in sumo.simulation.getArrivedIDList():
+                if vid in departed:
+                    durations[vid] = round(now - departed[vid], 6)
+            teleports += sumo.simulation.getStartingTeleportNumber()
+            collisions.add(sumo.simulation.getCollisions())
+            rows = [(vid, r) for vid, r in sumo.vehicle.getAllSubscriptionResults().items() if keys[0] in r]
+            if not rows:
+                overlapping = set()
+                continue
+            ids = [vid for vid, _ in rows]
+            fx = np.array([r[keys[0]][0] for _, r in rows])
+            fy = np.array([r[keys[0]][1] for _, r in rows])
+            heading = np.radians(90.0 - np.array([r[keys[1]] for _, r in rows]))
+            metres += float(sum(r[keys[2]] for _, r in rows)) * spec["dt"]
+            dims = np.array([body[vid] for vid in ids])
+            cx, cy = centres(fx, fy, heading, dims[:, 0])
+            i, j = overlapping_pairs(cx, cy, heading, dims[:, 0], dims[:, 1])
+            now_pairs = {tuple(sorted((ids[a], ids[b]))) for a, b in zip(i.tolist(), j.tolist())}
+            overlap_events += len(now_pairs - overlapping)
+            overlapping = now_pairs
+    finally:
+        sumo.close()
+    km = metres / 1000.0
+    return {
+        "durations": durations,
+        "departed": len(departed),
+        "arrived": len(durations),
+        "teleports": int(teleports),
+        "sumo_collisions": collisions.episodes,
+        "overlap_events": overlap_events,
+        "vehicle_km": km,
+        "overlaps_per_1000_km": 1000.0 * overlap_events / km if km > 0 else float("nan"),
+        "wall_s": time.perf_counter() - start,
+        "spec": spec,
+    }
+
+
+if __name__ == "__main__":  # the child process of :func:`sumo_alone`
+    out = Path(sys.argv[2])
+    out.write_text(json.dumps(measure(json.loads(sys.argv[1]))))
