@@ -15,6 +15,8 @@ $(STAMP): pyproject.toml
 run: $(STAMP)
 	$(BIN)/pathfleet run experiments/tradeoff.toml --out results/tradeoff --workers 2 --force-new
 	$(BIN)/pathfleet report results/tradeoff
+	$(BIN)/pathfleet run experiments/city.toml --out results/city --workers 2 --force-new
+	$(BIN)/pathfleet report results/city
 
 thesis: $(STAMP)
 	$(BIN)/pathfleet thesis --noise --out results/thesis

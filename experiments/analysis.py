@@ -156,11 +156,23 @@ def group_keys(df: pd.DataFrame) -> list[str]:
 
 def setting_keys(df: pd.DataFrame) -> list[str]:
     """The columns that tell one setting of a grade from another; gains designed from
-    ``(Mp, ts)`` are named by the design, not by the gains it gave."""
+    ``(Mp, ts)`` are named by the design, not by the gains it gave. A run's count of
+    agents is a setting only when the fleet's size is swept (``fleet_size``): in traffic
+    it follows from the demand and the agent share."""
     keys = [c for c in config_columns(df) if c not in ("localization", "run_id", *GROUP_COLUMNS)]
     if "Mp" in keys or "ts" in keys:
         keys = [c for c in keys if c not in ("Kpath", "Kheading")]
+    if "agents" in keys:
+        keys = [c for c in keys if c != "agents"] + ([] if "agent_share" in df else [FLEET_SIZE])
     return keys
+
+
+#: A run's own count of agents, as a setting (the frontier's ``agents`` counts those it rests on).
+FLEET_SIZE = "fleet_size"
+
+
+def _sized(df: pd.DataFrame) -> pd.DataFrame:
+    return df.assign(**{FLEET_SIZE: df["agents"]}) if "agents" in df else df
 
 
 def ratio_column(df: pd.DataFrame) -> str:
@@ -206,7 +218,7 @@ def frontier(
         raise ValueError(f"bounds = {list(bounds)!r}: every bound must be positive [m]")
     if max_overlaps is not None and not max_overlaps >= 0:
         raise ValueError(f"max_overlaps = {max_overlaps!r}: must be at least 0 [overlaps per 1,000 km]")
-    df = df.assign(localization=grade_of(df))
+    df = _sized(df.assign(localization=grade_of(df)))
     keys, groups = setting_keys(df), group_keys(df)
     settings = setting_table(df, keys, quantile)
     ranked = ratio_column(df)
@@ -227,6 +239,7 @@ def frontier(
 def setting_table(df: pd.DataFrame, keys: list[str], quantile: float) -> pd.DataFrame:
     """One row per group and setting: agents, completed share, error quantile, the mean
     time ratios over completed agents and the overlap rate (pooled over its runs by km)."""
+    df = _sized(df)
     done = df["completed"]
     error = scored_error(df)
     extra = {"ratio": df["time_ratio"].where(done), "error": error, "scored": error.notna(),

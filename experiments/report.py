@@ -292,7 +292,7 @@ def price_of_slowing(settings: pd.DataFrame, ranked: str) -> list[str]:
             continue
         label = _group_label(name, keys) if keys[0] == "localization" else str(name)
         cost = slow[ranked] / fast[ranked] - 1.0
-        change = f"{fast['quantile_error_m']:.3g} m to {slow['quantile_error_m']:.3g} m"
+        change = f"{_error_words(fast['quantile_error_m'])} to {_error_words(slow['quantile_error_m'])}"
         text = (f"- {label}: speed scale {fast['speed_scale']:g} -> {slow['speed_scale']:g} costs "
                 f"{cost:+.0%} time and moves the error from {change}")  # fmt: skip
         if pd.notna(fast["overlaps_per_1000_km"]):
@@ -300,6 +300,10 @@ def price_of_slowing(settings: pd.DataFrame, ranked: str) -> list[str]:
                      f"{slow['overlaps_per_1000_km']:.0f} per 1,000 km")  # fmt: skip
         out.append(text)
     return out
+
+
+def _error_words(error: float) -> str:
+    return f"{error:.3g} m" if np.isfinite(error) else "none (too many agents fail)"
 
 
 def _reid_lines(df, quantile: float, max_overlaps) -> list[str]:

@@ -27,6 +27,7 @@ import json
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
 import pandas as pd
 
 from experiments.config import Experiment
@@ -49,6 +50,7 @@ class Probe:
     agents: int
     completed: int
     overlaps_per_1000_km: float = math.nan
+    failures: str = ""  # why the agents that count as exceeding every bound failed: "3x collision"
 
 
 @dataclass
@@ -190,7 +192,7 @@ def _point(setting: dict, scale: float, replicate: int) -> dict:
 
 def _probe(sweep: Sweep, setting, scale, replicates, bound, quantile, max_overlaps=None) -> Probe | str:
     """A probe's verdict from its runs' rows, or the reason it has none."""
-    from experiments.analysis import ratio_column, setting_table
+    from experiments.analysis import ratio_column, scored_error, setting_table
 
     frames = []
     for rep in range(replicates):
@@ -208,7 +210,9 @@ def _probe(sweep: Sweep, setting, scale, replicates, bound, quantile, max_overla
     safe = max_overlaps is None or not overlaps > max_overlaps
     agents = int(pooled["agents"])  # those the quantile rests on; "completed": within some bound
     within = round(pooled["completed"] * agents)
-    return Probe(scale, bool(q <= bound and safe), q, ratio, agents, within, overlaps)
+    failed = df.loc[np.isinf(scored_error(df)), "reason"].value_counts() if "reason" in df else {}
+    failures = ", ".join(f"{n}x {why}" for why, n in list(failed.items())[:3])
+    return Probe(scale, bool(q <= bound and safe), q, ratio, agents, within, overlaps, failures)
 
 
 def _narrow(t: Tuned, probe: Probe, quantile: float) -> None:
@@ -226,14 +230,14 @@ def _why_none_held(t: Tuned, probe: Probe, quantile: float) -> None:
     finish fewer), or a bracket below the tolerance, ends the setting with the reason."""
     finished = [p for p in t.probes if p.completed >= quantile * p.agents]
     if probe.completed < quantile * probe.agents:
+        failed = f" ({probe.failures})" if probe.failures else ""
         if not finished:
-            t.reason = (
-                f"no scale tried lets {quantile:.0%} of agents finish; raise max_time_s or check the routes"
-            )
+            t.reason = f"no scale tried lets {quantile:.0%} of agents finish{failed}; " \
+                "raise max_time_s or check the routes"  # fmt: skip
             return
         slowest = min(finished, key=lambda p: p.speed_scale)
         t.reason = (
-            f"at speed_scale {probe.speed_scale:g} under {quantile:.0%} of agents finish within max_time_s; "
+            f"at speed_scale {probe.speed_scale:g} under {quantile:.0%} of agents finish{failed}; "
             f"at {slowest.speed_scale:g} the {quantile:.0%} error is {slowest.quantile_error_m:.3g} m"
         )
     elif t.hi.speed_scale <= t.tolerance + 1e-9:

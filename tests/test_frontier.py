@@ -158,6 +158,7 @@ def test_censored_agents_count_with_their_error_so_far_and_stay_out_of_the_time_
     never departed (it is not counted). The 90 % quantile of the 10 that drove is the 9th
     smallest: 15 cm, so full speed holds 0.2 m; counted as a failure, the censored agent
     would make it infinite. Half speed: 10 agents complete within 5 cm at ratio 2.0."""
+
     def agent(scale, error, reason, ratio):
         done = reason == "arrived"
         return {"localization": "rtk", "speed_scale": scale, "max_cross_track_m": error, "completed": done,
@@ -172,3 +173,53 @@ def test_censored_agents_count_with_their_error_so_far_and_stay_out_of_the_time_
     assert table.loc[0.2, "speed_scale"] == 1.0 and table.loc[0.2, "time_ratio"] == pytest.approx(1.1)
     assert table.loc[0.2, "quantile_error_m"] == pytest.approx(0.15)
     assert (table.loc[0.2, "agents"], table.loc[0.2, "censored"]) == (10, 1)
+
+
+def test_in_traffic_the_frontier_ranks_against_sumo_alone_within_the_overlap_bound():
+    """A hand-made traffic frame at two shares. Per share, full speed is faster against
+    SUMO alone (1.05) but overlaps 200 times per 1,000 agent-km over its two runs (4 and
+    0 episodes in 10 km each); 0.8 is slower (1.10) with 50 (1 in 20 km). Without a
+    safety bound the frontier takes full speed, with ``max_overlaps`` 100 it takes 0.8,
+    with 10 none, saying why. Every agent is within 5 cm."""
+    rows = []
+    for share in (0.5, 1.0):
+        for scale, ratio, events, km in ((1.0, 1.05, (4, 0), 10.0), (0.8, 1.10, (1,), 20.0)):
+            for run, count in enumerate(events):
+                rate = 1000.0 * count / km
+                for k in range(10):  # 10 agents a run, km / 10 each
+                    rows.append({"localization": "rtk", "agent_share": share, "speed_scale": scale,
+                                 "max_cross_track_m": 0.01 + k / 500, "completed": True, "reason": "arrived",
+                                 "time_ratio": 2.0 * ratio, "time_ratio_vs_sumo": ratio,
+                                 "distance_m": 100.0 * km, "overlaps_per_1000_km": rate,
+                                 "run_id": f"{share}-{scale}-{run}"})  # fmt: skip
+    df = pd.DataFrame(rows)
+    free = frontier(df, bounds=[0.1], quantile=0.95).set_index("agent_share")
+    assert (free["speed_scale"] == 1.0).all()
+    assert free["time_ratio_vs_sumo"].tolist() == pytest.approx([1.05, 1.05])
+    assert free["overlaps_per_1000_km"].tolist() == pytest.approx([200.0, 200.0])  # 4 in 20 km
+    safe = frontier(df, bounds=[0.1], quantile=0.95, max_overlaps=100).set_index("agent_share")
+    assert (safe["speed_scale"] == 0.8).all() and safe["overlaps_per_1000_km"].tolist() == pytest.approx(
+        [50, 50]
+    )
+    assert (safe["agents"] == 10).all() and safe["time_ratio"].tolist() == pytest.approx([2.2, 2.2])
+    none = frontier(df, bounds=[0.1], quantile=0.95, max_overlaps=10)
+    assert none["time_ratio_vs_sumo"].isna().all()
+    assert (
+        none["reason"].str.contains("every setting that holds 0.1 m has over 10 overlaps per 1,000 km").all()
+    )
+    grid = frontier_grid(safe.reset_index())
+    assert (
+        list(grid.columns) == ["localization", "agent_share", "0.1 m"]
+        and grid["0.1 m"][0] == "1.100 (0.8), 50/1000 km"
+    )
+
+
+def test_the_tune_says_when_the_error_is_not_monotone_in_speed():
+    """The issue's measurement: RTK's p95 error 0.074 m at full speed, 0.086 m at a quarter."""
+    from experiments.tune import Probe, monotonicity
+
+    probes = [Probe(1.0, True, 0.074, 1.1, 100, 100), Probe(0.25, True, 0.086, 2.9, 100, 100)]
+    note = monotonicity(probes, 0.95)
+    assert "not monotone in speed: 0.074 m at speed_scale 1, 0.086 m at 0.25" in note
+    falling = [Probe(1.0, True, 0.074, 1.1, 100, 100), Probe(0.5, True, 0.050, 1.9, 100, 100)]
+    assert monotonicity(falling, 0.95) == ""
