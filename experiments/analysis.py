@@ -258,7 +258,7 @@ def setting_table(df: pd.DataFrame, keys: list[str], quantile: float) -> pd.Data
         }
     )
     table["overlaps_per_1000_km"] = _overlap_rates(df, [*group_keys(df), *keys]).reindex(table.index)
-    return table.reset_index()
+    return table.reset_index().sort_values([*group_keys(df), *keys], ignore_index=True)
 
 
 def _overlap_rates(df: pd.DataFrame, by: list[str]) -> pd.Series:
