@@ -44,15 +44,15 @@ DEFAULT_QUANTILE = 0.95
 def load(directory) -> pd.DataFrame:
     """All agent rows of an experiment directory (or a directory of parquet files)."""
     root = Path(directory)
-    files = _row_files(root / "runs") or _row_files(root)
+    files = row_files(root / "runs") or row_files(root)
     if not files:
         raise FileNotFoundError(f"{root}: no run results (runs/*.parquet); run `pathfleet run` first")
     return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
 
 
-def _row_files(folder: Path) -> list[Path]:
-    """A folder's run files: each run's rows, not its overlap records."""
-    return sorted(f for f in folder.glob("*.parquet") if not f.name.endswith(OVERLAPS_SUFFIX))
+def row_files(folder) -> list[Path]:
+    """A folder's run files (``runs/<id>.parquet``): each run's rows, not its overlap records."""
+    return sorted(f for f in Path(folder).glob("*.parquet") if not f.name.endswith(OVERLAPS_SUFFIX))
 
 
 def load_overlaps(directory) -> pd.DataFrame:
@@ -322,9 +322,7 @@ def frontier_grid(table: pd.DataFrame) -> pd.DataFrame:
     """The frontier as one row per grade (and agent share) and one column per bound:
     ``time ratio (speed scale)``, with the overlap rate in traffic, or ``-`` where no
     setting holds the bound. The ratio is the one the frontier ranked by."""
-    ranked = (
-        "time_ratio_vs_sumo" if table.get("time_ratio_vs_sumo", pd.Series()).notna().any() else "time_ratio"
-    )
+    ranked = ratio_column(table)
     traffic = table.get("overlaps_per_1000_km", pd.Series()).notna().any()
 
     def cell(row):

@@ -161,7 +161,7 @@ def _log_if_positive(ax, axis: str, values) -> None:
 
 
 def _frontier_plot(table, quantile: float, file: Path, notes: list) -> Path | None:
-    ranked = "time_ratio_vs_sumo" if table["time_ratio_vs_sumo"].notna().any() else "time_ratio"
+    ranked = ratio_column(table)
     held = table.dropna(subset=[ranked])
     if held.empty:
         notes.append("No frontier plot: no setting holds any bound with a completed agent to time.")
@@ -197,7 +197,7 @@ def _scale_plot(settings, quantile: float, file: Path, notes: list) -> Path | No
     if "speed_scale" not in settings or settings["speed_scale"].nunique() < 2:
         return None
     keys, lines = _series(settings)
-    ranked = "time_ratio_vs_sumo" if settings["time_ratio_vs_sumo"].notna().any() else "time_ratio"
+    ranked = ratio_column(settings)
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
     for name, part in lines:
         part = part.sort_values("speed_scale")

@@ -78,6 +78,7 @@ def _time_ratio(tripinfo: Path, alone: dict) -> float:
 
 def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
     """One experiment run (resumed) and compared with SUMO alone, a row per run."""
+    from experiments.analysis import row_files
     from experiments.config import load_experiment
     from experiments.runner import run_experiment
     from networks.scenario import read_sumocfg
@@ -92,7 +93,7 @@ def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
     skipped = [s["reason"] for s in manifest.get("skipped", [])]
     early = sum(1 for why in skipped if "before the scenario begins" in why)  # SUMO alone drops them too
     rows = []
-    for file in sorted((folder / "runs").glob("*.parquet")):
+    for file in row_files(folder / "runs"):
         df = pd.read_parquet(file)
         tripinfo = file.with_name(file.stem + ".tripinfo.xml")
         arrived = (len(list(ET.parse(tripinfo).getroot().iter("tripinfo"))) if tripinfo.exists()

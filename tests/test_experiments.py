@@ -119,9 +119,13 @@ def test_report_writes_the_frontier_summary_and_plots(reference):
     text = (reference / "summary.md").read_text()
     assert "## Frontier" in text and "| 0.5 m" in text and "| 2 m" in text
     table = pd.read_csv(reference / "frontier.csv")  # plain pandas
-    assert len(table) == 3 * 2 and list(table.columns[:6]) == [
-        "localization", "bound_m", "quantile", "time_ratio", "quantile_error_m", "agents"
-    ]  # fmt: skip
+    assert len(table) == 3 * 2 and list(table.columns[:4]) == [
+        "localization",
+        "bound_m",
+        "quantile",
+        "time_ratio",
+    ]
+    assert {"quantile_error_m", "agents", "censored", "reason"} <= set(table.columns)
     for png in ("frontier.png", "pareto.png", "error_cdf.png"):
         assert (reference / png).read_bytes()[:4] == b"\x89PNG"
 

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from pathfleet_cli import pathfleet
 
+from experiments.analysis import row_files
 from experiments.config import load_experiment
 from experiments.runner import Sweep
 
@@ -68,7 +69,7 @@ def test_a_run_killed_by_sigsegv_leaves_its_record_and_the_others_land(tmp_path)
     assert journal["step"] >= 50 and journal["sumo_time_s"] >= 5.0  # SUMO's time, 0.1 s steps
     assert any(call.endswith("simulationStep()") for call in journal["last_sumo_calls"])
     assert "Fatal Python error: Segmentation fault" in record["native_stack"]
-    assert len(list(runs.glob("*.parquet"))) == 2
+    assert len(row_files(runs)) == 2 and len(list(runs.glob("*.overlaps.parquet"))) == 2
     assert not [p.name for p in runs.iterdir() if p.name.startswith(".")]  # no partial file
 
     resumed = pathfleet("run", file, "--out", out, "--quiet")

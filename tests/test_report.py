@@ -9,6 +9,7 @@ import pandas as pd
 import pytest
 from pathfleet_cli import pathfleet
 
+from experiments.analysis import row_files
 from experiments.config import load_experiment
 from experiments.runner import run_experiment
 
@@ -87,7 +88,7 @@ def censored(tmp_path_factory):
 
 
 def test_traffic_where_every_agent_is_censored_and_none_overlaps(censored):
-    df = pd.read_parquet(next(f for f in (censored / "runs").glob("*.parquet") if ".overlaps" not in f.name))
+    df = pd.read_parquet(row_files(censored / "runs")[0])
     assert not df["completed"].any() and (df["reason"].isin({"window_end", "never departed"})).all()
     assert (df["reason"] == "window_end").sum() > 0 and df["overlaps_per_1000_km"].iloc[0] == 0.0
     report(censored)  # at the default quantile: the report that once crashed on a log axis

@@ -8,6 +8,7 @@ import pytest
 import sumo
 from pathfleet_cli import pathfleet
 
+from experiments.analysis import row_files
 from networks.route_files import read_route_file
 from networks.sumo import NetworkError, RoadNetwork
 
@@ -77,7 +78,7 @@ def test_the_scenario_runs_and_reports_its_skipped_trips(tmp_path):
     assert len(unroutable) == 7 and all("without turnarounds" in s["reason"] for s in unroutable)
     import pandas as pd
 
-    df = pd.read_parquet(next((out / "runs").glob("*.parquet")))
+    df = pd.read_parquet(row_files(out / "runs")[0])
     assert (
         len(df) == 60
         and df["vehicle_id"].iloc[0]

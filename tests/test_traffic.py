@@ -13,6 +13,7 @@ import pytest
 import shapely
 from pathfleet_cli import pathfleet
 
+from experiments.analysis import row_files
 from experiments.traffic_validation import run_case
 from fleet.bodies import centres, overlapping_pairs
 
@@ -143,7 +144,7 @@ def test_a_sumo_scenario_runs_with_its_own_vehicles_as_background(cross_run):
     import pandas as pd
 
     out, _ = cross_run
-    df = pd.read_parquet(next((out / "runs").glob("*.parquet")))
+    df = pd.read_parquet(row_files(out / "runs")[0])
     on_road = _fcd_ids(out)  # every vehicle SUMO drove, agent or not
     departed = df[np.isfinite(df["depart_s"])]
     assert set(departed["vehicle_id"]) <= on_road
@@ -199,8 +200,7 @@ def test_the_manifest_names_the_scenario_and_skips_no_trip_of_it(cross_run):
 def _rows_and_overlaps(out):
     import pandas as pd
 
-    runs = out / "runs"
-    rows = next(f for f in runs.glob("*.parquet") if not f.name.endswith(".overlaps.parquet"))
+    (rows,) = row_files(out / "runs")
     return pd.read_parquet(rows), pd.read_parquet(rows.with_name(rows.stem + ".overlaps.parquet"))
 
 
