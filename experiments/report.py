@@ -128,6 +128,10 @@ def _load_all(roots: list[Path]) -> pd.DataFrame:
             continue
     if not frames:
         where = ", ".join(str(r) for r in roots)
+        failed = sum(len(list((r / "runs").glob("*.error.json"))) for r in roots if (r / "runs").is_dir())
+        if failed:
+            raise NoRuns(f"{where}: no run results, {failed} runs failed (their reasons: runs/*.error.json); "
+                         "fix the cause and rerun with --retry-failed")  # fmt: skip
         raise NoRuns(f"{where}: no run results (runs/*.parquet); run `pathfleet run` first")
     df = pd.concat(frames, ignore_index=True)
     return df.drop_duplicates(subset=["run_id", "agent"]) if "agent" in df else df

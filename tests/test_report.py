@@ -101,3 +101,21 @@ def test_traffic_where_every_agent_is_censored_and_none_overlaps(censored):
     assert "none completed: nothing to time" in loose
     text = (censored / "summary.md").read_text()
     assert "no overlap in any run" in text and "## Against SUMO alone" in text
+
+
+def test_a_folder_whose_every_run_failed_says_where_the_reasons_are(tmp_path):
+    import experiments.runner as runner
+
+    def failing(exp, point, journal=None):
+        raise RuntimeError("injected failure")
+
+    exp = load_experiment(SMALL)
+    exp.grid = {}
+    original, runner.run_point = runner.run_point, failing
+    try:
+        run_experiment(exp, tmp_path, progress=False, say=lambda *_: None)
+    finally:
+        runner.run_point = original
+    done = pathfleet("report", tmp_path)
+    assert done.returncode == 1 and "Traceback" not in done.stderr
+    assert "no run results, 1 runs failed (their reasons: runs/*.error.json)" in done.stderr
