@@ -320,8 +320,9 @@ def _why_none(part, held, bound: float, quantile: float, keys: list[str], max_ov
 
 def frontier_grid(table: pd.DataFrame) -> pd.DataFrame:
     """The frontier as one row per grade (and agent share) and one column per bound:
-    ``time ratio (speed scale)``, with the overlap rate in traffic, or ``-`` where no
-    setting holds the bound. The ratio is the one the frontier ranked by."""
+    ``time ratio (speed scale)``, in traffic with the overlap rate and the agents the cell
+    rests on, or ``-`` where no setting holds the bound. The ratio is the one the frontier
+    ranked by."""
     ranked = ratio_column(table)
     traffic = table.get("overlaps_per_1000_km", pd.Series()).notna().any()
 
@@ -330,7 +331,9 @@ def frontier_grid(table: pd.DataFrame) -> pd.DataFrame:
             return "-"
         scale = row.get("speed_scale")
         text = f"{row[ranked]:.3f}" + ("" if scale is None or pd.isna(scale) else f" ({scale:g})")
-        return text + (f", {row['overlaps_per_1000_km']:.0f}/1000 km" if traffic else "")
+        return text + (
+            f", {row['overlaps_per_1000_km']:.0f}/1000 km, {row['agents']:.0f} agents" if traffic else ""
+        )
 
     groups = [c for c in ("localization", *GROUP_COLUMNS) if c in table.columns]
     grid = table.assign(cell=table.apply(cell, axis=1)).pivot_table(

@@ -210,7 +210,7 @@ def test_in_traffic_the_frontier_ranks_against_sumo_alone_within_the_overlap_bou
     grid = frontier_grid(safe.reset_index())
     assert (
         list(grid.columns) == ["localization", "agent_share", "0.1 m"]
-        and grid["0.1 m"][0] == "1.100 (0.8), 50/1000 km"
+        and grid["0.1 m"][0] == "1.100 (0.8), 50/1000 km, 10 agents"
     )
 
 
