@@ -314,10 +314,13 @@ def _reid_lines(df, quantile: float, max_overlaps) -> list[str]:
     """Which grades hold the standard lateral bounds of Reid et al. (2019), and how fast."""
     bounds = sorted({b for _, loose, tight in REID_BOUNDS for b in (loose, tight)})
     table = frontier(df, bounds, quantile, max_overlaps)
+    derived = " and ".join(
+        f"{loose:g} m on {road}s ({tight:.2f} m at 95 %)" for road, loose, tight in REID_BOUNDS
+    )
     lines = [
         "Reid et al. (2019, *Localization Requirements for Autonomous Vehicles*, SAE J. CAV 2(3)) "
-        "derive for passenger cars a lateral bound of 0.57 m on freeways (0.20 m at 95 %) and 0.29 m "
-        f"on local streets (0.10 m at 95 %). Held here at {_quantile_name(quantile)} of agents:",
+        f"derive for passenger cars a lateral bound of {derived}. Held here at {_quantile_name(quantile)} "
+        "of agents:",
         "",
         frontier_grid(table).to_markdown(index=False),
     ]
