@@ -92,8 +92,8 @@ def sumo_alone(spec: dict, say=None) -> dict:
     key = cache_key(spec)
     file = cache_dir() / f"{key}.json"
     if file.exists():
-        try:
-            return {**json.loads(file.read_text()), "cached": True}
+        try:  # the same contents elsewhere (another checkout) are the same baseline: this spec's paths
+            return {**json.loads(file.read_text()), "spec": spec, "cached": True}
         except (OSError, json.JSONDecodeError):
             file.unlink(missing_ok=True)  # a damaged entry is redone
     if say:

@@ -297,7 +297,7 @@ def test_the_baseline_is_cached_by_its_files_and_redone_when_one_changes(tmp_pat
             "seed": 3}  # fmt: skip
     first = sumo_alone(spec)
     again = sumo_alone(spec)
-    assert not first["cached"] and again["cached"] and again["key"] == first["key"]
+    assert not first["cached"] and again["cached"] and again["key"] == first["key"] and again["spec"] == spec
     assert again["durations"] == first["durations"] and first["arrived"] > 0
     assert len(list((tmp_path / "cache" / "sumo-alone").glob("*.json"))) == 1
     # an edited route file (every flow departs later) is another baseline
