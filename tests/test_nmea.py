@@ -117,10 +117,11 @@ def untrusted_gga(draw):
 
 
 @st.composite
-def any_sentence(draw):
+def any_sentence(draw, with_gga: bool = True):
     """Checksummed sentences of every type the reader reads, with fields of any text,
-    and raw bytes (no checksum, binary, truncated)."""
-    kind = draw(st.integers(0, 5))
+    and raw bytes (no checksum, binary, truncated); ``with_gga=False``: every kind but
+    GGA, drawn so rather than filtered (a filter's rejections cost the fuzz a minute)."""
+    kind = draw(st.integers(0 if with_gga else 1, 5))
     if kind == 0:
         return gga(draw(FIELD), draw(st.sampled_from(["1", "2", "4", "5", "0", "6", "8", ""])), draw(NUMERIC))
     if kind == 1:
@@ -129,7 +130,8 @@ def any_sentence(draw):
         return gst(draw(FIELD), draw(NUMERIC))
     if kind == 3:
         fields = draw(st.lists(FIELD, max_size=20))
-        talker = draw(st.sampled_from(["GPGGA", "GNGGA", "GPRMC", "GPGST", "GPGSV", "PUBX", "XX"]))
+        talkers = ["GPGGA", "GNGGA"] if with_gga else []
+        talker = draw(st.sampled_from([*talkers, "GPRMC", "GPGST", "GPGSV", "PUBX", "XX"]))
         return checksummed(",".join([talker, *fields]))
     if kind == 4:
         return draw(st.binary(max_size=90)) + b"\r\n"
@@ -139,7 +141,7 @@ def any_sentence(draw):
 @settings(FUZZ)
 @given(
     st.lists(
-        st.one_of(untrusted_gga(), any_sentence().filter(lambda s: b"GGA" not in s)),
+        st.one_of(untrusted_gga(), any_sentence(with_gga=False).filter(lambda s: b"GGA" not in s)),
         min_size=PER_EXAMPLE,
         max_size=PER_EXAMPLE,
     ),
