@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from experiments.runner import OVERLAPS_SUFFIX
+from experiments.runner import OVERLAPS_SUFFIX, row_files
 
 #: Columns that identify a configuration (a grid point, replicates pooled).
 CONFIG_COLUMNS = (
@@ -48,11 +48,6 @@ def load(directory) -> pd.DataFrame:
     if not files:
         raise FileNotFoundError(f"{root}: no run results (runs/*.parquet); run `pathfleet run` first")
     return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
-
-
-def row_files(folder) -> list[Path]:
-    """A folder's run files (``runs/<id>.parquet``): each run's rows, not its overlap records."""
-    return sorted(f for f in Path(folder).glob("*.parquet") if not f.name.endswith(OVERLAPS_SUFFIX))
 
 
 def load_overlaps(directory) -> pd.DataFrame:

@@ -122,67 +122,17 @@ def summary(baseline: dict) -> dict:
 
 
 def measure(spec: dict) -> dict:
-    """SUMO alone on ``spec``, stepped here with libsumo (run in a child process)."""
-    import numpy as np
-
-    from fleet.bodies import centres, overlapping_pairs
-    from fleet.traffic import SumoCollisions, SumoRun, start_with
+    """SUMO alone on ``spec`` (:func:`fleet.traffic.run_alone`, measuring), in this process."""
+    from fleet.traffic import SumoRun, run_alone
 
     run = SumoRun(Path(spec["net"]), ",".join(spec["routes"]), [Path(f) for f in spec["additional"]],
                   begin=spec["begin"], end=spec["end"], dt=spec["dt"], seed=spec["seed"])  # fmt: skip
     start = time.perf_counter()
-    sumo = start_with(run, ["--ignore-route-errors", "true"])
-    keys = [sumo.VAR_POSITION, sumo.VAR_ANGLE, sumo.VAR_SPEED]
-    departed, durations, body = {}, {}, {}
-    collisions, overlapping = SumoCollisions(), set()
-    teleports = overlap_events = 0
-    metres = 0.0
     steps = math.ceil((spec["end"] - spec["begin"]) / spec["dt"] - 1e-9)
-    try:
-        for _ in range(steps):
-            if sumo.simulation.getMinExpectedNumber() <= 0:
-                break
-            sumo.simulationStep()
-            now = sumo.simulation.getTime()
-            for vid in sumo.simulation.getDepartedIDList():
-                departed[vid] = now
-                body[vid] = (sumo.vehicle.getLength(vid), sumo.vehicle.getWidth(vid))
-                sumo.vehicle.subscribe(vid, keys)
-            for vid in sumo.simulation.getArrivedIDList():
-                if vid in departed:
-                    durations[vid] = round(now - departed[vid], 6)
-            teleports += sumo.simulation.getStartingTeleportNumber()
-            collisions.add(sumo.simulation.getCollisions())
-            rows = [(vid, r) for vid, r in sumo.vehicle.getAllSubscriptionResults().items() if keys[0] in r]
-            if not rows:
-                overlapping = set()
-                continue
-            ids = [vid for vid, _ in rows]
-            fx = np.array([r[keys[0]][0] for _, r in rows])
-            fy = np.array([r[keys[0]][1] for _, r in rows])
-            heading = np.radians(90.0 - np.array([r[keys[1]] for _, r in rows]))
-            metres += float(sum(r[keys[2]] for _, r in rows)) * spec["dt"]
-            dims = np.array([body[vid] for vid in ids])
-            cx, cy = centres(fx, fy, heading, dims[:, 0])
-            i, j = overlapping_pairs(cx, cy, heading, dims[:, 0], dims[:, 1])
-            now_pairs = {tuple(sorted((ids[a], ids[b]))) for a, b in zip(i.tolist(), j.tolist())}
-            overlap_events += len(now_pairs - overlapping)
-            overlapping = now_pairs
-    finally:
-        sumo.close()
-    km = metres / 1000.0
-    return {
-        "durations": durations,
-        "departed": len(departed),
-        "arrived": len(durations),
-        "teleports": int(teleports),
-        "sumo_collisions": collisions.episodes,
-        "overlap_events": overlap_events,
-        "vehicle_km": km,
-        "overlaps_per_1000_km": 1000.0 * overlap_events / km if km > 0 else float("nan"),
-        "wall_s": time.perf_counter() - start,
-        "spec": spec,
-    }
+    alone = run_alone(run, None, steps, measure=True, extra=["--ignore-route-errors", "true"])
+    keep = ("durations", "departed", "arrived", "teleports", "sumo_collisions", "overlap_events",
+            "vehicle_km", "overlaps_per_1000_km")  # fmt: skip
+    return {**{k: alone[k] for k in keep}, "wall_s": time.perf_counter() - start, "spec": spec}
 
 
 if __name__ == "__main__":  # the child process of :func:`sumo_alone`

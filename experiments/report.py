@@ -142,8 +142,14 @@ def _quantile_name(quantile: float) -> str:
 
 
 def _group_label(name, keys: list[str]) -> str:
+    """A line's label: the grade, then each other key and its value (``agent_share 0.5``,
+    ``planner thesis``)."""
     values = name if isinstance(name, tuple) else (name,)
-    return ", ".join(str(v) if k == "localization" else f"{k} {v:g}" for k, v in zip(keys, values))
+
+    def shown(value):
+        return f"{value:g}" if isinstance(value, (int, float)) else str(value)
+
+    return ", ".join(shown(v) if k == "localization" else f"{k} {shown(v)}" for k, v in zip(keys, values))
 
 
 def _finish(fig, ax, file: Path) -> Path:
@@ -205,7 +211,7 @@ def _scale_plot(settings, quantile: float, file: Path, notes: list) -> Path | No
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
     for name, part in lines:
         part = part.sort_values("speed_scale")
-        label = _group_label(name, keys) if keys[0] == "localization" else str(name)
+        label = _group_label(name, keys)
         error = part["quantile_error_m"].where(np.isfinite(part["quantile_error_m"]))
         top.plot(part["speed_scale"], error, "o-", label=label)
         bottom.plot(part["speed_scale"], part[ranked], "o-", label=label)
@@ -268,7 +274,7 @@ def _safety_plot(settings, alone: dict | None, file: Path, notes: list) -> Path 
     x = "speed_scale" if "speed_scale" in settings and settings["speed_scale"].nunique() > 1 else None
     fig, ax = plt.subplots(figsize=(7, 4))
     for i, (name, part) in enumerate(lines):
-        label = _group_label(name, keys) if keys[0] == "localization" else str(name)
+        label = _group_label(name, keys)
         if x:
             part = part.sort_values(x)
             ax.plot(part[x], part["overlaps_per_1000_km"], "o-", label=label)
@@ -294,7 +300,7 @@ def price_of_slowing(settings: pd.DataFrame, ranked: str) -> list[str]:
         slow, fast = part.iloc[0], part.iloc[-1]
         if not (pd.notna(slow[ranked]) and pd.notna(fast[ranked]) and fast[ranked] > 0):
             continue
-        label = _group_label(name, keys) if keys[0] == "localization" else str(name)
+        label = _group_label(name, keys)
         cost = slow[ranked] / fast[ranked] - 1.0
         change = f"{_error_words(fast['quantile_error_m'])} to {_error_words(slow['quantile_error_m'])}"
         text = (f"- {label}: speed scale {fast['speed_scale']:g} -> {slow['speed_scale']:g} costs "

@@ -249,6 +249,11 @@ def _guarded(exp: dict, point: dict):
 # ----------------------------------------------------------------------------- the folder
 
 
+def row_files(folder) -> list[Path]:
+    """A folder's run files (``runs/<id>.parquet``): each run's rows, not its overlap records."""
+    return sorted(f for f in Path(folder).glob("*.parquet") if not f.name.endswith(OVERLAPS_SUFFIX))
+
+
 def _write_run(out: Path, rid: str, output: RunOutput) -> None:
     runs = out / RUNS
     runs.mkdir(parents=True, exist_ok=True)
@@ -479,7 +484,7 @@ class Sweep:
         return {p.name.removesuffix(suffix) for p in runs.glob(f"*{suffix}")} if runs.is_dir() else set()
 
     def done_ids(self) -> set[str]:
-        return {i for i in self._ids(".parquet") if not i.endswith(OVERLAPS_SUFFIX.removesuffix(".parquet"))}
+        return {f.name.removesuffix(".parquet") for f in row_files(self.out / RUNS)}
 
     def failed_ids(self) -> set[str]:
         return self._ids(".error.json")

@@ -78,9 +78,8 @@ def _time_ratio(tripinfo: Path, alone: dict) -> float:
 
 def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
     """One experiment run (resumed) and compared with SUMO alone, a row per run."""
-    from experiments.analysis import row_files
     from experiments.config import load_experiment
-    from experiments.runner import run_experiment
+    from experiments.runner import row_files, run_experiment
     from networks.scenario import read_sumocfg
 
     exp = load_experiment(exp_file)

@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from experiments.tables import format_table
-from fleet.bodies import centres, overlapping_pairs
+from fleet.bodies import centres, overlapping_pairs, pair_names
 
 ROOT = Path(__file__).resolve().parents[1]
 NETS = ROOT / "networks" / "data"
@@ -168,7 +168,7 @@ def overlaps_per_1000(fcd: Path, bodies: dict) -> float:
             dims = np.array([bodies.get(v, (5.0, 1.8)) for v in ids])
             cx, cy = centres(fx, fy, heading, dims[:, 0])
             i, j = overlapping_pairs(cx, cy, heading, dims[:, 0], dims[:, 1])
-            now = {(ids[a], ids[b]) for a, b in zip(i.tolist(), j.tolist())}
+            now = set(pair_names(ids, i, j))
         events += len(now - previous)
         previous = now
         elem.clear()

@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
+from experiments.analysis import ratio_column, scored_error, setting_table
 from experiments.config import Experiment
 from experiments.runner import RUNS, Sweep
 
@@ -192,8 +193,6 @@ def _point(setting: dict, scale: float, replicate: int) -> dict:
 
 def _probe(sweep: Sweep, setting, scale, replicates, bound, quantile, max_overlaps=None) -> Probe | str:
     """A probe's verdict from its runs' rows, or the reason it has none."""
-    from experiments.analysis import ratio_column, scored_error, setting_table
-
     frames = []
     for rep in range(replicates):
         rid = sweep.run_id(_point(setting, scale, rep))

@@ -93,6 +93,13 @@ def _pairs(key, x, y, h, length, width):
     return out_i, out_j, count
 
 
+def pair_names(names, i, j) -> list[tuple[str, str]]:
+    """The overlapping pairs ``(i[k], j[k])`` by their vehicles' names, each pair in one
+    order (sorted): the key of an overlap episode, whichever order a step lists them in."""
+    pairs = zip(np.asarray(i).tolist(), np.asarray(j).tolist())
+    return [tuple(sorted((names[a], names[b]))) for a, b in pairs]
+
+
 def overlap_depths(cx, cy, heading, length, width, i, j) -> np.ndarray:
     """How deep each overlapping pair ``(i[k], j[k])`` is [m]: the separating-axis
     penetration, the least shift along any of the four edge directions that parts them."""

@@ -43,7 +43,7 @@ from pathlib import Path as FsPath
 
 import numpy as np
 
-from fleet.bodies import centres, overlap_depths, overlapping_pairs
+from fleet.bodies import centres, overlap_depths, overlapping_pairs, pair_names
 
 
 class TrafficError(ValueError):
@@ -502,8 +502,7 @@ class SumoTraffic:
         vx, vy = v * np.cos(h), v * np.sin(h)
         relative = np.hypot(vx[i] - vx[j], vy[i] - vy[j])
         now = {}
-        for a, b, d, dv in zip(i.tolist(), j.tolist(), depth.tolist(), relative.tolist()):
-            pair = tuple(sorted((names[a], names[b])))  # the same pair, whichever order SUMO lists them
+        for pair, d, dv in zip(pair_names(names, i, j), depth.tolist(), relative.tolist()):
             episode = self.overlaps.get(pair) or self._open_episode(pair, now_s, dv)
             episode["depth_m"] = max(episode["depth_m"], d)
             episode["duration_s"] = now_s - episode["time_s"] + self.run.dt
@@ -765,12 +764,17 @@ def _steer_lane_changes(fleet, state, traffic) -> None:
     traffic.maneuver[idx[done]] = -1
 
 
-def run_alone(run: SumoRun, fcd_file, max_steps: int) -> dict:
+def run_alone(run: SumoRun, fcd_file, max_steps: int, measure: bool = False, extra=()) -> dict:
     """SUMO alone on the same files and options as a coupled run (the peer a traffic
-    engineer checks against), writing its FCD if ``fcd_file``; returns its totals."""
-    sumo = start_with(run, ["--fcd-output", str(fcd_file)] if fcd_file else [])
+    engineer checks against), writing its FCD if ``fcd_file``; returns its totals. With
+    ``measure`` it also measures what a coupled run reports, the same way: each vehicle's
+    travel time (``durations``: arrival less actual departure, as tripinfo's), the vehicles
+    departed, the vehicle-km driven and the body-overlap episodes between vehicles
+    (:func:`fleet.bodies.overlapping_pairs` on SUMO's poses). ``extra``: more SUMO options."""
+    sumo = start_with(run, [*extra, *(["--fcd-output", str(fcd_file)] if fcd_file else [])])
     teleports = steps = vehicle_steps = 0
     collisions = SumoCollisions()
+    bodies = _AloneBodies(sumo, run.dt) if measure else None
     try:
         while steps < max_steps and sumo.simulation.getMinExpectedNumber() > 0:
             sumo.simulationStep()
@@ -778,12 +782,60 @@ def run_alone(run: SumoRun, fcd_file, max_steps: int) -> dict:
             collisions.add(sumo.simulation.getCollisions())
             vehicle_steps += sumo.vehicle.getIDCount()
             steps += 1
+            if bodies is not None:
+                bodies.step()
     finally:
         sumo.close()
-    return dict(
+    totals = dict(
         teleports=teleports, sumo_collisions=collisions.episodes, sumo_collision_pairs=len(collisions.pairs),
         steps=steps, vehicle_steps=vehicle_steps,
     )  # fmt: skip
+    return totals if bodies is None else {**totals, **bodies.totals()}
+
+
+class _AloneBodies:
+    """SUMO alone's vehicles, step by step: departures and arrivals, distance driven and
+    body-overlap episodes (for :func:`run_alone`)."""
+
+    def __init__(self, sumo, dt: float):
+        self.sumo, self.dt = sumo, dt
+        self.keys = (sumo.VAR_POSITION, sumo.VAR_ANGLE, sumo.VAR_SPEED)
+        self.departed, self.durations, self.body = {}, {}, {}
+        self.overlapping: set = set()
+        self.episodes, self.metres = 0, 0.0
+
+    def step(self) -> None:
+        s, (position, angle, speed) = self.sumo, self.keys
+        now = s.simulation.getTime()
+        for vid in s.simulation.getDepartedIDList():
+            self.departed[vid] = now
+            self.body[vid] = (s.vehicle.getLength(vid), s.vehicle.getWidth(vid))
+            s.vehicle.subscribe(vid, list(self.keys))
+        for vid in s.simulation.getArrivedIDList():
+            if vid in self.departed:
+                self.durations[vid] = round(now - self.departed[vid], 6)
+        rows = [(vid, r) for vid, r in s.vehicle.getAllSubscriptionResults().items() if position in r]
+        ids = [vid for vid, _ in rows]
+        fx = np.array([r[position][0] for _, r in rows])
+        fy = np.array([r[position][1] for _, r in rows])
+        heading = np.radians(90.0 - np.array([r[angle] for _, r in rows]))
+        self.metres += float(sum(r[speed] for _, r in rows)) * self.dt
+        dims = np.array([self.body[vid] for vid in ids]).reshape(-1, 2)
+        cx, cy = centres(fx, fy, heading, dims[:, 0])
+        now_pairs = set(pair_names(ids, *overlapping_pairs(cx, cy, heading, dims[:, 0], dims[:, 1])))
+        self.episodes += len(now_pairs - self.overlapping)
+        self.overlapping = now_pairs
+
+    def totals(self) -> dict:
+        km = self.metres / 1000.0
+        return {
+            "durations": self.durations,
+            "departed": len(self.departed),
+            "arrived": len(self.durations),
+            "overlap_events": self.episodes,
+            "vehicle_km": km,
+            "overlaps_per_1000_km": 1000.0 * self.episodes / km if km > 0 else float("nan"),
+        }
 
 
 def start_with(run: SumoRun, extra: list[str]):

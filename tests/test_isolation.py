@@ -11,9 +11,8 @@ from pathlib import Path
 
 from pathfleet_cli import pathfleet
 
-from experiments.analysis import row_files
 from experiments.config import load_experiment
-from experiments.runner import Sweep
+from experiments.runner import Sweep, row_files
 
 ROOT = Path(__file__).resolve().parents[1]
 COUPLED = """

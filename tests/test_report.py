@@ -9,9 +9,8 @@ import pandas as pd
 import pytest
 from pathfleet_cli import pathfleet
 
-from experiments.analysis import row_files
 from experiments.config import load_experiment
-from experiments.runner import run_experiment
+from experiments.runner import row_files, run_experiment
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ROOT / "tests" / "data" / "small.toml"
@@ -119,3 +118,17 @@ def test_a_folder_whose_every_run_failed_says_where_the_reasons_are(tmp_path):
     done = pathfleet("report", tmp_path)
     assert done.returncode == 1 and "Traceback" not in done.stderr
     assert "no run results, 1 runs failed (their reasons: runs/*.error.json)" in done.stderr
+
+
+def test_a_grid_of_a_named_setting_and_speed_scales_is_labelled_by_name(tmp_path):
+    """A planner swept with the speed scale: the lines of the plots and the price of
+    slowing down are labelled by the planner's name (a number format once crashed here)."""
+    out = small_folder(
+        tmp_path / "planners", grid={"planner": ["time-optimal", "thesis"], "speed_scale": [0.6, 1.0]}
+    )
+    report(out, "--bounds", "0.5", "5")
+    text = (out / "summary.md").read_text()
+    slowing = text.split("## The price of slowing down")[1].split("\n\n")[1].splitlines()
+    assert len(slowing) == 2  # one grade, two planners
+    assert sum(line.startswith("- default, planner thesis: speed scale 1 -> 0.6") for line in slowing) == 1
+    assert (out / "speed_scale.png").read_bytes()[:4] == b"\x89PNG"

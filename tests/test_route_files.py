@@ -8,7 +8,7 @@ import pytest
 import sumo
 from pathfleet_cli import pathfleet
 
-from experiments.analysis import row_files
+from experiments.runner import row_files
 from networks.route_files import read_route_file
 from networks.sumo import NetworkError, RoadNetwork
 

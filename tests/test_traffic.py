@@ -13,7 +13,7 @@ import pytest
 import shapely
 from pathfleet_cli import pathfleet
 
-from experiments.analysis import row_files
+from experiments.runner import row_files
 from experiments.traffic_validation import run_case
 from fleet.bodies import centres, overlapping_pairs
 
@@ -235,7 +235,7 @@ def test_each_overlap_episode_is_recorded_once_as_the_fcd_shows_it(cross_run):
     for r in deep.itertuples():
         assert any(abs(r.time_s - t) < 0.11 for t in starts[(r.vehicle_a, r.vehicle_b)]), r
     found = sum(len(v) for v in starts.values())
-    assert len(deep) <= found <= len(overlaps) + (len(overlaps) - len(deep))
+    assert abs(found - len(overlaps)) <= len(overlaps) - len(deep)  # only a graze may differ
 
 
 def _cross_bodies(exp_file) -> dict:
