@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import tempfile
 from collections import Counter
 from dataclasses import dataclass, field, fields
@@ -59,6 +60,7 @@ def routes_key(exp: dict, point: dict | None = None) -> str:
     spec["agent_share"] = float((point or {}).get("agent_share", exp["fleet"].get("agent_share", 1.0)))
     spec["agent_seed"] = exp["seed"]
     spec["max_time_s"] = exp["max_time_s"]  # a demand ends with the run's window
+    spec["dt"] = exp["dt"]  # SUMO's routes at insertion come from a run with the runs' step
     return json.dumps(spec, sort_keys=True)
 
 
@@ -167,10 +169,12 @@ def _scenario(spec: dict):
 
 
 def _read_demand(net, spec: dict, sumo, coupled: bool):
-    """A route file's or scenario's vehicles. With SUMO's traffic, trips are routed by
-    SUMO's own router for their vType and vClass (the vTypes of every file known), and
-    every vehicle class is kept for SUMO to drive; independent agents' trips take the
-    network's shortest route."""
+    """A route file's or scenario's vehicles. With SUMO's traffic, each trip takes the
+    route SUMO gives it at insertion in SUMO alone on the same demand, options and seed
+    (:func:`insertion_routes_cached`); one that SUMO alone does not insert in the window
+    is routed by SUMO's own router for its vType and vClass (the vTypes of every file
+    known); every vehicle class is kept for SUMO to drive. Independent agents' trips
+    take the network's shortest route."""
     from networks.route_files import read_route_file
     from networks.scenario import sumo_router
 
@@ -185,11 +189,48 @@ def _read_demand(net, spec: dict, sumo, coupled: bool):
         additional, route_files, since = sumo.additional_files, sumo.route_files, sumo.begin
         until = min(sumo.end, sumo.begin + window)
     files = [*additional, *route_files]  # vTypes may come with the additional files
+    begin, step, run_seed = since if np.isfinite(since) else 0.0, spec["dt"], spec["agent_seed"]
+    inserted = insertion_routes_cached(net.path, route_files, additional, begin, until + 1.0, step, run_seed)
     with sumo_router(net.path, additional, route_files) as router:
         found = read_route_file(
-            net, files, on_error, seed, router=router, until=until, every_class=True, since=since
+            net, files, on_error, seed, router=router, until=until, every_class=True, since=since,
+            inserted=inserted,
         )
     return found.demands, found.vtypes, list(found.skipped)
+
+
+#: Bumped whenever a change makes :func:`networks.scenario.insertion_routes` give other routes.
+INSERTION_ROUTES_VERSION = 1
+
+
+def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, seed) -> dict:
+    """SUMO's routes at insertion (:func:`networks.scenario.insertion_routes`), run once
+    and kept beside the baselines (``$PATHFLEET_CACHE``, default ``~/.cache/pathfleet``,
+    under ``insertion-routes``), keyed by the SHA-256 of every input file, the window,
+    step, seed and :data:`INSERTION_ROUTES_VERSION`: every run of a sweep and every probe
+    of a tune reads them, and an edited file routes again."""
+    from experiments.baseline import cache_dir
+    from experiments.runner import file_digest
+    from networks.scenario import insertion_routes
+
+    blob = {
+        "files": [file_digest(f) for f in [net_file, *route_files, *additional]],
+        "options": [float(begin), float(end), float(dt), int(seed) % 2**31],
+        "version": INSERTION_ROUTES_VERSION,
+    }
+    key = hashlib.sha256(json.dumps(blob, sort_keys=True).encode()).hexdigest()[:16]
+    file = cache_dir().parent / "insertion-routes" / f"{key}.json"
+    if file.exists():
+        try:
+            return {vid: tuple(edges) for vid, edges in json.loads(file.read_text()).items()}
+        except (OSError, json.JSONDecodeError):
+            file.unlink(missing_ok=True)  # a damaged entry is redone
+    routes = insertion_routes(net_file, route_files, additional, begin, end, dt, int(seed) % 2**31)
+    file.parent.mkdir(parents=True, exist_ok=True)
+    tmp = file.with_name(f".{key}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(routes))
+    os.replace(tmp, file)
+    return routes
 
 
 def _fit(net, keys, geometry: str, junction_tol):

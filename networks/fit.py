@@ -46,6 +46,13 @@ DEFAULT_JUNCTION_TOLERANCE = 2.0
 #: Points this close (along the polyline) to an internal lane get the junction tolerance [m].
 DEFAULT_JUNCTION_MARGIN = 3.0
 GEOMETRIES = ("g2", "g1")
+#: A G2 fit first redraws each junction's polyline with fewer vertices, each dropped
+#: vertex within this share of its tolerance of the new chord (the rest of the tolerance
+#: is the curve's): SUMO draws an internal lane in many short chords, and a curve per
+#: chord left no room for ramps, so the car crawled through at the speed its steering
+#: rate allows on the short ones (Ingolstadt: 107 of 195 routes below 2 m/s somewhere,
+#: 22 after; SUMO alone's arrivals 0.89 -> 0.96 in the soak).
+JUNCTION_SIMPLIFY_SHARE = 0.5
 #: Fillets aim this far inside their allowance, so measured deviations stay inside it.
 _SAFETY = 0.9
 _MIN_CHORD = 0.05  # shorter chords are noise
@@ -385,6 +392,46 @@ def clean(points, tol, spans=None):
     return (pts, t, span) if spans is not None else (pts, t)
 
 
+def simplify_junctions(pts, tol, spans, lane_tol, share):
+    """Cleaned ``pts`` with each run of junction points (tolerance above ``lane_tol``)
+    redrawn by Ramer-Douglas-Peucker: a vertex goes when it lies within ``share`` of its
+    tolerance of the chord that replaces it. A junction that SUMO draws in many short
+    chords becomes a few vertices, each with room for its curve's ramps. Returns the
+    points, tolerances and spans kept (a dropped point's span joins the kept point's
+    before it, as in :func:`clean`)."""
+    keep = np.ones(len(pts), bool)
+    loose = tol > lane_tol * (1 + 1e-9)
+
+    def redraw(a, b):  # keep a and b; drop what lies near the chord between them
+        if b - a < 2:
+            return
+        inner = slice(a + 1, b)
+        d = pts[b] - pts[a]
+        rel = pts[inner] - pts[a]
+        norm = math.hypot(d[0], d[1])
+        off = np.abs(d[0] * rel[:, 1] - d[1] * rel[:, 0]) / norm if norm > 1e-9 else np.hypot(*rel.T)
+        allowed = tol[inner] * share
+        worst = int(np.argmax(off / np.maximum(allowed, 1e-9)))
+        if off[worst] <= allowed[worst]:
+            keep[inner] = False
+            return
+        redraw(a, a + 1 + worst)
+        redraw(a + 1 + worst, b)
+
+    i = 1
+    while i < len(pts) - 1:
+        j = i
+        while j < len(pts) - 1 and loose[j]:
+            j += 1
+        if j > i:
+            redraw(i - 1, j)  # the run's neighbours stay
+        i = j + 1
+    kept = np.flatnonzero(keep)
+    spans = spans.copy()
+    spans[kept[:-1], 1] = spans[kept[1:] - 1, 1]
+    return pts[kept], tol[kept], spans[kept]
+
+
 def _intersection(p0, d0, p1, d1):
     """Intersection of lines ``p0 + a*d0`` and ``p1 + b*d1``, or None if near parallel."""
     cross = d0[0] * d1[1] - d0[1] * d1[0]
@@ -657,6 +704,8 @@ def fit_polyline(
     junction = np.zeros(len(points), bool) if junction is None else np.asarray(junction, bool)
     tol = point_tolerance(points, junction, lane_tol, junction_tol, junction_margin)
     pts, ptol, spans = clean(points, tol, spans=np.repeat(np.arange(len(points))[:, None], 2, axis=1))
+    if transitions is not None:  # room for ramps; the thesis's arcs need none
+        pts, ptol, spans = simplify_junctions(pts, ptol, spans, lane_tol, JUNCTION_SIMPLIFY_SHARE)
     start, pieces, flags, bends = fillet(pts, ptol, min_radius, transitions, spans)
     geometry = "g1" if transitions is None else "g2"
     fit = Fit(chain(*start, pieces), pieces, start, geometry, flags=flags, bends=bends)

@@ -89,13 +89,16 @@ def read_route_file(
     until: float = np.inf,
     every_class: bool = False,
     since: float = -np.inf,
+    inserted: dict | None = None,
 ) -> RouteFile:
     """The vehicles of one SUMO route file or several (a path or a list of paths) that
     depart in ``[since, until)`` [s] (a scenario's begin and its window's end; one that
     departs before ``since`` is skipped and named: SUMO never inserts it).
 
     Trips are routed by ``router`` (default the network's shortest route without
-    turnarounds). A vehicle of a ``vTypeDistribution`` gets a member vType by a seeded
+    turnarounds), but a trip in ``inserted`` (vehicle id -> edges: the route SUMO gave it
+    at insertion, :func:`networks.scenario.insertion_routes`) takes that route. A
+    vehicle of a ``vTypeDistribution`` gets a member vType by a seeded
     draw with the distribution's probabilities, as SUMO draws one at insertion. A trip
     that cannot be driven is skipped and named unless ``on_error`` is ``"fail"``; with
     ``every_class`` (SUMO drives the traffic) vehicles that are not road vehicles are
@@ -104,6 +107,7 @@ def read_route_file(
     files = [FsPath(p) for p in ([paths] if isinstance(paths, (str, FsPath)) else paths)]
     router = router or (lambda origin, destination, vtype: net.shortest_route(origin, destination))
     reader = _Reader(net, on_error, np.random.default_rng(seed), router, until, every_class, since)
+    reader.inserted = inserted or {}
     for file in files:
         reader.read(file)
     if not reader.demands and not reader.skipped:
@@ -128,6 +132,7 @@ class _Reader:
         self.skipped: list[tuple[str, str]] = []
         self.anonymous = None  # a vehicle's own <route>, which sumolib yields just before it
         self.routed: dict = {}
+        self.inserted: dict = {}  # vehicle id -> the route SUMO gave it at insertion
         self.file = FsPath()
 
     def read(self, file: FsPath) -> None:
@@ -252,7 +257,7 @@ class _Reader:
         elif edges is None:
             origin, destination = self._edges([get("attr_from"), get("to")], f"trip {name!r}")
             try:
-                edges = tuple(self._trip_route(origin, destination, vtype))
+                edges = self.inserted.get(name) or tuple(self._trip_route(origin, destination, vtype))
             except NetworkError as exc:
                 reason = str(exc).split(": ", 1)[-1]
         if reason is not None:

@@ -17,7 +17,7 @@ from networks.route_files import DEFAULT_SPEED_DEV, Demand, speed_factor
 
 def scenario_key(name: str, max_time_s: float) -> str:
     exp = {"routes": {"on_error": "skip", "seed": 0}, "network": "", "scenario": str(resco_home() / name),
-           "fleet": {"agent_share": 1.0}, "seed": 1, "max_time_s": max_time_s}  # fmt: skip
+           "fleet": {"agent_share": 1.0}, "seed": 1, "max_time_s": max_time_s, "dt": 0.1}  # fmt: skip
     return routes_key(exp)
 
 
@@ -139,6 +139,62 @@ def test_sumo_collisions_and_overlaps_count_episodes_not_steps():
     assert (counted.episodes, len(counted.pairs), counted.steps) == (2, 1, 253)
 
 
+def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch):
+    """SUMO routes a trip when it inserts it, with the travel times of the traffic then on
+    the road, not free-flow ones: Ingolstadt's free-flow routes (``findRoute``) differed
+    for 17 % of its trips, and SUMO alone on them arrived 683 vehicles where it arrives
+    720 on its own demand. Checked against SUMO itself: the same demand, options and seed
+    in libsumo here, each vehicle's route read as it departs. The routes are cached: a
+    second build runs no SUMO, and an edited demand routes again."""
+    import subprocess
+    import sys
+
+    import experiments.fleets as fleets
+    from fleet.traffic import SumoRun
+    from networks.scenario import read_sumocfg, sumo_router
+
+    monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
+    cfg = read_sumocfg(resco_home() / "ingolstadt21/ingolstadt21.sumocfg")
+    key = scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0)
+    fleets.route_set.cache_clear()
+    demands = {d.id: d.edges for d in route_set(key, "passenger", "g2", True).demands}
+    run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), begin=cfg.begin, end=cfg.begin + 151.0,
+                  dt=0.1, seed=1)  # fmt: skip
+    script = (
+        "import json, sys, libsumo as s\n"
+        "s.start(sys.argv[1:])\n"
+        "routes = {}\n"
+        "for _ in range(1510):\n"
+        "    s.simulationStep()\n"
+        "    for v in s.simulation.getDepartedIDList():\n"
+        "        routes[v] = list(s.vehicle.getRoute(v))\n"
+        "print(json.dumps(routes))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script, *run.arguments(), "--ignore-route-errors", "true"],
+                          capture_output=True, text=True, check=True)  # fmt: skip
+    sumo = json.loads(done.stdout)
+    assert len(sumo) > 100
+    assert all(demands[v] == tuple(edges) for v, edges in sumo.items())
+    with sumo_router(cfg.net_file, [], cfg.route_files) as free_flow:  # what trips took before
+        types = {d.id: d.vtype for d in route_set(key, "passenger", "g2", True).demands}
+        free = {v: free_flow(edges[0], edges[-1], types[v]) for v, edges in sumo.items()}
+    assert sum(free[v] != tuple(edges) for v, edges in sumo.items()) > 0  # free-flow routes would fail
+
+    def no_sumo(*_, **__):
+        raise AssertionError("the cached routes were not used")
+
+    monkeypatch.setattr("networks.scenario.insertion_routes", no_sumo)
+    fleets.route_set.cache_clear()
+    assert {d.id: d.edges for d in route_set(key, "passenger", "g2", True).demands} == demands
+    calls = []
+    monkeypatch.setattr("networks.scenario.insertion_routes", lambda *a, **k: calls.append(a) or {})
+    edited = tmp_path / "edited.rou.xml"
+    edited.write_text(cfg.route_files[0].read_text().replace("57600.30", "57600.40"))
+    fleets.insertion_routes_cached(cfg.net_file, [edited], [], cfg.begin, cfg.begin + 151.0, 0.1, 1)
+    assert len(calls) == 1  # an edited file is routed again
+    fleets.route_set.cache_clear()
+
+
 def test_a_change_across_two_lanes_is_one_s_curve_per_lane_as_sumo_makes_it():
     """SUMO changes one lane per manoeuvre. In Ingolstadt, routes that enter a four-lane
     edge on lane 1 and leave it on lane 3 were one S-curve across both lanes: SUMO's
@@ -228,3 +284,35 @@ def test_in_a_real_city_overlaps_measure_the_localization(cologne8_by_grade):
     rtk, gps = cologne8_by_grade["rtk"], cologne8_by_grade["gps1m4hz"]
     assert rtk["overlaps_per_1000_coupled"] <= rtk["overlaps_per_1000_sumo"] + 2.0, rtk
     assert gps["overlaps_per_1000_coupled"] > rtk["overlaps_per_1000_coupled"], (gps, rtk)
+
+
+def test_junctions_drawn_in_short_chords_leave_room_for_ramps():
+    """SUMO draws an internal lane in many short chords. A curve per chord left no room for
+    the clothoids, and the profile slowed each short ramp to what the steering rate
+    allows: through Ingolstadt's left turn onto ``-164051413`` the car crawled at 0.6 m/s
+    where SUMO's lane speed is 10.1 m/s (netconvert's, for 5.5 m/s^2), the left-turn queue
+    grew and the city arrived 83 % of SUMO alone's vehicles. The junction's polyline is now
+    redrawn with fewer vertices first; every fit still passes its own lanes' check."""
+    from fleet.speed import Limits, SpeedProfile
+    from networks.routes import build_route, lane_check
+    from networks.sumo import RoadNetwork
+
+    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), "passenger", "g2", True)
+    net = RoadNetwork(routes.net_file, allow_turnarounds=True)
+    car = PRESETS["passenger"]
+    limits = Limits(vmax=13.9, amaxlat=5.5, amaxlon=2.6, v_end=13.9, steer_rate=car.max_steer_rate,
+                    wheelbase=car.wheelbase)  # fmt: skip
+    driven = sorted({d.edges for d, r in zip(routes.demands, routes.route_of_demand) if r >= 0})[:80]
+    crawls = 0
+    for edges in driven:
+        fitted = build_route(net, list(edges), car, junction_tol=1.0)
+        assert lane_check(fitted) is None
+        speed = SpeedProfile(fitted.path, limits).speed(np.arange(10.0, fitted.path.length - 10.0, 0.5))
+        crawls += bool((speed < 2.0).any())
+    assert crawls <= 0.15 * len(driven), f"{crawls} of {len(driven)} routes crawl below 2 m/s"
+    turn = ["201956821#1.68", "201963537#1", "-164051413", "-653473569#5"]
+    fitted = build_route(net, turn, car, junction_tol=1.0)
+    internal = [s for s in fitted.stretches if s.lane.startswith(":")]
+    stations = np.linspace(internal[0].start, internal[-1].end, 200)
+    lane_speed = min(net.net.getLane(s.lane).getSpeed() for s in internal)
+    assert SpeedProfile(fitted.path, limits).speed(stations).min() >= 0.5 * lane_speed
