@@ -46,13 +46,15 @@ DEFAULT_JUNCTION_TOLERANCE = 2.0
 #: Points this close (along the polyline) to an internal lane get the junction tolerance [m].
 DEFAULT_JUNCTION_MARGIN = 3.0
 GEOMETRIES = ("g2", "g1")
-#: A G2 fit first redraws each junction's polyline with fewer vertices, each dropped
-#: vertex within this share of its tolerance of the new chord (the rest of the tolerance
-#: is the curve's): SUMO draws an internal lane in many short chords, and a curve per
-#: chord left no room for ramps, so the car crawled through at the speed its steering
-#: rate allows on the short ones (Ingolstadt: 107 of 195 routes below 2 m/s somewhere,
-#: 22 after; SUMO alone's arrivals 0.89 -> 0.96 in the soak).
-JUNCTION_SIMPLIFY_SHARE = 0.5
+#: A G2 fit first redraws each junction's polyline with fewer vertices: a vertex goes when
+#: it lies within this share of its tolerance (and :data:`JUNCTION_REDRAW_MAX`) of the
+#: chord that replaces it, and the curves keep to the rest of the tolerance. SUMO draws an
+#: internal lane in many short chords, and a curve per chord left no room for ramps, so the
+#: car crawled through at the speed its steering rate allows on the short ones (Ingolstadt:
+#: 107 of 195 routes below 2 m/s somewhere, 13 after).
+JUNCTION_SIMPLIFY_SHARE = 0.7
+#: ... and never further than this [m] off it.
+JUNCTION_REDRAW_MAX = 0.7
 #: Fillets aim this far inside their allowance, so measured deviations stay inside it.
 _SAFETY = 0.9
 _MIN_CHORD = 0.05  # shorter chords are noise
@@ -392,15 +394,16 @@ def clean(points, tol, spans=None):
     return (pts, t, span) if spans is not None else (pts, t)
 
 
-def simplify_junctions(pts, tol, spans, lane_tol, share):
-    """Cleaned ``pts`` with each run of junction points (tolerance above ``lane_tol``)
-    redrawn by Ramer-Douglas-Peucker: a vertex goes when it lies within ``share`` of its
+def simplify_junctions(pts, tol, spans, internal, share):
+    """Cleaned ``pts`` with each run of points on a junction's internal lanes
+    (``internal``) redrawn by Ramer-Douglas-Peucker: a vertex goes when it lies within ``share`` of its
     tolerance of the chord that replaces it. A junction that SUMO draws in many short
     chords becomes a few vertices, each with room for its curve's ramps. Returns the
     points, tolerances and spans kept (a dropped point's span joins the kept point's
     before it, as in :func:`clean`)."""
     keep = np.ones(len(pts), bool)
-    loose = tol > lane_tol * (1 + 1e-9)
+    loose = np.asarray(internal, bool)
+    used = np.zeros(len(pts))  # how far each dropped point lies off its new chord [m]
 
     def redraw(a, b):  # keep a and b; drop what lies near the chord between them
         if b - a < 2:
@@ -410,25 +413,31 @@ def simplify_junctions(pts, tol, spans, lane_tol, share):
         rel = pts[inner] - pts[a]
         norm = math.hypot(d[0], d[1])
         off = np.abs(d[0] * rel[:, 1] - d[1] * rel[:, 0]) / norm if norm > 1e-9 else np.hypot(*rel.T)
-        allowed = tol[inner] * share
+        allowed = np.minimum(tol[inner] * share, JUNCTION_REDRAW_MAX)
         worst = int(np.argmax(off / np.maximum(allowed, 1e-9)))
         if off[worst] <= allowed[worst]:
-            keep[inner] = False
+            keep[inner], used[inner] = False, off
             return
         redraw(a, a + 1 + worst)
         redraw(a + 1 + worst, b)
 
+    tol = tol.copy()
     i = 1
     while i < len(pts) - 1:
         j = i
         while j < len(pts) - 1 and loose[j]:
             j += 1
-        if j > i:
-            redraw(i - 1, j)  # the run's neighbours stay
+        if j - i > 2:
+            redraw(i, j - 1)  # its ends stay: the lanes enter and leave as drawn
+            # The curves keep to what the redraw left of the tolerance, so that the fit
+            # stays within it of the points as drawn.
+            tol[i:j] = (tol[i:j] - used[i:j].max()) * _SAFETY
         i = j + 1
     kept = np.flatnonzero(keep)
     spans = spans.copy()
+    # A dropped point belongs to the curves of both kept points around it.
     spans[kept[:-1], 1] = spans[kept[1:] - 1, 1]
+    spans[kept[1:], 0] = spans[kept[:-1] + 1, 0]
     return pts[kept], tol[kept], spans[kept]
 
 
@@ -705,7 +714,8 @@ def fit_polyline(
     tol = point_tolerance(points, junction, lane_tol, junction_tol, junction_margin)
     pts, ptol, spans = clean(points, tol, spans=np.repeat(np.arange(len(points))[:, None], 2, axis=1))
     if transitions is not None:  # room for ramps; the thesis's arcs need none
-        pts, ptol, spans = simplify_junctions(pts, ptol, spans, lane_tol, JUNCTION_SIMPLIFY_SHARE)
+        internal = junction[spans[:, 0]]
+        pts, ptol, spans = simplify_junctions(pts, ptol, spans, internal, JUNCTION_SIMPLIFY_SHARE)
     start, pieces, flags, bends = fillet(pts, ptol, min_radius, transitions, spans)
     geometry = "g1" if transitions is None else "g2"
     fit = Fit(chain(*start, pieces), pieces, start, geometry, flags=flags, bends=bends)
