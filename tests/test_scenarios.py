@@ -15,9 +15,11 @@ from fleet.vehicle import PRESETS, preset_for_vclass
 from networks.route_files import DEFAULT_SPEED_DEV, Demand, speed_factor
 
 
-def scenario_key(name: str, max_time_s: float) -> str:
+def scenario_key(name: str, max_time_s: float, dt: float = 1.0) -> str:
+    """A scenario's routes key; SUMO's insertion routes come from a run at step ``dt``
+    (1 s here, ten times cheaper than the runs' 0.1 s, where a test needs no other)."""
     exp = {"routes": {"on_error": "skip", "seed": 0}, "network": "", "scenario": str(resco_home() / name),
-           "fleet": {"agent_share": 1.0}, "seed": 1, "max_time_s": max_time_s, "dt": 0.1}  # fmt: skip
+           "fleet": {"agent_share": 1.0}, "seed": 1, "max_time_s": max_time_s, "dt": dt}  # fmt: skip
     return routes_key(exp)
 
 
@@ -155,7 +157,7 @@ def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch
 
     monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
     cfg = read_sumocfg(resco_home() / "ingolstadt21/ingolstadt21.sumocfg")
-    key = scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0)
+    key = scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0, dt=0.1)
     fleets.route_set.cache_clear()
     demands = {d.id: d.edges for d in route_set(key, "passenger", "g2", True).demands}
     run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), begin=cfg.begin, end=cfg.begin + 151.0,
