@@ -126,13 +126,14 @@ def test_an_agent_starts_where_and_as_fast_as_sumo_inserts_its_vehicle(tmp_path)
 
 @pytest.fixture(scope="module")
 def cross_run(tmp_path_factory):
-    """SUMO's own ``cross`` scenario, three in ten of its vehicles agents, with FCD and tripinfo."""
+    """SUMO's own ``cross`` scenario, three in ten of its vehicles agents with the 1 m receiver
+    (its contacts give the overlap records something to record), with FCD and tripinfo."""
     tmp = tmp_path_factory.mktemp("cross")
     exp = tmp / "cross.toml"
     exp.write_text(
         'scenario = "sumo:tools/game/cross.sumocfg"\nmax_time_s = 240\n'
         "[fleet]\ninteractions = true\nagent_share = 0.3\n"
-        '[agent]\nMp = 0.1\nts = 2.0\nlocalization = "rtk"\n[output]\nfcd = true\ntripinfo = true\n'
+        '[agent]\nMp = 0.1\nts = 2.0\nlocalization = "gps1m4hz"\n[output]\nfcd = true\ntripinfo = true\n'
     )
     out = tmp / "out"
     done = pathfleet("run", exp, "--out", out, "--quiet")
