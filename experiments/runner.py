@@ -527,9 +527,16 @@ class Sweep:
                     write(f"run {rid}: warning: {warning}")
             bar.update(1)
 
+        def settle_or_stop(*args):
+            settle(*args)
+            if caught:  # a signal whose exception a finalizer swallowed: stop now
+                raise Interrupted(caught[0])
+
         try:
-            with _signals_raise_interrupted():
-                _execute(self, todo, settle, workers, scheduler, dask_local, started, bar, watchdog_s)
+            with _signals_raise_interrupted() as caught:
+                _execute(self, todo, settle_or_stop, workers, scheduler, dask_local, started, bar, watchdog_s)
+                if caught:
+                    raise Interrupted(caught[0])
         except (Interrupted, KeyboardInterrupt) as exc:
             _clean_partial(self.out)
             raise exc if isinstance(exc, Interrupted) else Interrupted(signal.SIGINT) from None
@@ -564,9 +571,13 @@ def _show_running(bar, jobs) -> None:
 
 @contextmanager
 def _signals_raise_interrupted():
-    """SIGINT and SIGTERM raise :class:`Interrupted` inside the block (main thread only)."""
+    """SIGINT and SIGTERM raise :class:`Interrupted` inside the block (main thread only).
+    The block gets the signals caught: one that lands in a finalizer (a worker's pipe being
+    closed) has its exception swallowed there, and the sweep checks the list instead."""
+    caught: list[int] = []
 
     def interrupt(signum, _frame):
+        caught.append(signum)
         raise Interrupted(signum)
 
     previous = {}
@@ -576,7 +587,7 @@ def _signals_raise_interrupted():
     except ValueError:  # not the main thread: the caller handles signals
         previous = {}
     try:
-        yield
+        yield caught
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
