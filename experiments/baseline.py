@@ -11,7 +11,8 @@ less actual departure), teleports, SUMO's collisions as episodes, and body-overl
 episodes between vehicles (:func:`fleet.bodies.overlapping_pairs` on SUMO's poses) per
 1,000 vehicle-km.
 
-The result is cached under ``$PATHFLEET_CACHE`` (default ``~/.cache/pathfleet``) by the
+The result is cached under ``$PATHFLEET_CACHE`` (default ``~/.cache/pathfleet``,
+:func:`cache_root`) by the
 SHA-256 of every input file, the options and :data:`BASELINE_VERSION`: a second
 experiment on the same scenario reuses it, and an edited file makes a new one.
 """
@@ -33,13 +34,37 @@ BASELINE_VERSION = 1
 TIMEOUT_S = 3600.0
 
 
-def cache_dir() -> Path:
-    """Where baselines are kept: ``$PATHFLEET_CACHE``, else ``$XDG_CACHE_HOME/pathfleet``."""
+def cache_root() -> Path:
+    """Where pathfleet keeps what it runs SUMO alone for: ``$PATHFLEET_CACHE``, else
+    ``$XDG_CACHE_HOME/pathfleet`` (default ``~/.cache/pathfleet``)."""
     given = os.environ.get("PATHFLEET_CACHE")
     if given:
-        return Path(given) / "sumo-alone"
-    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
-    return base / "pathfleet" / "sumo-alone"
+        return Path(given)
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "pathfleet"
+
+
+def cache_dir() -> Path:
+    """Where baselines are kept: :func:`cache_root`'s ``sumo-alone``."""
+    return cache_root() / "sumo-alone"
+
+
+def content_key(files, options, version: int) -> str:
+    """A cache key from every input file's contents, the options and a version."""
+    from experiments.runner import file_digest
+
+    blob = {"files": [file_digest(f) for f in files], "options": options, "version": version}
+    return hashlib.sha256(json.dumps(blob, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def read_cached(file: Path) -> dict | None:
+    """A cached entry, or ``None`` when there is none; a damaged one is removed, to be redone."""
+    if not file.exists():
+        return None
+    try:
+        return json.loads(file.read_text())
+    except (OSError, json.JSONDecodeError):
+        file.unlink(missing_ok=True)
+        return None
 
 
 def baseline_spec(exp: dict) -> dict | None:
@@ -73,15 +98,8 @@ def baseline_spec(exp: dict) -> dict | None:
 
 def cache_key(spec: dict) -> str:
     """The baseline's key: every input file's contents, the options and the version."""
-    from experiments.runner import file_digest
-
     files = [spec["net"], *spec["routes"], *spec["additional"]]
-    blob = {
-        "files": [file_digest(f) for f in files],
-        "options": {k: spec[k] for k in ("begin", "end", "dt", "seed")},
-        "version": BASELINE_VERSION,
-    }
-    return hashlib.sha256(json.dumps(blob, sort_keys=True).encode()).hexdigest()[:16]
+    return content_key(files, {k: spec[k] for k in ("begin", "end", "dt", "seed")}, BASELINE_VERSION)
 
 
 def sumo_alone(spec: dict, say=None) -> dict:
@@ -91,11 +109,9 @@ def sumo_alone(spec: dict, say=None) -> dict:
     "overlaps_per_1000_km", "wall_s"}``."""
     key = cache_key(spec)
     file = cache_dir() / f"{key}.json"
-    if file.exists():
-        try:  # the same contents elsewhere (another checkout) are the same baseline: this spec's paths
-            return {**json.loads(file.read_text()), "spec": spec, "cached": True}
-        except (OSError, json.JSONDecodeError):
-            file.unlink(missing_ok=True)  # a damaged entry is redone
+    cached = read_cached(file)
+    if cached is not None:  # the same contents elsewhere (another checkout): this spec's paths
+        return {**cached, "spec": spec, "cached": True}
     if say:
         window = spec["end"] - spec["begin"]
         say(f"SUMO alone on {Path(spec['routes'][0]).name}, {window:g} s: the baseline, once")

@@ -192,10 +192,8 @@ def _read_demand(net, spec: dict, sumo, coupled: bool):
     begin, step, run_seed = since if np.isfinite(since) else 0.0, spec["dt"], spec["agent_seed"]
     inserted = insertion_routes_cached(net.path, route_files, additional, begin, until + 1.0, step, run_seed)
     with sumo_router(net.path, additional, route_files) as router:
-        found = read_route_file(
-            net, files, on_error, seed, router=router, until=until, every_class=True, since=since,
-            inserted=inserted,
-        )
+        found = read_route_file(net, files, on_error, seed, router=router, until=until, every_class=True,
+                                since=since, inserted=inserted)  # fmt: skip
     return found.demands, found.vtypes, list(found.skipped)
 
 
@@ -205,32 +203,25 @@ INSERTION_ROUTES_VERSION = 1
 
 def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, seed) -> dict:
     """SUMO's routes at insertion (:func:`networks.scenario.insertion_routes`), run once
-    and kept beside the baselines (``$PATHFLEET_CACHE``, default ``~/.cache/pathfleet``,
-    under ``insertion-routes``), keyed by the SHA-256 of every input file, the window,
-    step, seed and :data:`INSERTION_ROUTES_VERSION`: every run of a sweep and every probe
-    of a tune reads them, and an edited file routes again."""
-    from experiments.baseline import cache_dir
-    from experiments.runner import file_digest
+    and kept beside the baselines (:func:`experiments.baseline.cache_root`'s
+    ``insertion-routes``), keyed by the SHA-256 of every input file, the window, step,
+    seed and :data:`INSERTION_ROUTES_VERSION`: every run of a sweep and every probe of a
+    tune reads them, and an edited file routes again."""
+    from experiments.baseline import cache_root, content_key, read_cached
     from networks.scenario import insertion_routes
 
-    blob = {
-        "files": [file_digest(f) for f in [net_file, *route_files, *additional]],
-        "options": [float(begin), float(end), float(dt), int(seed) % 2**31],
-        "version": INSERTION_ROUTES_VERSION,
-    }
-    key = hashlib.sha256(json.dumps(blob, sort_keys=True).encode()).hexdigest()[:16]
-    file = cache_dir().parent / "insertion-routes" / f"{key}.json"
-    if file.exists():
-        try:
-            return {vid: tuple(edges) for vid, edges in json.loads(file.read_text()).items()}
-        except (OSError, json.JSONDecodeError):
-            file.unlink(missing_ok=True)  # a damaged entry is redone
-    routes = insertion_routes(net_file, route_files, additional, begin, end, dt, int(seed) % 2**31)
-    file.parent.mkdir(parents=True, exist_ok=True)
-    tmp = file.with_name(f".{key}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(routes))
-    os.replace(tmp, file)
-    return routes
+    seed = int(seed) % 2**31
+    options = [float(begin), float(end), float(dt), seed]
+    key = content_key([net_file, *route_files, *additional], options, INSERTION_ROUTES_VERSION)
+    file = cache_root() / "insertion-routes" / f"{key}.json"
+    routes = read_cached(file)
+    if routes is None:
+        routes = insertion_routes(net_file, route_files, additional, begin, end, dt, seed)
+        file.parent.mkdir(parents=True, exist_ok=True)
+        tmp = file.with_name(f".{key}.{os.getpid()}.tmp")
+        tmp.write_text(json.dumps(routes))
+        os.replace(tmp, file)  # whole or not at all: a parallel worker may read it
+    return {vid: tuple(edges) for vid, edges in routes.items()}
 
 
 def _fit(net, keys, geometry: str, junction_tol):

@@ -51,7 +51,7 @@ GEOMETRIES = ("g2", "g1")
 #: chord that replaces it, and the curves keep to the rest of the tolerance. SUMO draws an
 #: internal lane in many short chords, and a curve per chord left no room for ramps, so the
 #: car crawled through at the speed its steering rate allows on the short ones (Ingolstadt:
-#: 107 of 195 routes below 2 m/s somewhere, 13 after).
+#: 107 of 195 routes below 2 m/s somewhere, 14 after).
 JUNCTION_SIMPLIFY_SHARE = 0.7
 #: ... and never further than this [m] off it.
 JUNCTION_REDRAW_MAX = 0.7
@@ -396,11 +396,12 @@ def clean(points, tol, spans=None):
 
 def simplify_junctions(pts, tol, spans, internal, share):
     """Cleaned ``pts`` with each run of points on a junction's internal lanes
-    (``internal``) redrawn by Ramer-Douglas-Peucker: a vertex goes when it lies within ``share`` of its
-    tolerance of the chord that replaces it. A junction that SUMO draws in many short
-    chords becomes a few vertices, each with room for its curve's ramps. Returns the
-    points, tolerances and spans kept (a dropped point's span joins the kept point's
-    before it, as in :func:`clean`)."""
+    (``internal``) redrawn by Ramer-Douglas-Peucker, the run's ends kept: a vertex goes
+    when it lies within ``share`` of its tolerance (and :data:`JUNCTION_REDRAW_MAX`) of
+    the chord that replaces it. A junction that SUMO draws in many short chords becomes a
+    few vertices, each with room for its curve's ramps. Returns the points kept, their
+    tolerances less what the redraw used (times :data:`_SAFETY`), and their spans (a
+    dropped point's joins both kept points' around it)."""
     keep = np.ones(len(pts), bool)
     loose = np.asarray(internal, bool)
     used = np.zeros(len(pts))  # how far each dropped point lies off its new chord [m]

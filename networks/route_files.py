@@ -106,8 +106,7 @@ def read_route_file(
     """
     files = [FsPath(p) for p in ([paths] if isinstance(paths, (str, FsPath)) else paths)]
     router = router or (lambda origin, destination, vtype: net.shortest_route(origin, destination))
-    reader = _Reader(net, on_error, np.random.default_rng(seed), router, until, every_class, since)
-    reader.inserted = inserted or {}
+    reader = _Reader(net, on_error, np.random.default_rng(seed), router, until, every_class, since, inserted)
     for file in files:
         reader.read(file)
     if not reader.demands and not reader.skipped:
@@ -121,7 +120,7 @@ class _Reader:
     """Route files' elements, one at a time, into demands and skips."""
 
     def __init__(self, net, on_error: str, rng, router: Router, until: float, every_class=False,
-                 since=-np.inf):  # fmt: skip
+                 since=-np.inf, inserted=None):  # fmt: skip
         self.net, self.on_error, self.rng = net, on_error, rng
         self.router, self.until, self.every_class, self.since = router, until, every_class, since
         self.vtypes: dict[str, dict] = {DEFAULT_VTYPE: {}}
@@ -132,7 +131,7 @@ class _Reader:
         self.skipped: list[tuple[str, str]] = []
         self.anonymous = None  # a vehicle's own <route>, which sumolib yields just before it
         self.routed: dict = {}
-        self.inserted: dict = {}  # vehicle id -> the route SUMO gave it at insertion
+        self.inserted: dict = inserted or {}  # vehicle id -> the route SUMO gave it at insertion
         self.file = FsPath()
 
     def read(self, file: FsPath) -> None:
