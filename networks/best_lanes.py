@@ -18,9 +18,15 @@ from dataclasses import dataclass
 #: SUMO looks ahead at least this many edges, and on until this far [m] ...
 SEEN_EDGES, SEEN_LENGTH = 4, 3000.0
 #: ... but past this many edges, only as far as a passenger car's braking look-ahead [m]:
-#: its lane, plus SUMO's default car's brake gap from its top speed (55.6 m/s, decel 4.5,
-#: tau 1, minGap 2.5: about 400 m).
-FAR_EDGES, CAR_BRAKE_LOOKAHEAD = 8, 400.0
+#: its lane, plus a headway at SUMO's default car's top speed, its brake gap from there and
+#: its minGap (``maxBrakeDist``; top speed 55.56 m/s, decel 4.5 m/s^2, tau 1 s, minGap 2.5 m:
+#: 456.6 m). The brake gap is the ballistic update's, ``v (tau + v / 2b)``, which pathfleet's
+#: SUMO runs use (:class:`fleet.traffic.SumoRun`) at any step; Euler's is shorter (429 m at
+#: 1 s). With 400 m the window ended an edge short where SUMO's reached a lane drop: SUMO took
+#: Ingolstadt's ``:gneJ136_0_1`` for the lane it needed 450 m on, the path the other link.
+_TOP_SPEED, _DECEL, _TAU, _MIN_GAP = 55.56, 4.5, 1.0, 2.5
+FAR_EDGES = 8
+CAR_BRAKE_LOOKAHEAD = _TAU * _TOP_SPEED + _TOP_SPEED * (_TAU + _TOP_SPEED / (2 * _DECEL)) + _MIN_GAP
 
 
 @dataclass

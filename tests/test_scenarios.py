@@ -220,20 +220,33 @@ def test_a_change_across_two_lanes_is_one_s_curve_per_lane_as_sumo_makes_it():
 
 def test_sumo_itself_takes_every_link_the_path_takes(tmp_path):
     """Where a lane has two links to the next edge, SUMO's vehicle takes the one its
-    bestLanes prefer (the longest continuation, then the rightmost), whatever the path
-    took: in Ingolstadt the path took the other and the agent drove a lane away from its
-    vehicle. SUMO alone, with its own lane changes off, drives each fitted route that has
-    no lane change from the path's first lane: every lane it is on is one of the path's."""
+    bestLanes prefer (the longest continuation within its look-ahead, then the rightmost),
+    whatever the path took: in Ingolstadt the path took the other and the agent drove a
+    lane away from its vehicle. SUMO alone, with its own lane changes off, drives each
+    fitted route from the path's first lane: every lane it is on before the path's first
+    lane change is one of the path's. The routes include trip ``h3204c1:3``, whose lane
+    drop lies 450 m on, just within SUMO's look-ahead: with the look-ahead's headway left
+    out (400 m) the path took the other link at ``gneJ136``."""
     import subprocess
     import sys
+    from types import SimpleNamespace
 
-    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), "passenger", "g2", True)
-    plain = [g for g in routes.geometries if not any(g.from_lane)]
-    assert len(plain) > 30
+    from networks.sumo import RoadNetwork
+
+    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 300.0), "passenger", "g2", True)
+    trip = ["124812856#0", "124812856#1", "201956821#0", "201956821#1.68", "201963537#1", "104010475#0",
+            "104012170", "-32124745", "-32124743", "-32124744", "-201089423#2", "22716549#0", "24634509#0",
+            "24634509#1"]  # fmt: skip
+    stretches = RoadNetwork(routes.net_file).route_polyline(trip).stretches
+    planned = SimpleNamespace(
+        edges=trip, lane=[s.lane for s in stretches], from_lane=[s.from_lane for s in stretches]
+    )
+    geometries = [*routes.geometries, planned]
+    assert len(geometries) > 100
     vehicles = "".join(
         f'<vehicle id="v{n}" type="straight" depart="{2 * n}" departLane="{g.lane[0].rsplit("_", 1)[1]}">'
         f'<route edges="{" ".join(g.edges)}"/></vehicle>'
-        for n, g in enumerate(plain)
+        for n, g in enumerate(geometries)
     )  # fmt: skip
     no_changes = 'lcStrategic="-1" lcCooperative="0" lcSpeedGain="0" lcKeepRight="0"'
     (tmp_path / "r.rou.xml").write_text(
@@ -243,13 +256,27 @@ def test_sumo_itself_takes_every_link_the_path_takes(tmp_path):
     sumo = str(Path(sys.executable).parent / "sumo")
     args = ["-n", routes.net_file, "-r", str(tmp_path / "r.rou.xml"), "--fcd-output", str(fcd)]
     args += ["--time-to-teleport", "-1", "--end", "1200", "--no-step-log", "true", "--no-warnings", "true"]
+    args += ["--step-method.ballistic", "true"]  # as the coupled runs (its look-ahead depends on it)
     subprocess.run([sumo, *args], check=True, capture_output=True)
-    visited = {}
+    visited = {}  # each vehicle's lanes, in the order it drove them
     for vehicle in ET.parse(fcd).getroot().iter("vehicle"):
-        visited.setdefault(vehicle.get("id"), set()).add(vehicle.get("lane"))
-    assert len(visited) > 0.9 * len(plain)
-    strays = {vid: lanes - set(plain[int(vid[1:])].lane) for vid, lanes in visited.items()}
-    strays = {vid: lanes for vid, lanes in strays.items() if lanes}
+        lanes = visited.setdefault(vehicle.get("id"), [])
+        if not lanes or lanes[-1] != vehicle.get("lane"):
+            lanes.append(vehicle.get("lane"))
+    assert len(visited) > 0.9 * len(geometries)
+    strays = {}
+    for vid, lanes in visited.items():
+        g = geometries[int(vid[1:])]
+        change = next((k for k, lane in enumerate(g.from_lane) if lane), len(g.lane))
+        before = set(g.lane[:change])  # the path's lanes up to its first lane change
+        edge = g.lane[change].rsplit("_", 1)[0] if change < len(g.lane) else None
+        for lane in lanes:
+            if lane not in before:
+                strays[vid] = lane
+            if lane.rsplit("_", 1)[0] == edge or lane not in before:
+                break  # SUMO's vehicle makes no change of its own: compare no further
+    with_changes = sum(any(g.from_lane) for g in geometries)
+    assert with_changes > 20
     assert not strays, f"{len(strays)} of {len(visited)}: {list(strays.items())[:3]}"
 
 
