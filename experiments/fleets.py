@@ -198,17 +198,17 @@ def _read_demand(net, spec: dict, sumo, coupled: bool):
 
 
 #: Bumped whenever a change makes :func:`networks.scenario.insertion_routes` give other routes.
-INSERTION_ROUTES_VERSION = 1
+INSERTION_ROUTES_VERSION = 2
 
 
 def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, seed) -> dict:
-    """SUMO's routes at insertion (:func:`networks.scenario.insertion_routes`), run once
+    """SUMO's vTypes and routes at insertion (:func:`networks.scenario.insertion_routes`), run once
     and kept beside the baselines (:func:`experiments.baseline.cache_root`'s
     ``insertion-routes``), keyed by the SHA-256 of every input file, the window, step,
     seed and :data:`INSERTION_ROUTES_VERSION`: every run of a sweep and every probe of a
     tune reads them, and an edited file routes again."""
     from experiments.baseline import cache_root, content_key, read_cached
-    from networks.scenario import insertion_routes
+    from networks.scenario import Inserted, insertion_routes
 
     seed = int(seed) % 2**31
     options = [float(begin), float(end), float(dt), seed]
@@ -221,7 +221,7 @@ def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, s
         tmp = file.with_name(f".{key}.{os.getpid()}.tmp")
         tmp.write_text(json.dumps(routes))
         os.replace(tmp, file)  # whole or not at all: a parallel worker may read it
-    return {vid: tuple(edges) for vid, edges in routes.items()}
+    return {vid: Inserted(vtype, tuple(edges)) for vid, (vtype, edges) in routes.items()}
 
 
 def _fit(net, keys, geometry: str, junction_tol):

@@ -96,10 +96,10 @@ def read_route_file(
     departs before ``since`` is skipped and named: SUMO never inserts it).
 
     Trips are routed by ``router`` (default the network's shortest route without
-    turnarounds), but a trip in ``inserted`` (vehicle id -> edges: the route SUMO gave it
-    at insertion, :func:`networks.scenario.insertion_routes`) takes that route. A
-    vehicle of a ``vTypeDistribution`` gets a member vType by a seeded
-    draw with the distribution's probabilities, as SUMO draws one at insertion. A trip
+    turnarounds), but a trip in ``inserted`` (vehicle id -> its vType and edges as SUMO
+    inserted it, :class:`networks.scenario.Inserted`) takes that route. A vehicle of a
+    ``vTypeDistribution`` gets the member SUMO drew for it there, or, if SUMO alone did not
+    insert it, a member by a seeded draw with the distribution's probabilities. A trip
     that cannot be driven is skipped and named unless ``on_error`` is ``"fail"``; with
     ``every_class`` (SUMO drives the traffic) vehicles that are not road vehicles are
     kept too, for SUMO to drive.
@@ -131,7 +131,7 @@ class _Reader:
         self.skipped: list[tuple[str, str]] = []
         self.anonymous = None  # a vehicle's own <route>, which sumolib yields just before it
         self.routed: dict = {}
-        self.inserted: dict = inserted or {}  # vehicle id -> the route SUMO gave it at insertion
+        self.inserted: dict = inserted or {}  # vehicle id -> Inserted: its vType and route from SUMO
         self.file = FsPath()
 
     def read(self, file: FsPath) -> None:
@@ -237,9 +237,11 @@ class _Reader:
         return self.anonymous
 
     def _add(self, name: str, depart, vtype: str, edges, get, attributes: dict) -> None:
-        if vtype in self.distributions:  # SUMO draws a member for each vehicle
+        seen = self.inserted.get(name)  # as SUMO alone inserted it
+        if vtype in self.distributions:  # SUMO draws a member for each vehicle: its own draw, if known
             members, p = self.distributions[vtype]
-            vtype = members[int(self.rng.choice(len(members), p=p))]
+            known = seen is not None and seen.vtype in members
+            vtype = seen.vtype if known else members[int(self.rng.choice(len(members), p=p))]
         vclass = self.vtypes[vtype].get("vClass", "passenger")
         if _is_time(depart) and float(depart) < self.since:  # not an error: SUMO never inserts it
             why = f"departs at {float(depart):g} s, before the scenario begins at {self.since:g} s"
@@ -256,7 +258,8 @@ class _Reader:
         elif edges is None:
             origin, destination = self._edges([get("attr_from"), get("to")], f"trip {name!r}")
             try:
-                edges = self.inserted.get(name) or tuple(self._trip_route(origin, destination, vtype))
+                routed = seen.edges if seen is not None else self._trip_route(origin, destination, vtype)
+                edges = tuple(routed)
             except NetworkError as exc:
                 reason = str(exc).split(": ", 1)[-1]
         if reason is not None:

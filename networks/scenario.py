@@ -14,6 +14,7 @@ import xml.etree.ElementTree as ET
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path as FsPath
+from typing import NamedTuple
 from xml.sax.saxutils import quoteattr
 
 from fleet.traffic import first_line
@@ -203,8 +204,8 @@ def write_vtypes(path, route_files, defined=frozenset()) -> FsPath | None:
     return file
 
 
-#: Runs SUMO alone (libsumo, in a child process) and writes the route each vehicle was
-#: given when SUMO inserted it, as JSON: what :func:`insertion_routes` runs.
+#: Runs SUMO alone (libsumo, in a child process) and writes the vType and route each vehicle
+#: had when SUMO inserted it, as JSON: what :func:`insertion_routes` runs.
 _INSERTION_ROUTES = """
 import json, sys, libsumo
 out, steps = sys.argv[1], int(sys.argv[2])
@@ -213,7 +214,7 @@ routes = {}
 for _ in range(steps):
     libsumo.simulationStep()
     for vid in libsumo.simulation.getDepartedIDList():
-        routes[vid] = list(libsumo.vehicle.getRoute(vid))
+        routes[vid] = [libsumo.vehicle.getTypeID(vid), list(libsumo.vehicle.getRoute(vid))]
     if libsumo.simulation.getMinExpectedNumber() == 0:
         break
 libsumo.close()
@@ -221,17 +222,27 @@ open(out, "w").write(json.dumps(routes))
 """
 
 
+class Inserted(NamedTuple):
+    """A vehicle as SUMO inserted it: the vType it drew (a ``vTypeDistribution``'s member)
+    and the route it was given."""
+
+    vtype: str
+    edges: tuple[str, ...]
+
+
 def insertion_routes(net_file, route_files, additional_files, begin: float, end: float, dt: float,
-                     seed: int, timeout_s: float = 3600.0) -> dict[str, tuple[str, ...]]:  # fmt: skip
-    """The route SUMO gives each vehicle of a demand when it inserts it, running the
-    demand alone over ``[begin, end]`` with the coupled runs' options
+                     seed: int, timeout_s: float = 3600.0) -> dict[str, Inserted]:  # fmt: skip
+    """The vType and route SUMO gives each vehicle of a demand when it inserts it, running
+    the demand alone over ``[begin, end]`` with the coupled runs' options
     (:class:`fleet.traffic.SumoRun`) and ``seed``, in a child process.
 
     SUMO routes a trip at insertion with the travel times of the traffic then on the
     road (its rerouting device), so its routes are not ``findRoute``'s free-flow ones: on
     Ingolstadt's 15 minutes they differ for 17 % of the trips, and SUMO alone on the
-    free-flow routes arrives 683 vehicles where it arrives 720 on its own. Vehicles that
-    SUMO alone does not insert within the window are not in the result."""
+    free-flow routes arrives 683 vehicles where it arrives 720 on its own. A route holds
+    for the vType SUMO drew: ``fkk_in``'s flows draw bicycles too, whose routes take
+    lanes a car may not. Vehicles that SUMO alone does not insert within the window are
+    not in the result."""
     import json
     import math
     import subprocess
@@ -253,7 +264,8 @@ def insertion_routes(net_file, route_files, additional_files, begin: float, end:
             why = lines[-1] if lines else f"exit status {done.returncode}"
             files = ", ".join(str(f) for f in route_files)
             raise NetworkError(f"{files}: SUMO alone could not route the demand: {why}")
-        return {vid: tuple(edges) for vid, edges in json.loads(out.read_text()).items()}
+        found = json.loads(out.read_text())
+        return {vid: Inserted(vtype, tuple(edges)) for vid, (vtype, edges) in found.items()}
 
 
 @contextmanager

@@ -169,12 +169,13 @@ def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch
         "for _ in range(1510):\n"
         "    s.simulationStep()\n"
         "    for v in s.simulation.getDepartedIDList():\n"
-        "        routes[v] = list(s.vehicle.getRoute(v))\n"
+        "        routes[v] = [s.vehicle.getTypeID(v), list(s.vehicle.getRoute(v))]\n"
         "print(json.dumps(routes))\n"
     )
     done = subprocess.run([sys.executable, "-c", script, *run.arguments(), "--ignore-route-errors", "true"],
                           capture_output=True, text=True, check=True)  # fmt: skip
-    sumo = json.loads(done.stdout)
+    inserted = json.loads(done.stdout)
+    sumo = {v: edges for v, (_, edges) in inserted.items()}
     assert len(sumo) > 100
     assert all(demands[v] == tuple(edges) for v, edges in sumo.items())
     with sumo_router(cfg.net_file, [], cfg.route_files) as free_flow:  # what trips took before
@@ -195,6 +196,45 @@ def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch
     fleets.insertion_routes_cached(cfg.net_file, [edited], [], cfg.begin, cfg.begin + 151.0, 0.1, 1)
     assert len(calls) == 1  # an edited file is routed again
     fleets.route_set.cache_clear()
+
+
+def test_a_vehicle_of_a_vtype_distribution_is_the_member_sumo_drew_for_it():
+    """``fkk_in``'s flows draw their vType from a distribution that holds bicycles: a route
+    SUMO gave a bicycle at insertion takes lanes a car may not, and with pathfleet's own
+    draw SUMO refused the coupled run ('has no valid route'). Each vehicle SUMO alone
+    inserts is the member SUMO drew for it, with the route it got, checked against libsumo
+    with the same options and seed."""
+    import subprocess
+    import sys
+
+    import sumo
+
+    from fleet.traffic import SumoRun
+    from networks.scenario import read_sumocfg
+
+    sumocfg = Path(sumo.SUMO_HOME) / "tools" / "game" / "fkk_in.sumocfg"
+    exp = {"routes": {"on_error": "skip", "seed": 0}, "network": "", "scenario": str(sumocfg),
+           "fleet": {"agent_share": 1.0}, "seed": 1, "max_time_s": 300.0, "dt": 1.0}  # fmt: skip
+    demands = {d.id: d for d in route_set(routes_key(exp), "passenger", "g2", True).demands}
+    cfg = read_sumocfg(sumocfg)  # its window: [0, 180] s
+    run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), [*cfg.additional_files], begin=cfg.begin,
+                  end=cfg.end + 1.0, dt=1.0, seed=1)  # fmt: skip
+    script = (
+        "import json, sys, libsumo as s\n"
+        "s.start(sys.argv[1:])\n"
+        "seen = {}\n"
+        "while s.simulation.getTime() < 179.5:\n"  # those departing before the window's end
+        "    s.simulationStep()\n"
+        "    for v in s.simulation.getDepartedIDList():\n"
+        "        seen[v] = [s.vehicle.getTypeID(v), list(s.vehicle.getRoute(v))]\n"
+        "print(json.dumps(seen))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script, *run.arguments(), "--ignore-route-errors", "true"],
+                          capture_output=True, text=True, check=True)  # fmt: skip
+    seen = json.loads(done.stdout)
+    assert len(seen) > 50 and len({vtype for vtype, _ in seen.values()}) >= 3  # bicycles, buses, cars, ...
+    assert all(demands[v].vtype == vtype for v, (vtype, _) in seen.items())
+    assert all(demands[v].edges == tuple(edges) for v, (_, edges) in seen.items())
 
 
 def test_a_change_across_two_lanes_is_one_s_curve_per_lane_as_sumo_makes_it():
