@@ -181,9 +181,6 @@ def separation_quantiles(counts, largest: float) -> dict:
 SYNC_TIME = 1.0
 #: A vehicle this far [m] from its agent along the route is put back at the agent.
 RESYNC_DISTANCE = 3.0
-#: Within this distance [m] of each other, an agent's lead over its vehicle is measured from
-#: their positions (:func:`agent_leads`); farther, from the lane maps.
-POSITION_LEAD_RANGE = 10.0
 #: SUMO's lane-change mode for agents: TraCI requests only, respecting others' gaps and
 #: adapting speed to fulfil them (bits 8-9 = 2); no changes of SUMO's own.
 AGENT_LANE_CHANGE_MODE = 2 << 8
@@ -216,6 +213,7 @@ class SumoTraffic:
         self.width = np.broadcast_to(np.asarray(width, float), (n,)).copy()
         self.speed = np.full(n, np.inf)  # each agent's vehicle's speed after the last step [m/s]
         self.distance = np.zeros(n)  # its distance along the route [m]
+        self.distance_before = np.zeros(n)  # the same, before the last step
         self.position = np.full((n, 2), np.nan)  # its front bumper [m] after the last step
         # Agents whose demand sets departPos or departSpeed: placed where SUMO inserts them.
         self.placed = np.zeros(n, bool) if placed is None else np.asarray(placed, bool)
@@ -269,15 +267,15 @@ class SumoTraffic:
 
     # -- one step -------------------------------------------------------------------------
 
-    def command(self, idx, wish, lead) -> np.ndarray:
+    def command(self, idx, wish, route_distance) -> np.ndarray:
         """Stage 1 for agents ``idx`` on the road: each vehicle asks for ``wish`` [m/s],
-        more when its agent is ``lead`` [m] ahead of it and less when behind (the agent's
-        cap does the same the other way, so a gap closes from both sides). Returns the
-        agents whose vehicles are more than :data:`RESYNC_DISTANCE` off, for
+        more when it is behind the agent's ``route_distance`` [m] and less when ahead (the
+        agent's cap does the same the other way, so a gap closes from both sides). Returns
+        the agents whose vehicles are more than :data:`RESYNC_DISTANCE` off, for
         :meth:`resync`."""
-        lead = np.nan_to_num(lead)  # no measure yet: no feedback
-        far = np.abs(lead) > RESYNC_DISTANCE
-        ask = np.maximum(wish + np.where(far, 0.0, lead) / SYNC_TIME, 0.0)
+        behind = route_distance - self.odometer_zero[idx] - self.distance[idx]
+        far = np.abs(behind) > RESYNC_DISTANCE
+        ask = np.maximum(wish + np.where(far, 0.0, behind) / SYNC_TIME, 0.0)
         set_speed = self.sumo.vehicle.setSpeed
         for i, v in zip(np.asarray(idx).tolist(), ask.tolist()):
             try:
@@ -348,6 +346,7 @@ class SumoTraffic:
         self._hand_back(teleported)
         self.sumo_collisions.add(s.simulation.getCollisions())
         speed, dist, pos = s.VAR_SPEED, s.VAR_DISTANCE, s.VAR_POSITION
+        self.distance_before = self.distance.copy()  # where the vehicles were as the agents are now
         self.reported = s.vehicle.getAllSubscriptionResults()
         self.vehicle_steps += len(self.reported)  # every vehicle is subscribed from its insertion
         for vid, values in self.reported.items():
@@ -580,8 +579,7 @@ def run_coupled(fleet, state, steps: int, recorder):
             )
             # The agents' own plan, once: SUMO's wish now, and the agents' step below.
             planned = fleet.batch.speed_command(state.agents.nav, state.agents.v)
-            lead = agent_leads(fleet, state, traffic, idx, distance)
-            far = traffic.command(idx, planned[0][idx], lead[idx])
+            far = traffic.command(idx, planned[0][idx], distance[idx])
             _steer_lane_changes(fleet, state, traffic)
             traffic.resync(fleet, state, far)
             events = traffic.advance()
@@ -593,7 +591,7 @@ def run_coupled(fleet, state, steps: int, recorder):
                 state, planned = placed, fleet.batch.speed_command(placed.agents.nav, placed.agents.v)
             _start_odometers(fleet, state, traffic, events.departed)
             traffic.odometer_zero[events.departed[traffic.placed[events.departed]]] = np.nan  # after the step
-            cap = _caps(traffic, events.cap, lead)
+            cap = _caps(traffic, events.cap, distance)
             _hold_for_lane_changes(fleet, state, cap)
             entering = np.zeros(fleet.n, bool)
             entering[events.departed] = True
@@ -649,45 +647,17 @@ def _start_odometers(fleet, state, traffic, departed) -> None:
     traffic.odometer_zero[departed] = fleet.route_distance(k, front) - traffic.distance[departed]
 
 
-def agent_leads(fleet, state, traffic, idx, distance):
-    """How far [m] each agent ``idx``'s front is ahead of its SUMO vehicle's along its path,
-    before the step (NaN for the others, or where nothing measures it yet).
-
-    Measured from positions: the agent's front station less the station of SUMO's front
-    bumper projected onto the path (the closest-point search of Appendix B step 4, from the
-    agent's front). The lane maps' route distance (``distance``) against SUMO's odometer,
-    used before, drifts where the two disagree: after the lane change onto lane 4 of
-    Ingolstadt's ``137133006#0`` (whose lanes share one ``length``, 103.34 m, over shapes of
-    102.1 to 103.4 m) they differed by 1.2 m ever after, and the feedback held each vehicle
-    that made it 1.2 m ahead of its agent. Neither the agent's body, which swings off the
-    path in a turn, nor its heading enters: either read a turn as a lead (the priority
-    grid's travel time went from 1.18 to 1.40 times SUMO's). Only farther apart than
-    :data:`POSITION_LEAD_RANGE` do the lane maps measure it."""
-    lead = np.full(fleet.n, np.nan)
-    truth, paths = state.agents.truth, fleet.batch.packed
-    front = truth.s[idx] + traffic.front_offset[idx]
-    x, y = traffic.position[idx, 0], traffic.position[idx, 1]
-    known = np.isfinite(x) & np.isfinite(y)
-    station, offset, _ = paths.track(paths.locate(truth.seg[idx], front), np.where(known, x, 0.0),
-                                     np.where(known, y, 0.0))  # fmt: skip
-    along = front - station
-    near = known & (np.hypot(along, offset) <= POSITION_LEAD_RANGE)
-    mapped = distance[idx] - traffic.odometer_zero[idx] - traffic.distance[idx]
-    lead[idx] = np.where(near, along, mapped)
-    return lead
-
-
-def _caps(traffic, speed, lead):
+def _caps(traffic, speed, distance):
     """Each agent's cap: its vehicle's speed, less the distance feedback when the agent
     is ahead of its vehicle, more when behind (the vehicle has room ahead of it).
-    ``lead`` is each agent's lead over its vehicle before the step (:func:`agent_leads`; NaN
-    off the road): the agents have not stepped yet, so they are compared with where
-    SUMO's vehicles were."""
+    ``distance`` is each agent's route distance before the step (NaN off the road): the
+    agents have not stepped yet, so they are compared with where SUMO's vehicles were."""
     cap = speed.copy()
-    idx = np.flatnonzero(np.isfinite(lead) & ~traffic.gone)
+    idx = np.flatnonzero(np.isfinite(distance) & np.isfinite(traffic.odometer_zero) & ~traffic.gone)
     if idx.size:
-        clipped = np.clip(lead[idx], -RESYNC_DISTANCE, RESYNC_DISTANCE)
-        cap[idx] = np.maximum(speed[idx] - clipped / SYNC_TIME, 0.0)
+        ahead = distance[idx] - traffic.odometer_zero[idx] - traffic.distance_before[idx]
+        lead = np.clip(ahead, -RESYNC_DISTANCE, RESYNC_DISTANCE)
+        cap[idx] = np.maximum(speed[idx] - lead / SYNC_TIME, 0.0)
     return cap
 
 

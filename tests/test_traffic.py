@@ -15,13 +15,7 @@ from pathfleet_cli import pathfleet
 
 from experiments.runner import row_files
 from experiments.traffic_validation import run_case
-from fleet.agent import AgentParams, Controller
 from fleet.bodies import centres, overlapping_pairs
-from fleet.fleet import Fleet, RouteGeometry
-from fleet.traffic import SumoRun, SumoTraffic, agent_leads
-from fleet.vehicle import preset
-from networks.routes import build_route, random_routes
-from networks.sumo import RoadNetwork
 
 
 @functools.cache
@@ -50,44 +44,6 @@ def test_an_agent_whose_vehicle_sumo_teleports_is_lost_and_sumo_drives_it_on():
     row = validated("corridor")
     assert row["teleports_coupled"] == row["teleports_sumo"] > 0
     assert row["lost"] == row["teleports_coupled"] and row["arrived_coupled"] == row["arrived_sumo"]
-
-
-def test_an_agents_lead_over_its_vehicle_is_measured_from_positions():
-    """The distance feedback's measure: the agent's front station less the station of SUMO's
-    front bumper on the path, against shapely's projection of that bumper onto the path
-    sampled every 2 cm, on the grid's routes (junctions too) with the bumper up to 1.5 m off
-    the path. Lane maps and odometers 1.2 m out (as after Ingolstadt's lane change onto
-    ``137133006#0``) do not move it; past 10 m apart, the maps measure it."""
-    grid = Path(__file__).resolve().parents[1] / "networks" / "data" / "grid.net.xml"
-    net = RoadNetwork(grid)
-    routes = [RouteGeometry.from_route(build_route(net, e)) for e in random_routes(net, 6, seed=4)]
-    rng = np.random.default_rng(3)
-    n = 300
-    car = preset("passenger")
-    params = AgentParams.designed(n, 0.1, 2.0, vehicle_preset=car, design_speed=car.vmax, scheduled=False)
-    route_of_agent = np.arange(n) % len(routes)
-    fleet = Fleet(routes, route_of_agent, params, Controller(dt=0.1))
-    lengths = np.array([routes[r].path.length for r in route_of_agent])
-    state = fleet.initial_state(station=rng.uniform(5.0, lengths - 15.0))
-    traffic = SumoTraffic(SumoRun(grid, grid), [str(i) for i in range(n)], car.wheelbase + 1.0, 4.5, 1.8)
-    front = state.agents.truth.s + traffic.front_offset
-    true_lead, off_path = rng.uniform(-2.5, 2.5, n), rng.uniform(-1.5, 1.5, n)
-    for i, r in enumerate(route_of_agent):
-        x, y, h = routes[r].path.pose(front[i] - true_lead[i])
-        traffic.position[i] = x - off_path[i] * np.sin(h), y + off_path[i] * np.cos(h)
-    traffic.distance[:] = 1.2  # an odometer, and lane maps, that disagree
-    traffic.odometer_zero[:] = 0.0
-    idx, route_distance = np.arange(n), np.full(n, 50.0)
-    lead = agent_leads(fleet, state, traffic, idx, route_distance)
-    for i, r in enumerate(route_of_agent):
-        path = routes[r].path
-        dense = shapely.LineString(np.column_stack(path.position(np.arange(0.0, path.length, 0.02))))
-        expected = front[i] - dense.project(shapely.Point(traffic.position[i]))
-        assert abs(lead[i] - expected) <= 0.02, (i, lead[i], expected)
-    # Closed form: a point off the path along its normal projects back onto its own station.
-    assert np.allclose(lead, true_lead, atol=1e-6)
-    traffic.position[:] += 30.0  # far apart: the maps' 50 - 0 - 1.2
-    assert np.allclose(agent_leads(fleet, state, traffic, idx, route_distance), 48.8)
 
 
 def test_body_overlaps_are_shapelys_rectangle_intersections():
