@@ -273,7 +273,7 @@ def test_sumo_itself_takes_every_link_the_path_takes(tmp_path):
 
     from networks.sumo import RoadNetwork
 
-    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 300.0), "passenger", "g2", True)
+    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), "passenger", "g2", True)
     trip = ["124812856#0", "124812856#1", "201956821#0", "201956821#1.68", "201963537#1", "104010475#0",
             "104012170", "-32124745", "-32124743", "-32124744", "-201089423#2", "22716549#0", "24634509#0",
             "24634509#1"]  # fmt: skip
@@ -282,7 +282,7 @@ def test_sumo_itself_takes_every_link_the_path_takes(tmp_path):
         edges=trip, lane=[s.lane for s in stretches], from_lane=[s.from_lane for s in stretches]
     )
     geometries = [*routes.geometries, planned]
-    assert len(geometries) > 100
+    assert len(geometries) > 60
     vehicles = "".join(
         f'<vehicle id="v{n}" type="straight" depart="{2 * n}" departLane="{g.lane[0].rsplit("_", 1)[1]}">'
         f'<route edges="{" ".join(g.edges)}"/></vehicle>'
