@@ -56,6 +56,14 @@ def content_key(files, options, version: int) -> str:
     return hashlib.sha256(json.dumps(blob, sort_keys=True).encode()).hexdigest()[:16]
 
 
+def write_cached(file: Path, value: dict) -> None:
+    """Keep ``value`` as ``file``, whole or not at all: a parallel worker may read it."""
+    file.parent.mkdir(parents=True, exist_ok=True)
+    tmp = file.with_name(f".{file.stem}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(value))
+    os.replace(tmp, file)
+
+
 def read_cached(file: Path) -> dict | None:
     """A cached entry, or ``None`` when there is none; a damaged one is removed, to be redone."""
     if not file.exists():
@@ -127,8 +135,8 @@ def sumo_alone(spec: dict, say=None) -> dict:
         why = lines[-1] if lines else f"exit status {done.returncode}"
         raise RuntimeError(f"{spec['routes'][0]}: SUMO alone (the baseline) failed: {why}")
     result = {**json.loads(tmp.read_text()), "key": key}
-    tmp.write_text(json.dumps(result))
-    os.replace(tmp, file)
+    tmp.unlink()
+    write_cached(file, result)
     return {**result, "cached": False}
 
 

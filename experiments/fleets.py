@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import tempfile
 from collections import Counter
 from dataclasses import dataclass, field, fields
@@ -207,7 +206,7 @@ def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, s
     ``insertion-routes``), keyed by the SHA-256 of every input file, the window, step,
     seed and :data:`INSERTION_ROUTES_VERSION`: every run of a sweep and every probe of a
     tune reads them, and an edited file routes again."""
-    from experiments.baseline import cache_root, content_key, read_cached
+    from experiments.baseline import cache_root, content_key, read_cached, write_cached
     from networks.scenario import Inserted, insertion_routes
 
     seed = int(seed) % 2**31
@@ -217,10 +216,7 @@ def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, s
     routes = read_cached(file)
     if routes is None:
         routes = insertion_routes(net_file, route_files, additional, begin, end, dt, seed)
-        file.parent.mkdir(parents=True, exist_ok=True)
-        tmp = file.with_name(f".{key}.{os.getpid()}.tmp")
-        tmp.write_text(json.dumps(routes))
-        os.replace(tmp, file)  # whole or not at all: a parallel worker may read it
+        write_cached(file, routes)
     return {vid: Inserted(vtype, tuple(edges)) for vid, (vtype, edges) in routes.items()}
 
 

@@ -23,6 +23,26 @@ def scenario_key(name: str, max_time_s: float, dt: float = 1.0) -> str:
     return routes_key(exp)
 
 
+def sumo_at_insertion(run, until_s: float) -> dict:
+    """Each vehicle's vType and route as SUMO inserts it: SUMO alone in libsumo (a child
+    process), with ``run``'s options, stepped until ``until_s``: ``id -> [vtype, edges]``."""
+    import subprocess
+    import sys
+
+    script = (
+        "import json, sys, libsumo as s\n"
+        "s.start(sys.argv[2:])\n"
+        "seen = {}\n"
+        "while s.simulation.getTime() < float(sys.argv[1]) - 1e-6:\n"
+        "    s.simulationStep()\n"
+        "    for v in s.simulation.getDepartedIDList():\n"
+        "        seen[v] = [s.vehicle.getTypeID(v), list(s.vehicle.getRoute(v))]\n"
+        "print(json.dumps(seen))\n"
+    )
+    args = [sys.executable, "-c", script, str(until_s), *run.arguments(), "--ignore-route-errors", "true"]
+    return json.loads(subprocess.run(args, capture_output=True, text=True, check=True).stdout)
+
+
 def test_a_tapas_trip_file_with_its_own_vtype_is_routed_by_sumo_with_nothing_skipped():
     """cologne1's 2,015 trips use vType ``pkw``, defined in their own route file: the router
     pathfleet started knew only the network and skipped every trip ('The vehicle type
@@ -148,8 +168,6 @@ def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch
     720 on its own demand. Checked against SUMO itself: the same demand, options and seed
     in libsumo here, each vehicle's route read as it departs. The routes are cached: a
     second build runs no SUMO, and an edited demand routes again."""
-    import subprocess
-    import sys
 
     import experiments.fleets as fleets
     from fleet.traffic import SumoRun
@@ -162,20 +180,7 @@ def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch
     demands = {d.id: d.edges for d in route_set(key, "passenger", "g2", True).demands}
     run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), begin=cfg.begin, end=cfg.begin + 151.0,
                   dt=0.1, seed=1)  # fmt: skip
-    script = (
-        "import json, sys, libsumo as s\n"
-        "s.start(sys.argv[1:])\n"
-        "routes = {}\n"
-        "for _ in range(1510):\n"
-        "    s.simulationStep()\n"
-        "    for v in s.simulation.getDepartedIDList():\n"
-        "        routes[v] = [s.vehicle.getTypeID(v), list(s.vehicle.getRoute(v))]\n"
-        "print(json.dumps(routes))\n"
-    )
-    done = subprocess.run([sys.executable, "-c", script, *run.arguments(), "--ignore-route-errors", "true"],
-                          capture_output=True, text=True, check=True)  # fmt: skip
-    inserted = json.loads(done.stdout)
-    sumo = {v: edges for v, (_, edges) in inserted.items()}
+    sumo = {v: edges for v, (_, edges) in sumo_at_insertion(run, cfg.begin + 151.0).items()}
     assert len(sumo) > 100
     assert all(demands[v] == tuple(edges) for v, edges in sumo.items())
     with sumo_router(cfg.net_file, [], cfg.route_files) as free_flow:  # what trips took before
@@ -204,8 +209,6 @@ def test_a_vehicle_of_a_vtype_distribution_is_the_member_sumo_drew_for_it():
     draw SUMO refused the coupled run ('has no valid route'). Each vehicle SUMO alone
     inserts is the member SUMO drew for it, with the route it got, checked against libsumo
     with the same options and seed."""
-    import subprocess
-    import sys
 
     import sumo
 
@@ -219,19 +222,7 @@ def test_a_vehicle_of_a_vtype_distribution_is_the_member_sumo_drew_for_it():
     cfg = read_sumocfg(sumocfg)  # its window: [0, 180] s
     run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), [*cfg.additional_files], begin=cfg.begin,
                   end=cfg.end + 1.0, dt=1.0, seed=1)  # fmt: skip
-    script = (
-        "import json, sys, libsumo as s\n"
-        "s.start(sys.argv[1:])\n"
-        "seen = {}\n"
-        "while s.simulation.getTime() < 179.5:\n"  # those departing before the window's end
-        "    s.simulationStep()\n"
-        "    for v in s.simulation.getDepartedIDList():\n"
-        "        seen[v] = [s.vehicle.getTypeID(v), list(s.vehicle.getRoute(v))]\n"
-        "print(json.dumps(seen))\n"
-    )
-    done = subprocess.run([sys.executable, "-c", script, *run.arguments(), "--ignore-route-errors", "true"],
-                          capture_output=True, text=True, check=True)  # fmt: skip
-    seen = json.loads(done.stdout)
+    seen = sumo_at_insertion(run, cfg.end)  # those departing within the window
     assert len(seen) > 50 and len({vtype for vtype, _ in seen.values()}) >= 3  # bicycles, buses, cars, ...
     assert all(demands[v].vtype == vtype for v, (vtype, _) in seen.items())
     assert all(demands[v].edges == tuple(edges) for v, (_, edges) in seen.items())
