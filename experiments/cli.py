@@ -106,7 +106,8 @@ def cmd_net(args) -> int:
 
 def cmd_run(args) -> int:
     from experiments.config import load_experiment
-    from experiments.runner import Interrupted, run_experiment
+    from experiments.interrupts import Interrupted
+    from experiments.runner import run_experiment
 
     exp = load_experiment(args.experiment)
     out = args.out or f"results/{exp.name}"
@@ -180,7 +181,7 @@ TUNE_COLUMNS = [
 
 def cmd_tune(args) -> int:
     from experiments.config import load_experiment
-    from experiments.runner import Interrupted
+    from experiments.interrupts import Interrupted
     from experiments.tune import tune
 
     exp = load_experiment(args.experiment)

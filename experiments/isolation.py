@@ -24,12 +24,11 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import wait
 from pathlib import Path
 
+from experiments.interrupts import Interrupts
 from fleet.traffic import Journal
 
 #: Kill a run whose journal has not moved for this long [s] (fitting, or SUMO's steps).
 WATCHDOG_S = 900.0
-#: The signals that stop a sweep.
-INTERRUPTS = {signal.SIGINT, signal.SIGTERM}
 #: Bytes of the last SUMO calls kept in shared memory.
 CALLS_BYTES = 4096
 
@@ -61,7 +60,7 @@ class SharedJournal(Journal):
         self._write_calls()
 
     def _write_calls(self) -> None:
-        blob = "\n".join([self.current_phase, *self.calls]).encode()[-(CALLS_BYTES - 1):]
+        blob = "\n".join([self.current_phase, *self.calls]).encode()[-(CALLS_BYTES - 1) :]
         self.shared_calls.value = blob
 
 
@@ -86,7 +85,6 @@ def _child(exp: dict, point: dict, conn, numbers, calls, fault) -> None:
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the sweep handles interrupts
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    signal.pthread_sigmask(signal.SIG_UNBLOCK, INTERRUPTS)  # held while the sweep forked
     faulthandler.enable(file=fault)  # a native crash's Python stack, for the error record
     journal = SharedJournal(numbers, calls)
     try:
@@ -172,33 +170,33 @@ class Isolated:
         send.close()  # the child holds the sending end: its death ends the pipe
         return Job(rid, point, process, receive, numbers, calls, fault_file)
 
-    def run(self, todo, run_id, settle, started=None, show=None) -> None:
+    def run(self, todo, run_id, settle, interrupts=None, started=None, show=None) -> None:
         """Run ``todo`` (points); ``settle(rid, outcome, point)`` as each ends,
-        ``started(job)`` as each starts, ``show(jobs)`` about once a second."""
+        ``started(job)`` as each starts, ``show(jobs)`` about once a second. A signal
+        caught by ``interrupts`` (:class:`experiments.interrupts.Interrupts`) is held back
+        throughout, forks and finalizers included, and raised once the loop has stopped."""
+        interrupts = interrupts or Interrupts()
         pending, running = list(todo), {}
         try:
-            while pending or running:
-                while pending and len(running) < self.workers:
-                    point = pending.pop(0)
-                    # An interrupt that lands inside fork's own handlers is lost ("Exception
-                    # ignored"): hold SIGINT and SIGTERM until the child is on the books.
-                    held = signal.pthread_sigmask(signal.SIG_BLOCK, INTERRUPTS)
-                    try:
+            with interrupts.held_back():
+                while (pending or running) and not interrupts.caught:
+                    while pending and len(running) < self.workers:
+                        point = pending.pop(0)
                         job = self.start(run_id(point), point)
                         running[job.rid] = job
-                    finally:
-                        signal.pthread_sigmask(signal.SIG_SETMASK, held)
-                    if started is not None:
-                        started(job)
-                handles = [j.conn for j in running.values()] + [j.process.sentinel for j in running.values()]
-                wait(handles, timeout=1.0)
-                for rid, job in list(running.items()):
-                    outcome = job.outcome(self.watchdog_s)
-                    if outcome is not None:
-                        del running[rid]
-                        settle(rid, outcome, job.point)
-                if show is not None:
-                    show(list(running.values()))
+                        if started is not None:
+                            started(job)
+                    wait(
+                        [j.conn for j in running.values()] + [j.process.sentinel for j in running.values()],
+                        1.0,
+                    )
+                    for rid, job in list(running.items()):
+                        outcome = job.outcome(self.watchdog_s)
+                        if outcome is not None:
+                            del running[rid]
+                            settle(rid, outcome, job.point)
+                    if show is not None:
+                        show(list(running.values()))
         finally:
             for job in running.values():
                 job.kill()  # interrupted: running points are lost, completed ones are saved

@@ -26,12 +26,12 @@ import tempfile
 import time
 import traceback
 from collections import Counter
-from contextlib import contextmanager
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
 from experiments.config import ConfigError, Experiment
+from experiments.interrupts import Interrupted, interrupts_raise
 
 RUNS = "runs"
 #: A run's rows are ``runs/<id>.parquet``; in traffic its overlap episodes, ``runs/<id>.overlaps.parquet``.
@@ -47,15 +47,6 @@ class RunOutput:
 
     rows: object  # pandas.DataFrame
     overlaps: object = None
-
-
-class Interrupted(BaseException):
-    """SIGINT or SIGTERM during a sweep; ``code`` is the exit status (130 or 143). A
-    BaseException, like KeyboardInterrupt, so that a run's failure guard lets it through."""
-
-    def __init__(self, signum: int):
-        super().__init__(signal.Signals(signum).name)
-        self.code = 128 + signum
 
 
 def file_digest(path) -> str:
@@ -527,16 +518,12 @@ class Sweep:
                     write(f"run {rid}: warning: {warning}")
             bar.update(1)
 
-        def settle_or_stop(*args):
-            settle(*args)
-            if caught:  # a signal whose exception a finalizer swallowed: stop now
-                raise Interrupted(caught[0])
-
         try:
-            with _signals_raise_interrupted() as caught:
-                _execute(self, todo, settle_or_stop, workers, scheduler, dask_local, started, bar, watchdog_s)
-                if caught:
-                    raise Interrupted(caught[0])
+            with interrupts_raise() as interrupts:
+                _execute(
+                    self, todo, settle, interrupts, workers, scheduler, dask_local, started, bar, watchdog_s
+                )
+                interrupts.raise_if_caught()
         except (Interrupted, KeyboardInterrupt) as exc:
             _clean_partial(self.out)
             raise exc if isinstance(exc, Interrupted) else Interrupted(signal.SIGINT) from None
@@ -569,42 +556,20 @@ def _show_running(bar, jobs) -> None:
         bar.set_postfix_str("; ".join(notes), refresh=True)
 
 
-@contextmanager
-def _signals_raise_interrupted():
-    """SIGINT and SIGTERM raise :class:`Interrupted` inside the block (main thread only).
-    The block gets the signals caught: one that lands in a finalizer (a worker's pipe being
-    closed) has its exception swallowed there, and the sweep checks the list instead."""
-    caught: list[int] = []
-
-    def interrupt(signum, _frame):
-        caught.append(signum)
-        raise Interrupted(signum)
-
-    previous = {}
-    try:
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            previous[sig] = signal.signal(sig, interrupt)
-    except ValueError:  # not the main thread: the caller handles signals
-        previous = {}
-    try:
-        yield caught
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-
-
-def _execute(sweep, todo, settle, workers, scheduler, dask_local, started, bar, watchdog_s) -> None:
+def _execute(
+    sweep, todo, settle, interrupts, workers, scheduler, dask_local, started, bar, watchdog_s
+) -> None:
     """Local runs each in a process of their own (:mod:`experiments.isolation`), or Dask's."""
     if scheduler or dask_local:
-        _execute_dask(sweep.exp_dict, todo, settle, scheduler, dask_local)
+        _execute_dask(sweep.exp_dict, todo, settle, interrupts, scheduler, dask_local)
         return
     from experiments.isolation import WATCHDOG_S, Isolated
 
     pool = Isolated(sweep.exp_dict, workers, WATCHDOG_S if watchdog_s is None else watchdog_s)
-    pool.run(todo, sweep.run_id, settle, started, lambda jobs: _show_running(bar, jobs))
+    pool.run(todo, sweep.run_id, settle, interrupts, started, lambda jobs: _show_running(bar, jobs))
 
 
-def _execute_dask(exp_dict, todo, settle, scheduler, dask_local) -> None:
+def _execute_dask(exp_dict, todo, settle, interrupts, scheduler, dask_local) -> None:
     from distributed import Client, LocalCluster
     from distributed import as_completed as dask_completed
 
@@ -620,6 +585,7 @@ def _execute_dask(exp_dict, todo, settle, scheduler, dask_local) -> None:
                 rid = run_id(point, exp_dict["identity"])
                 outcome = (failure_reason(exc), traceback.format_exc())
             settle(rid, outcome, point)
+            interrupts.raise_if_caught()  # one a finalizer swallowed: stop now
     finally:
         client.close()
         if cluster:

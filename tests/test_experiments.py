@@ -4,6 +4,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -13,6 +14,7 @@ import pytest
 
 from experiments.analysis import frontier, load, pareto, summarize
 from experiments.config import load_experiment
+from experiments.interrupts import Interrupted, interrupts_raise
 from experiments.runner import run_experiment
 
 SMALL = Path(__file__).resolve().parent / "data" / "small.toml"
@@ -225,6 +227,26 @@ def test_force_new_moves_the_old_runs_aside_and_runs_the_edited_experiment(refer
     assert len(list((aside / "runs").glob("*.parquet"))) == 6  # the old runs are kept
     assert '"max_time_s": 100' in (out / "manifest.json").read_text()
     assert not set(rows(out)["run_id"]) & set(rows(reference)["run_id"])
+
+
+def test_a_signal_while_held_back_is_raised_once_the_block_ends_and_prints_nothing(capfd):
+    # The CI failure this guards: SIGTERM taken by a BLAS thread, its handler run inside
+    # os.fork's at-fork hook, where the exception was printed and swallowed.
+    with pytest.raises(Interrupted) as stop, interrupts_raise() as interrupts:
+        with interrupts.held_back():
+            threading.Thread(target=os.kill, args=(os.getpid(), signal.SIGTERM)).start()
+            deadline = time.time() + 10
+            while not interrupts.caught and time.time() < deadline:
+                time.sleep(0.001)
+            pid = os.fork()  # the at-fork hooks run with the signal caught
+            if pid == 0:
+                os._exit(0)
+            os.waitpid(pid, 0)
+            finished_block = True
+    assert finished_block and stop.value.code == 128 + signal.SIGTERM
+    assert interrupts.caught == [signal.SIGTERM]
+    assert capfd.readouterr().err == ""
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL  # restored
 
 
 @pytest.mark.parametrize("signum, workers", [(signal.SIGINT, 1), (signal.SIGTERM, 2)])

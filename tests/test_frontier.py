@@ -133,7 +133,7 @@ def test_an_interrupted_tune_prints_a_resume_with_every_setting_it_ran_with(monk
 
     import experiments.tune
     from experiments.cli import build_parser, main
-    from experiments.runner import Interrupted
+    from experiments.interrupts import Interrupted
 
     def interrupted(*_args, **_kwargs):
         raise Interrupted(signal.SIGINT)
