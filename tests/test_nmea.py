@@ -1,6 +1,12 @@
 """GPS input a truck can trust: fix qualities, RMC void status, GST age, and a fuzz of
-at least 100,000 generated sentences and byte streams (valid checksums among them)."""
+at least 100,000 generated sentences and byte streams (valid checksums among them).
 
+The fuzz has two generators of the same sentences: Hypothesis, which leans on edge cases
+and shrinks a failure to its smallest stream, and a seeded ``random.Random`` twin that
+draws the bulk of the 100,000 in a second, where Hypothesis took a minute and a half."""
+
+import math
+import random
 from functools import reduce
 
 import pytest
@@ -12,9 +18,8 @@ from fleet.hardware.nmea import TRUSTED_QUALITIES, NmeaReader, sentences
 DATUM = (42.3601, -71.0942, 10.0)
 FUZZ_SENTENCES = 100_000
 PER_EXAMPLE = 50
-EXAMPLES = FUZZ_SENTENCES // PER_EXAMPLE
 FUZZ = settings(
-    max_examples=EXAMPLES,
+    max_examples=100,
     deadline=None,
     derandomize=True,  # the same sentences on every machine
     database=None,
@@ -107,12 +112,16 @@ FIELD = st.text(
     alphabet=st.characters(min_codepoint=32, max_codepoint=126, exclude_characters="$*\r\n"), max_size=12
 )
 NUMERIC = st.one_of(st.floats(allow_nan=True, allow_infinity=True).map(str), st.integers().map(str), FIELD)
-UNTRUSTED = st.sampled_from(["0", "3", "6", "7", "8", "9", "", "-1", "01x", "1.5", "nan"])
+UNTRUSTED_QUALITIES = ["0", "3", "6", "7", "8", "9", "", "-1", "01x", "1.5", "nan"]
+UNTRUSTED = st.sampled_from(UNTRUSTED_QUALITIES)
 
 
 @st.composite
 def untrusted_gga(draw):
-    """A well-formed, checksummed GGA whose fix quality must give no fix."""
+    """A well-formed, checksummed GGA whose fix quality must give no fix: half of them
+    otherwise a good fix, so that only the quality stands between them and a fix."""
+    if draw(st.booleans()):
+        return gga(quality=draw(UNTRUSTED))
     return gga(draw(FIELD), draw(UNTRUSTED), draw(NUMERIC), draw(NUMERIC), draw(NUMERIC))
 
 
@@ -138,30 +147,19 @@ def any_sentence(draw, with_gga: bool = True):
     return draw(st.binary(max_size=90))  # no line end: joins its neighbour
 
 
-@settings(FUZZ)
-@given(
-    st.lists(
-        st.one_of(untrusted_gga(), any_sentence(with_gga=False).filter(lambda s: b"GGA" not in s)),
-        min_size=PER_EXAMPLE,
-        max_size=PER_EXAMPLE,
-    ),
-    st.integers(1, 64),
-)
-def test_fuzz_no_exception_and_no_fix_from_sentences_that_give_none(stream, chunk):
+FED = {"sentences": 0}
+
+
+def check_no_fix(stream, chunk):
     """Untrusted GGAs among any other sentences and bytes: nothing raises, no fix comes out."""
     data = b"".join(stream)
     reader = NmeaReader(DATUM)
     fixes = [f for i in range(0, len(data), chunk) for f in reader.feed(data[i : i + chunk])]
     assert fixes == [] and reader.counts["fixes"] == 0
-    test_fuzz_no_exception_and_no_fix_from_sentences_that_give_none.fed += len(stream)
+    FED["sentences"] += len(stream)
 
 
-test_fuzz_no_exception_and_no_fix_from_sentences_that_give_none.fed = 0
-
-
-@settings(FUZZ)
-@given(st.lists(any_sentence(), min_size=PER_EXAMPLE, max_size=PER_EXAMPLE), st.integers(1, 64))
-def test_fuzz_any_stream_in_any_chunks_gives_the_same_sane_fixes(stream, chunk):
+def check_same_sane_fixes(stream, chunk):
     """Any sentences, cut into chunks anywhere: the same fixes as fed whole, each from a
     trusted GGA, with finite metres and a positive sigma."""
     data = b"".join(stream)
@@ -174,20 +172,102 @@ def test_fuzz_any_stream_in_any_chunks_gives_the_same_sane_fixes(stream, chunk):
     for fix in whole:
         assert fix.quality in TRUSTED_QUALITIES and fix.sigma > 0
         assert abs(fix.east) < 2.1e7 and abs(fix.north) < 2.1e7
-    test_fuzz_any_stream_in_any_chunks_gives_the_same_sane_fixes.fed += len(stream)
+    FED["sentences"] += len(stream)
 
 
-test_fuzz_any_stream_in_any_chunks_gives_the_same_sane_fixes.fed = 0
+@settings(FUZZ)
+@given(
+    st.lists(
+        st.one_of(untrusted_gga(), any_sentence(with_gga=False).filter(lambda s: b"GGA" not in s)),
+        min_size=PER_EXAMPLE,
+        max_size=PER_EXAMPLE,
+    ),
+    st.integers(1, 64),
+)
+def test_fuzz_no_exception_and_no_fix_from_sentences_that_give_none(stream, chunk):
+    check_no_fix(stream, chunk)
+
+
+@settings(FUZZ)
+@given(st.lists(any_sentence(), min_size=PER_EXAMPLE, max_size=PER_EXAMPLE), st.integers(1, 64))
+def test_fuzz_any_stream_in_any_chunks_gives_the_same_sane_fixes(stream, chunk):
+    check_same_sane_fixes(stream, chunk)
+
+
+class Draw:
+    """The strategies above, drawn from a seeded ``random.Random``: the same kinds of
+    sentence, fields and bytes, with the float edge values Hypothesis favours."""
+
+    EDGE_FLOATS = [0.0, -0.0, math.nan, math.inf, -math.inf, 1e308, -1e308, 5e-324, 1.5, -1.0]
+    CHARS = [chr(c) for c in range(32, 127) if chr(c) not in "$*"]
+
+    def __init__(self, seed):
+        self.rng = random.Random(seed)
+
+    def field(self):
+        return "".join(self.rng.choices(self.CHARS, k=self.rng.randint(0, 12)))
+
+    def numeric(self):
+        kind = self.rng.randrange(4)
+        if kind == 0:
+            return str(self.rng.choice(self.EDGE_FLOATS))
+        if kind == 1:
+            return str(self.rng.uniform(-1, 1) * 10.0 ** self.rng.randint(-300, 300))
+        if kind == 2:
+            return str(self.rng.randint(-(2**70), 2**70))
+        return self.field()
+
+    def binary(self):
+        return self.rng.randbytes(self.rng.randint(0, 90))
+
+    def untrusted_gga(self):
+        quality = self.rng.choice(UNTRUSTED_QUALITIES)
+        if self.rng.random() < 0.5:
+            return gga(quality=quality)
+        return gga(self.field(), quality, self.numeric(), self.numeric(), self.numeric())
+
+    def sentence(self, with_gga=True):
+        kind = self.rng.randint(0 if with_gga else 1, 5)
+        if kind == 0:
+            return gga(self.field(), self.rng.choice(["1", "2", "4", "5", "0", "6", "8", ""]), self.numeric())
+        if kind == 1:
+            return rmc(self.field(), self.rng.choice(["A", "V", "", "X"]))
+        if kind == 2:
+            return gst(self.field(), self.numeric())
+        if kind == 3:
+            talkers = ["GPGGA", "GNGGA"] if with_gga else []
+            talker = self.rng.choice([*talkers, "GPRMC", "GPGST", "GPGSV", "PUBX", "XX"])
+            return checksummed(",".join([talker, *(self.field() for _ in range(self.rng.randint(0, 20)))]))
+        return self.binary() + (b"\r\n" if kind == 4 else b"")
+
+    def without_a_trusted_gga(self):
+        if self.rng.random() < 0.5:
+            return self.untrusted_gga()
+        while b"GGA" in (sentence := self.sentence(with_gga=False)):  # raw bytes can spell it
+            pass
+        return sentence
+
+
+def bulk_streams(seed, draw_sentence):
+    """``FUZZ_SENTENCES`` sentences, as streams of ``PER_EXAMPLE``, each with its chunk size."""
+    draw = Draw(seed)
+    for _ in range(FUZZ_SENTENCES // PER_EXAMPLE):
+        yield [draw_sentence(draw) for _ in range(PER_EXAMPLE)], draw.rng.randint(1, 64)
+
+
+def test_bulk_fuzz_no_exception_and_no_fix_from_sentences_that_give_none():
+    for stream, chunk in bulk_streams(1, Draw.without_a_trusted_gga):
+        check_no_fix(stream, chunk)
+
+
+def test_bulk_fuzz_any_stream_in_any_chunks_gives_the_same_sane_fixes():
+    for stream, chunk in bulk_streams(2, Draw.sentence):
+        check_same_sane_fixes(stream, chunk)
 
 
 def test_the_fuzz_fed_at_least_100k_sentences():
-    """Runs after the two fuzz tests (file order): their generated sentences are counted."""
-    fed = (
-        test_fuzz_no_exception_and_no_fix_from_sentences_that_give_none.fed
-        + test_fuzz_any_stream_in_any_chunks_gives_the_same_sane_fixes.fed
-    )
-    if fed == 0:  # run alone: run the fuzz here
-        test_fuzz_no_exception_and_no_fix_from_sentences_that_give_none()
-        test_fuzz_any_stream_in_any_chunks_gives_the_same_sane_fixes()
-        return test_the_fuzz_fed_at_least_100k_sentences()
-    assert fed >= 2 * FUZZ_SENTENCES
+    """Runs after the fuzz tests (file order): their sentences are counted."""
+    if FED["sentences"] == 0:  # run alone: run the bulk fuzz here
+        test_bulk_fuzz_no_exception_and_no_fix_from_sentences_that_give_none()
+        test_bulk_fuzz_any_stream_in_any_chunks_gives_the_same_sane_fixes()
+    assert FED["sentences"] >= 2 * FUZZ_SENTENCES
