@@ -12,6 +12,7 @@ from pathfleet_cli import pathfleet
 from scipy.integrate import quad
 from scipy.optimize import brentq, minimize_scalar
 from scipy.spatial import cKDTree
+from scipy.special import fresnel
 
 from fleet.path import wrap_angle
 from fleet.vehicle import preset
@@ -40,13 +41,18 @@ def sumo_net(name):
     return Path(sumo.SUMO_HOME) / "tools" / "game" / name / "osm.net.xml"
 
 
+def chord_steps(points, spacing):
+    """How many points of ``spacing`` or less each chord of ``points`` is cut into."""
+    return np.maximum(1, np.ceil(np.hypot(*np.diff(points, axis=0).T) / spacing).astype(int))
+
+
 def dense(points, spacing):
-    out = [points[0]]
-    for a, b in zip(points[:-1], points[1:]):
-        k = max(1, int(math.ceil(np.hypot(*(b - a)) / spacing)))
-        u = np.arange(1, k + 1) / k
-        out.extend(a + u[:, None] * (b - a))
-    return np.asarray(out)
+    """``points`` with each chord cut into :func:`chord_steps` equal steps."""
+    steps = chord_steps(points, spacing)
+    chord = np.repeat(np.arange(steps.size), steps)
+    u = (np.arange(steps.sum()) - np.repeat(np.cumsum(steps) - steps, steps) + 1) / steps[chord]
+    a, b = points[:-1][chord], points[1:][chord]
+    return np.vstack([points[:1], a + u[:, None] * (b - a)])
 
 
 def segment_end(seg):
@@ -100,7 +106,7 @@ def issue_allowances(points, junction, fit, min_radius, transitions):
     points and its curve's tangent length either side). A ``g1`` corner is the turn within
     ``min_radius`` of a vertex, cut ``R*(1/cos(d/2) - 1)`` with tangent length
     ``R*tan(d/2)``; a ``g2`` corner is a curve the fit took (``fit.bends``: its turn and
-    points), cut as :func:`least_cut` finds by quadrature."""
+    points), cut as :func:`least_cut` finds it."""
     s = stations(points)
     tol = np.where(junction, JUNCTION_TOL, LANE_TOL)
     if junction.any():
@@ -142,10 +148,7 @@ def check_route(points, junction, fit, min_radius, flagged, transitions=TRANSITI
     allow = issue_allowances(points, junction, fit, min_radius, transitions)
     # allowance of every dense polyline point: the larger of its chord's two ends
     chord_allow = np.maximum(allow[:-1], allow[1:])
-    per_point = [chord_allow[0]]
-    for i, (a, b) in enumerate(zip(points[:-1], points[1:])):
-        per_point.extend([chord_allow[i]] * max(1, int(math.ceil(np.hypot(*(b - a)) / spacing))))
-    per_point = np.asarray(per_point)
+    per_point = np.concatenate([chord_allow[:1], np.repeat(chord_allow, chord_steps(points, spacing))])
     # The fit measures itself every 0.25 m; between samples a curve of the least radius
     # strays up to 0.25^2/(8 R) from a chord: that, and this check's own spacing, is slack.
     slack = spacing + 0.25**2 / (8 * min_radius)
@@ -204,11 +207,12 @@ def test_a10kw_flags_are_counted_by_cause():
 
 
 def spiral_curve(turn, radius, ramp):
-    """Tangent length and cut of a symmetric clothoid-arc-clothoid, by quadrature."""
+    """Tangent length and cut of a symmetric clothoid-arc-clothoid, from Fresnel's integrals."""
     theta = ramp / (2 * radius)
     c = 1.0 / (radius * ramp)
-    xs = quad(lambda u: math.cos(0.5 * c * u * u), 0, ramp, epsabs=1e-13)[0]
-    ys = quad(lambda u: math.sin(0.5 * c * u * u), 0, ramp, epsabs=1e-13)[0]
+    # x = int_0^ramp cos(c u^2/2) du, y likewise with sin: Fresnel's integrals at ramp*sqrt(c/pi)
+    scale = math.sqrt(math.pi / c)
+    ys, xs = (scale * f for f in fresnel(ramp / scale))
     shift = ys - radius * (1 - math.cos(theta))
     k = xs - radius * math.sin(theta)
     return k + (radius + shift) * math.tan(turn / 2), (radius + shift) / math.cos(turn / 2) - radius
