@@ -13,9 +13,9 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/pathfleet run experiments/tradeoff.toml --out results/tradeoff --workers 2 --force-new
+	$(BIN)/pathfleet run experiments/tradeoff.toml --out results/tradeoff --force-new
 	$(BIN)/pathfleet report results/tradeoff
-	$(BIN)/pathfleet run experiments/city.toml --out results/city --workers 2 --force-new
+	$(BIN)/pathfleet run experiments/city.toml --out results/city --force-new
 	$(BIN)/pathfleet report results/city
 
 thesis: $(STAMP)

@@ -154,7 +154,7 @@ def _pool_flags(args) -> list[str]:
         return ["--scheduler", args.scheduler]
     if args.dask_local:
         return ["--dask-local", str(args.dask_local)]
-    return ["--workers", str(args.workers)] if args.workers != 1 else []
+    return ["--workers", str(args.workers)] if args.workers else []
 
 
 def cmd_report(args) -> int:
@@ -199,7 +199,7 @@ def cmd_tune(args) -> int:
             str(args.tolerance),
         ]
         flags += ["--max-overlaps", str(args.max_overlaps)] if args.max_overlaps is not None else []
-        flags += ["--out", out] + (["--workers", str(args.workers)] if args.workers != 1 else [])
+        flags += ["--out", out] + (["--workers", str(args.workers)] if args.workers else [])
         resume = " ".join(["pathfleet", "tune", args.experiment, *flags])
         print(f"pathfleet: interrupted ({stop}); probes done are kept in {out}; resume with: {resume}")
         return stop.code
@@ -340,8 +340,9 @@ def _run_parser(sub) -> None:
     run.add_argument("experiment", metavar="EXP.toml", help="the experiment file (TOML; see the README)")
     run.add_argument("--out", metavar="DIR", help="results directory (default results/<name>)")
     run.add_argument(
-        "--workers", type=count(1, 256), default=1,
-        help="runs at once, each in a process of its own (default 1)",
+        "--workers", type=count(1, 256), default=None,
+        help="runs at once, each in a process of its own (default: the usable cores, at most one "
+        "per run, as many as free memory holds)",
     )  # fmt: skip
     where = run.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="run on this Dask scheduler")
@@ -422,7 +423,10 @@ def _tune_parser(sub) -> None:
         help="in traffic, also at most X overlap episodes per 1,000 agent-km",
     )
     tune.add_argument("--out", metavar="DIR", help="results directory (default results/<name>-tune)")
-    tune.add_argument("--workers", type=count(1, 256), default=1, help="local processes (default 1)")
+    tune.add_argument(
+        "--workers", type=count(1, 256), default=None,
+        help="probes at once (default: the usable cores, at most one per probe, as memory allows)",
+    )  # fmt: skip
     tune.add_argument("--json", action="store_true", help="print the answers as JSON")
     tune.add_argument("--quiet", action="store_true", help="no progress bar")
     tune.set_defaults(func=cmd_tune)

@@ -302,6 +302,21 @@ def check_memory(file, agents: int, where: str) -> None:
         )
 
 
+#: Memory a run takes besides its agents [bytes]: SUMO with a real city, the fitted routes
+#: and the run's process (measured: 340 MB peak for cologne8's 15 minutes, every vehicle
+#: an agent).
+RUN_BASE_BYTES = 512 * 2**20
+
+
+def usable_workers(runs: int, agents: int) -> int:
+    """How many runs to run at once by default: this process's usable cores
+    (``os.sched_getaffinity``), no more than there are ``runs``, and no more than this
+    machine's free memory holds runs of ``agents`` agents each; at least one."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
+    fit = _available_memory() // (RUN_BASE_BYTES + agents * BYTES_PER_AGENT)
+    return max(1, min(cores, runs, fit))
+
+
 def load_experiment(path, check_files: bool = True) -> Experiment:
     """Read and validate an experiment file; with ``check_files`` also parse the network and
     a route file now, so that a bad edge fails before any run starts."""

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-from experiments.config import ConfigError, Experiment
+from experiments.config import ConfigError, Experiment, usable_workers
 from experiments.interrupts import Interrupted, interrupts_raise
 
 RUNS = "runs"
@@ -389,7 +389,7 @@ def exp_as_dict(exp: Experiment, ident: dict, out) -> dict:
 def run_experiment(
     exp: Experiment,
     out,
-    workers: int = 1,
+    workers: int | None = None,
     scheduler: str | None = None,
     dask_local: int | None = None,
     progress: bool = True,
@@ -480,11 +480,12 @@ class Sweep:
     def failed_ids(self) -> set[str]:
         return self._ids(".error.json")
 
-    def run(self, points, workers=1, scheduler=None, dask_local=None, progress=True, retry_failed=False,
+    def run(self, points, workers=None, scheduler=None, dask_local=None, progress=True, retry_failed=False,
             watchdog_s=None, started=None) -> dict:  # fmt: skip
         """Run the points not yet done, each into its own parquet file. A point that
         failed before is reported as failed again, not rerun, unless ``retry_failed``.
-        ``started(job)`` hears each run's :class:`experiments.isolation.Job` as it starts."""
+        ``started(job)`` hears each run's :class:`experiments.isolation.Job` as it starts.
+        ``workers``: runs at once, by default :func:`experiments.config.usable_workers`."""
         done_ids, failed_ids = self.done_ids(), set() if retry_failed else self.failed_ids()
         todo = [p for p in points if self.run_id(p) not in done_ids | failed_ids]
         failed_before = [p for p in points if self.run_id(p) in failed_ids - done_ids]
@@ -497,6 +498,8 @@ class Sweep:
             counts["failed"] += 1
             counts["reasons"][reason] += 1
             self.say(f"run {rid} failed before ({reason}); --retry-failed runs it again")
+        if workers is None:
+            workers = usable_workers(len(todo), max((int(p.get("agents", 0)) for p in todo), default=0))
         bar = _progress(len(todo), progress, self.exp.name)
         write = bar.write if hasattr(bar, "write") else self.say
 

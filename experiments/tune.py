@@ -108,7 +108,7 @@ def tune(
     bound: float,
     quantile: float = 0.95,
     tolerance: float = DEFAULT_TOLERANCE,
-    workers: int = 1,
+    workers: int | None = None,
     progress: bool = False,
     force_new: bool = False,
     say=print,

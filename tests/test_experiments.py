@@ -229,6 +229,20 @@ def test_force_new_moves_the_old_runs_aside_and_runs_the_edited_experiment(refer
     assert not set(rows(out)["run_id"]) & set(rows(reference)["run_id"])
 
 
+def test_by_default_a_sweep_uses_the_usable_cores_at_most_one_per_run_as_memory_allows(monkeypatch):
+    from experiments import config
+
+    monkeypatch.setattr(config.os, "sched_getaffinity", lambda _pid: {0, 1, 2, 3})
+    per_run = config.RUN_BASE_BYTES + 1000 * config.BYTES_PER_AGENT
+    monkeypatch.setattr(config, "_available_memory", lambda: 100 * per_run)
+    assert config.usable_workers(runs=12, agents=1000) == 4  # the cores
+    assert config.usable_workers(runs=3, agents=1000) == 3  # the runs
+    monkeypatch.setattr(config, "_available_memory", lambda: 2 * per_run + per_run // 2)
+    assert config.usable_workers(runs=12, agents=1000) == 2  # the memory: two runs fit, not three
+    monkeypatch.setattr(config, "_available_memory", lambda: 0)
+    assert config.usable_workers(runs=12, agents=1000) == 1  # never none
+
+
 def test_a_signal_while_held_back_is_raised_once_the_block_ends_and_prints_nothing(capfd):
     # The CI failure this guards: SIGTERM taken by a BLAS thread, its handler run inside
     # os.fork's at-fork hook, where the exception was printed and swallowed.
