@@ -221,35 +221,57 @@ def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, s
 
 
 def _fit(net, keys, geometry: str, junction_tol):
-    """Each distinct ``(edges, preset name)`` fitted once: ``(geometries, index by key,
-    failures by key)``. In traffic (``junction_tol`` given) a fit must also pass
+    """Each distinct ``(edges, preset name)`` fitted once, or read from the fits kept on disk
+    (:mod:`experiments.fit_cache`): ``(geometries, index by key, failures by key)``. In
+    traffic (``junction_tol`` given) a fit must also pass
     :func:`networks.routes.lane_check` against its own lanes."""
+    from experiments.fit_cache import FitCache
+
+    cache = FitCache(net, geometry, junction_tol)
+    outcomes = cache.read(keys)
+    fresh = {key: _fit_one(net, key, geometry, junction_tol) for key in keys if key not in outcomes}
+    cache.write(fresh)
+    outcomes.update(fresh)
+    FIT_COUNTS["fitted"] += len(fresh)
+    FIT_COUNTS["cached"] += len(keys) - len(fresh)
+    geometries, index, failed = [], {}, {}
+    for key in keys:
+        kind, value = outcomes[key]
+        if kind == "failed":
+            failed[key] = value
+        else:
+            index[key] = len(geometries)
+            geometries.append(value)
+    return geometries, index, failed
+
+
+#: Routes this process fitted, and read from the fits kept on disk.
+FIT_COUNTS = Counter()
+
+
+def _fit_one(net, key, geometry: str, junction_tol) -> tuple[str, object]:
+    """``("fitted", RouteGeometry)`` or ``("failed", why)`` for one ``(edges, preset name)``."""
     from fleet.fleet import RouteGeometry
     from fleet.vehicle import preset
     from networks.routes import build_route, lane_check
     from networks.sumo import NetworkError
 
-    geometries, index, failed = [], {}, {}
+    edges, name = key
     options = {} if junction_tol is None else {"junction_tol": junction_tol}
-    for edges, name in keys:
-        try:
-            fitted = build_route(net, list(edges), preset(name), geometry, **options)
-        except NetworkError as exc:
-            failed[(tuple(edges), name)] = str(exc).split(": ", 1)[-1]
-            continue
-        if junction_tol is not None and (why := lane_check(fitted)) is not None:
-            # In traffic a fit off its lanes is SUMO's to drive; a turnaround tighter than the
-            # vehicle's circle is the commonest cause in a city.
-            turn = net.turnaround_in(list(edges))
-            if turn is not None:
-                radius = preset(name).min_radius
-                why = f"a turnaround after edge {turn!r} the {name} cannot make within its lanes " \
-                      f"(turning radius {radius:.1f} m); {why}"  # fmt: skip
-            failed[(tuple(edges), name)] = why
-            continue
-        index[(tuple(edges), name)] = len(geometries)
-        geometries.append(RouteGeometry.from_route(fitted))
-    return geometries, index, failed
+    try:
+        fitted = build_route(net, list(edges), preset(name), geometry, **options)
+    except NetworkError as exc:
+        return "failed", str(exc).split(": ", 1)[-1]
+    if junction_tol is not None and (why := lane_check(fitted)) is not None:
+        # In traffic a fit off its lanes is SUMO's to drive; a turnaround tighter than the
+        # vehicle's circle is the commonest cause in a city.
+        turn = net.turnaround_in(list(edges))
+        if turn is not None:
+            radius = preset(name).min_radius
+            why = f"a turnaround after edge {turn!r} the {name} cannot make within its lanes " \
+                  f"(turning radius {radius:.1f} m); {why}"  # fmt: skip
+        return "failed", why
+    return "fitted", RouteGeometry.from_route(fitted)
 
 
 # ----------------------------------------------------------------------------- agents

@@ -229,6 +229,45 @@ def test_force_new_moves_the_old_runs_aside_and_runs_the_edited_experiment(refer
     assert not set(rows(out)["run_id"]) & set(rows(reference)["run_id"])
 
 
+def test_fits_are_kept_on_disk_a_second_run_fits_nothing_and_an_edited_network_refits(tmp_path, monkeypatch):
+    import shutil
+
+    from experiments import fleets
+
+    monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
+    net = tmp_path / "spider.net.xml"
+    shutil.copy(SMALL.parent / "../../networks/data/spider.net.xml", net)
+    key = fleets.routes_key(fleets.traffic_experiment(network=str(net), route_count=12))
+
+    def fit():
+        fleets.route_set.cache_clear()  # this process's own cache: the disk's is under test
+        before = dict(fleets.FIT_COUNTS)
+        routes = fleets.route_set(key, "passenger", "g2", False)
+        return routes, {k: fleets.FIT_COUNTS[k] - before.get(k, 0) for k in ("fitted", "cached")}
+
+    cold, counted = fit()
+    assert counted == {"fitted": 12, "cached": 0}
+    warm, counted = fit()
+    assert counted == {"fitted": 0, "cached": 12}
+    for a, b in zip(cold.geometries, warm.geometries, strict=True):
+        s = np.linspace(0.0, a.path.length, 200)
+        assert np.array_equal(np.column_stack(a.path.position(s)), np.column_stack(b.path.position(s)))
+        assert a.lane == b.lane and np.array_equal(a.stretch_start, b.stretch_start)
+    net.write_text(net.read_text() + "<!-- edited -->\n")
+    _, counted = fit()
+    assert counted == {"fitted": 12, "cached": 0}
+
+
+def test_a_sweep_with_its_fits_from_disk_gives_the_rows_of_one_that_fitted(reference, tmp_path, monkeypatch):
+    monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
+    for folder in ("cold", "warm"):
+        cmd = [sys.executable, "-m", "experiments.cli", "run", str(SMALL), "--out", str(tmp_path / folder)]
+        subprocess.run([*cmd, "--quiet"], check=True, capture_output=True)
+    assert (tmp_path / "cache" / "fits.sqlite").is_file()
+    pd.testing.assert_frame_equal(rows(tmp_path / "warm"), rows(tmp_path / "cold"))
+    pd.testing.assert_frame_equal(rows(tmp_path / "cold"), rows(reference))
+
+
 def test_by_default_a_sweep_uses_the_usable_cores_at_most_one_per_run_as_memory_allows(monkeypatch):
     from experiments import config
 
