@@ -1,6 +1,7 @@
 """Vehicle-steps per second of SUMO's traffic, alone and with every vehicle a pathfleet agent.
 
     python benchmarks/traffic.py [--vehicles 1000 10000] [--routes 200] [--json]
+    python benchmarks/traffic.py --scenario FILE.sumocfg [--max-time 900] [--json]
 
 Both systems run the bundled ``town`` (a 12x12 grid of 4 km three-lane avenues with
 traffic lights, ``networks/data/town.net.xml.gz``) with the same route file: N vehicles
@@ -18,6 +19,13 @@ checks).
 of the run (set-up excluded), so both rates count the same vehicles, and the best of
 ``--repeats`` runs of each, alternating; the ratio to SUMO alone is the cost of the
 co-simulation per vehicle-step.
+
+``--scenario`` runs the user's own ``.sumocfg`` instead, as shipped, every vehicle an
+agent, over ``--max-time`` seconds of its window: SUMO alone with the options the
+co-simulation gives SUMO, and the co-simulation. Its rows add ``fit_s`` (the routes
+fitted with an empty fit cache), ``build_s`` (the fleet built again, its fits from the
+cache), ``wall_s`` (the loop), the whole run's cost against SUMO alone's wall time, cold
+and with fits cached, and the loop's wall time per stage (``stage:<name>``).
 """
 
 from __future__ import annotations
@@ -85,6 +93,78 @@ def rows_for(vehicles: int, routes: int, repeats: int) -> list[dict]:
     return [sumo, coupled]
 
 
+def scenario_rows(sumocfg: Path, max_time_s: float) -> list[dict]:
+    """SUMO alone and the co-simulation on a scenario of the user's, every vehicle an agent."""
+    import os
+
+    exp = fleets.traffic_experiment(scenario=str(sumocfg.resolve()), dt=DT, max_time_s=max_time_s)
+    point = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0, "localization": "gps1m4hz"}
+    steps = int(max_time_s / DT)
+    given = os.environ.get("PATHFLEET_CACHE")
+    with tempfile.TemporaryDirectory() as tmp:
+        os.environ["PATHFLEET_CACHE"] = str(Path(tmp) / "cache")  # cold fits, SUMO alone's routes run once
+        fleets.build(exp, point, seed=1)  # SUMO's routes at insertion (cached), not the fit, are timed below
+        fleets.route_set.cache_clear()
+        (Path(tmp) / "cache" / "fits.sqlite").unlink(missing_ok=True)
+        start = time.perf_counter()
+        built = fleets.build(exp, point, seed=1)
+        fit_s = time.perf_counter() - start
+        fleets.route_set.cache_clear()
+        start = time.perf_counter()
+        built = fleets.build(exp, point, seed=1)
+        build_s = time.perf_counter() - start
+        fleet = built.fleet
+        fleet.traffic, _ = fleets.traffic_for(exp, point, built, 1, {}, Path(tmp))
+        start = time.perf_counter()
+        alone = run_alone(fleet.traffic.run, None, steps)
+        alone_s = time.perf_counter() - start
+        state = fleets.start_state(built)
+        start = time.perf_counter()
+        result = fleet.run(max_time_s, state=state)
+        coupled_s = time.perf_counter() - start
+    if given is None:
+        del os.environ["PATHFLEET_CACHE"]
+    else:
+        os.environ["PATHFLEET_CACHE"] = given
+    vehicles = len(built.crowd.demands)
+    sumo = {"system": "sumo", "vehicles": vehicles, "agents": 0, "vehicle_steps": alone["vehicle_steps"],
+            "wall_s": alone_s, "fit_s": 0.0, "build_s": 0.0}  # fmt: skip
+    coupled = {"system": "pathfleet+sumo", "vehicles": vehicles, "agents": len(built.crowd.ids),
+               "vehicle_steps": result.meta["vehicle_steps"], "wall_s": coupled_s, "fit_s": fit_s,
+               "build_s": build_s}  # fmt: skip
+    for row in (sumo, coupled):
+        row["vehicle_steps_per_s"] = row["vehicle_steps"] / row["wall_s"]
+        row["cost_per_vehicle_step_x_sumo"] = sumo["vehicle_steps_per_s"] / row["vehicle_steps_per_s"]
+        row["run_cold_x_sumo"] = (row["fit_s"] + row["wall_s"]) / alone_s
+        row["run_cached_x_sumo"] = (row["build_s"] + row["wall_s"]) / alone_s
+    coupled.update({f"stage:{k}": v for k, v in fleet.traffic.stages.seconds.items()})
+    return [sumo, coupled]
+
+
+SCENARIO_COLUMNS = [
+    ("system", "system", ""),
+    ("vehicles", "vehicles", ","),
+    ("agents", "agents", ","),
+    ("vehicle_steps", "vehicle-steps", ","),
+    ("vehicle_steps_per_s", "vehicle-steps/s", ",.0f"),
+    ("wall_s", "loop [s]", ".1f"),
+    ("fit_s", "fit cold [s]", ".1f"),
+    ("build_s", "build cached [s]", ".1f"),
+    ("cost_per_vehicle_step_x_sumo", "cost x SUMO", ".2f"),
+    ("run_cold_x_sumo", "run cold x SUMO", ".2f"),
+    ("run_cached_x_sumo", "run cached x SUMO", ".2f"),
+]
+
+
+def stage_table(row: dict) -> list[dict]:
+    """The co-simulation's loop by stage: seconds and share."""
+    stages = {k.split(":", 1)[1]: v for k, v in row.items() if k.startswith("stage:")}
+    total = sum(stages.values())
+    return [
+        {"stage": k, "s": v, "share": v / total} for k, v in sorted(stages.items(), key=lambda kv: -kv[1])
+    ]
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -92,8 +172,23 @@ def main(argv=None) -> int:
     parser.add_argument("--vehicles", type=int, nargs="+", default=[1000, 10_000])
     parser.add_argument("--routes", type=int, default=200, help="random routes the vehicles share")
     parser.add_argument("--repeats", type=int, default=2, help="runs of each system; the best counts")
+    parser.add_argument("--scenario", type=Path, metavar="FILE.sumocfg", help="time this scenario instead")
+    parser.add_argument("--max-time", type=float, default=900.0, help="with --scenario: its window [s]")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
+    if args.scenario is not None:
+        if not args.scenario.is_file():
+            parser.error(f"--scenario {args.scenario}: no such file; give a SUMO .sumocfg")
+        rows = scenario_rows(args.scenario, args.max_time)
+        emit(rows, SCENARIO_COLUMNS, args.json)
+        if not args.json:
+            print()
+            emit(
+                stage_table(rows[1]),
+                [("stage", "stage", ""), ("s", "s", ".2f"), ("share", "share", ".0%")],
+                False,
+            )
+        return 0
     rows = [row for n in args.vehicles for row in rows_for(n, args.routes, args.repeats)]
     columns = [
         ("system", "system", ""),

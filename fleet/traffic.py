@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import json
 import math
+import time
 from collections import Counter, deque
 from dataclasses import dataclass, field, replace
 from pathlib import Path as FsPath
@@ -228,6 +229,7 @@ class SumoTraffic:
         self.resyncs = 0
         self.resyncs_refused: Counter = Counter()  # resyncs the guard did not make, by reason
         self.vehicle_steps = 0  # vehicles in SUMO, summed over steps
+        self.stages = StageClock()
         self.teleports = 0
         self.sumo_collisions = SumoCollisions()
         self.separation = np.zeros(SEPARATION_BINS.size + 1, np.int64)  # agent-to-vehicle distances, binned
@@ -565,12 +567,35 @@ class SumoTraffic:
         )
 
 
+class StageClock:
+    """Wall time [s] of each stage of the coupled loop, summed over its steps
+    (``benchmarks/traffic.py`` prints them): :meth:`lap` charges the time since the last
+    lap to a stage."""
+
+    def __init__(self):
+        self.seconds: dict[str, float] = {}
+        self.start()
+
+    def start(self) -> None:
+        """Time from now (the loop's first step)."""
+        self._last = time.perf_counter()
+
+    def lap(self, stage: str) -> None:
+        now = time.perf_counter()
+        self.seconds[stage] = self.seconds.get(stage, 0.0) + now - self._last
+        self._last = now
+
+
 def run_coupled(fleet, state, steps: int, recorder):
     """The coupled loop (the module's recipe) for ``steps`` steps, or until no agent is on
-    the road and SUMO has no vehicle left to run. Returns the final state and run totals."""
+    the road and SUMO has no vehicle left to run. Returns the final state and run totals;
+    the stages' wall times are ``fleet.traffic.stages`` (:class:`StageClock`)."""
     traffic = fleet.traffic
+    lap = traffic.stages.lap
     with traffic:
+        traffic.stages.start()
         for _ in range(steps):
+            lap("trace recording")
             idx = np.flatnonzero(fleet.on_road(state))
             front = state.agents.truth.s[idx] + traffic.front_offset[idx]
             distance = np.full(fleet.n, np.nan)  # each agent's front along its route, before the step [m]
@@ -579,10 +604,13 @@ def run_coupled(fleet, state, steps: int, recorder):
             )
             # The agents' own plan, once: SUMO's wish now, and the agents' step below.
             planned = fleet.batch.speed_command(state.agents.nav, state.agents.v)
+            lap("plan and route distances")
             far = traffic.command(idx, planned[0][idx], distance[idx])
             _steer_lane_changes(fleet, state, traffic)
             traffic.resync(fleet, state, far)
+            lap("commands to SUMO")
             events = traffic.advance()
+            lap("SUMO's step and subscriptions")
             state = _sumo_arrivals(state, events)
             if not fleet.on_road(state).any() and traffic.finished():
                 break
@@ -591,22 +619,27 @@ def run_coupled(fleet, state, steps: int, recorder):
                 state, planned = placed, fleet.batch.speed_command(placed.agents.nav, placed.agents.v)
             _start_odometers(fleet, state, traffic, events.departed)
             traffic.odometer_zero[events.departed[traffic.placed[events.departed]]] = np.nan  # after the step
+            lap("insertions and arrivals")
             cap = _caps(traffic, events.cap, distance)
             _hold_for_lane_changes(fleet, state, cap)
+            lap("caps and lane-change holds")
             entering = np.zeros(fleet.n, bool)
             entering[events.departed] = True
             clock = events.time - fleet.controller.dt  # the step SUMO just made started here
             state = fleet.step(state, entering, cap, clock, traffic.emergency_decel, planned)
+            lap("agents' step")
             traffic.remove(np.flatnonzero(state.agents.arrived & ~traffic.gone))  # its end came first
             # A vehicle moved back to its agent: zero its distance now that both have stepped.
             _start_odometers(
                 fleet, state, traffic, np.flatnonzero(np.isnan(traffic.odometer_zero) & fleet.on_road(state))
             )
+            lap("insertions and arrivals")
             on_road = fleet.on_road(state)
             idx = np.flatnonzero(on_road)
             a = state.agents
             traffic.count_overlaps(idx, a.x[idx], a.y[idx], a.heading[idx], a.v[idx])
             state = replace(state, lost=state.lost | traffic.lost)
+            lap("overlap check")
             recorder.add(state.agents, on_road, state.stretch)
     totals = {
         "teleports": traffic.teleports,

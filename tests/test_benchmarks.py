@@ -62,3 +62,19 @@ def test_drive_loop_benchmark_reports_p50_and_p99():
     rows = json_rows("drive_loop.py")
     replay = next(r for r in rows if r["system"].endswith("replayed"))
     assert replay["cycles"] > 100 and 0 < replay["p50_ms"] <= replay["p99_ms"] and replay["completed"]
+
+
+def test_traffic_benchmark_on_a_users_scenario_times_both_systems_and_every_stage():
+    from experiments.config import resco_home
+
+    cfg = resco_home() / "cologne8" / "cologne8.sumocfg"
+    rows = json_rows("traffic.py", "--scenario", str(cfg), "--max-time", "60")
+    sumo, coupled = (next(r for r in rows if r["system"] == name) for name in ("sumo", "pathfleet+sumo"))
+    assert coupled["vehicles"] == sumo["vehicles"] > 0 and coupled["agents"] > 0.8 * coupled["vehicles"]
+    # the same demand: the vehicle-steps of the two runs within a fifth of each other
+    assert abs(coupled["vehicle_steps"] / sumo["vehicle_steps"] - 1.0) < 0.2
+    for row in rows:
+        assert row["vehicle_steps_per_s"] == row["vehicle_steps"] / row["wall_s"]
+    assert coupled["fit_s"] > coupled["build_s"] > 0  # the second build read its fits from disk
+    stages = [v for k, v in coupled.items() if k.startswith("stage:")]
+    assert len(stages) == 8 and 0.9 * coupled["wall_s"] <= sum(stages) <= coupled["wall_s"]
