@@ -88,6 +88,10 @@ def cmd_net(args) -> int:
             )
             print(format_table([summary], NET_COLUMNS))
             print(f"flagged by cause (routes): {summary['flagged_by_cause'] or 'none'}")
+            print(
+                f"beyond the allowance by over 0.25 m: {summary['routes_beyond_0_25m']} routes, by the "
+                f"junction shape there: {summary['beyond_by_junction_shape'] or 'none'}"
+            )
             if summary["short_ramps"]:
                 print(
                     f"short ramps: {summary['short_ramps']}, "

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import time
 from collections import Counter
 from dataclasses import dataclass, field
@@ -55,6 +56,11 @@ class Report:
         failures = Counter(r.failure for r in self.results if r.fit is None)
         total_km = sum(f.path.length for f in fits) / 1000.0
         shortfalls = [flag.excess_m for f in fits for flag in f.flags if flag.cause == "short-ramp"]
+        shapes = Counter(
+            junction_shape(r.polyline, worst, self.min_radius)
+            for r in self.fitted
+            if (worst := beyond(r.fit)) is not None
+        )
         return {
             "network": self.network,
             "lanes": self.lanes,
@@ -65,6 +71,8 @@ class Report:
             "routes_flagged": sum(f.flagged for f in fits),
             "flagged_share": sum(f.flagged for f in fits) / len(fits) if fits else 0.0,
             "flagged_by_cause": dict(flagged),
+            "routes_beyond_0_25m": sum(shapes.values()),
+            "beyond_by_junction_shape": dict(shapes.most_common()),
             "short_ramps": len(shortfalls),
             "max_ramp_shortfall_m": max(shortfalls, default=0.0),
             "failures": dict(failures),
@@ -79,6 +87,84 @@ class Report:
             "segments_per_km": sum(len(f.path) for f in fits) / total_km if total_km else 0.0,
             "seconds": self.seconds,
         }
+
+
+#: A route counts as beyond its allowance where its fit leaves it by more than this [m].
+BEYOND_M = 0.25
+#: Junction shapes, for :func:`junction_shape`.
+KINK_RAD = math.radians(35.0)  # a vertex of an internal lane turning more than this
+SHIFT_TURN_RAD, SHIFT_M = math.radians(20.0), 1.0  # a lane shift: little turn, much sideways
+HAIRPIN_RAD = math.radians(120.0)
+JUNCTION_SHAPES = (
+    "turnaround or hairpin junction",
+    "short lane between close junctions",
+    "kinked internal lane",
+    "lane shift",
+    "turn sharper than the car's circle",
+    "other junction",
+    "bends on a lane, no junction near",
+)
+
+
+def beyond(fit: Fit):
+    """The fit's worst flag beyond its allowance by more than :data:`BEYOND_M` (a short
+    ramp is not: it is within the allowance), or ``None``."""
+    over = [f for f in fit.flags if f.cause != "short-ramp" and f.excess_m > BEYOND_M]
+    return max(over, key=lambda f: f.excess_m, default=None)
+
+
+def junction_shape(poly: RoutePolyline, flag, min_radius: float) -> str:
+    """What in the network makes ``flag``: the shape of the junction passage (a run of
+    internal lanes) nearest it, within a circle's length of ``min_radius``; one of
+    :data:`JUNCTION_SHAPES`, tested in that order: a turn of more than 120 degrees; a
+    passage less than a circle's diameter from the next one; an internal lane with a vertex
+    turning more than 35 degrees; a lane shift (under 20 degrees of turn, over 1 m
+    sideways); a turn whose internal lanes are shorter than the car's circle needs."""
+    pts, st = poly.points, poly.stretches
+    station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+    at = station[int(np.argmin(np.hypot(pts[:, 0] - flag.x, pts[:, 1] - flag.y)))]
+    passages, k = [], 0
+    while k < len(st):
+        if st[k].internal:
+            first = k
+            while k + 1 < len(st) and st[k + 1].internal:
+                k += 1
+            passages.append((st[first].start, min(st[k].stop, len(pts)) - 1))
+        k += 1
+    if not passages:
+        return "bends on a lane, no junction near"
+    gaps = [max(station[a] - at, at - station[b], 0.0) for a, b in passages]
+    near = int(np.argmin(gaps))
+    if gaps[near] > 2 * math.pi * min_radius:
+        return "bends on a lane, no junction near"
+    a, b = passages[near]
+    h_in = _chord_heading(pts, max(a - 1, 0))
+    h_out = _chord_heading(pts, min(b, len(pts) - 2))
+    turn = abs(float(wrap_angle(h_out - h_in)))
+    before = [station[a] - station[end] for _, end in passages[:near]]
+    after = [station[start] - station[b] for start, _ in passages[near + 1 :]]
+    close = min(before[-1:] + after[:1], default=math.inf)
+    inside = pts[max(a - 1, 0) : b + 2]
+    heads = np.arctan2(*np.diff(inside, axis=0).T[::-1])
+    kink = float(np.max(np.abs(wrap_angle(np.diff(heads))), initial=0.0))
+    d = pts[b] - pts[a]
+    sideways = abs(-math.sin(h_in) * d[0] + math.cos(h_in) * d[1])
+    length = station[b] - station[a]
+    if turn > HAIRPIN_RAD:
+        return "turnaround or hairpin junction"
+    if close < 2 * min_radius:
+        return "short lane between close junctions"
+    if kink > KINK_RAD:
+        return "kinked internal lane"
+    if turn < SHIFT_TURN_RAD and sideways > SHIFT_M:
+        return "lane shift"
+    if turn > 1e-3 and length / turn < min_radius:
+        return "turn sharper than the car's circle"
+    return "other junction"
+
+
+def _chord_heading(pts, i: int) -> float:
+    return math.atan2(pts[i + 1, 1] - pts[i, 1], pts[i + 1, 0] - pts[i, 0])
 
 
 def heading_jump(fit: Fit) -> float:

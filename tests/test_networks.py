@@ -17,7 +17,7 @@ from scipy.special import fresnel
 from fleet.path import wrap_angle
 from fleet.vehicle import preset
 from networks.fit import Transitions, fit_polyline
-from networks.inspect import inspect_network, segment_records
+from networks.inspect import JUNCTION_SHAPES, inspect_network, segment_records
 from networks.route_files import read_route_file
 from networks.routes import build_route, random_routes
 from networks.sumo import NetworkError, RoadNetwork
@@ -185,6 +185,10 @@ def test_inspect_fits_99_percent_and_counts_every_flag(name):
     # a route counts under each cause it has, and every flagged route has one
     assert summary["routes_flagged"] <= sum(summary["flagged_by_cause"].values())
     assert set(summary["flagged_by_cause"]) <= {"hairpin", "tight-junction", "s-bend", "short-ramp"}
+    # each route beyond its allowance by over 0.25 m has one junction shape, and only they
+    assert sum(summary["beyond_by_junction_shape"].values()) == summary["routes_beyond_0_25m"]
+    assert summary["routes_beyond_0_25m"] <= summary["routes_flagged"]
+    assert set(summary["beyond_by_junction_shape"]) <= set(JUNCTION_SHAPES)
     assert summary["max_heading_jump_rad"] < 1e-9
     assert summary["max_curvature_jump_per_m"] < 1e-9  # G2: no curvature jump anywhere
     assert summary["max_curvature_per_m"] <= 1 / R_CAR + 1e-9
