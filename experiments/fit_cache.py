@@ -6,7 +6,9 @@ The cache is ``fits.sqlite`` under :func:`experiments.baseline.cache_root` (defa
 file's SHA-256 and how it is read (vehicle class, turnarounds), the geometry, the
 junction tolerance, the route's edges, the vehicle preset, and the fitter's own source
 (:data:`FITTER_SOURCES`): an edited network, preset or fitter fits again. A route that
-could not be fitted is kept with its reason, so it is not tried again either.
+could not be fitted is kept with its reason, so it is not tried again either. Writing
+drops the fits of any other version of the fitter, so the file does not grow with each
+edit of the code.
 """
 
 from __future__ import annotations
@@ -76,7 +78,7 @@ class FitCache:
     def _connect(self):
         self.file.parent.mkdir(parents=True, exist_ok=True)
         db = sqlite3.connect(self.file, timeout=LOCK_TIMEOUT_S)
-        db.execute("CREATE TABLE IF NOT EXISTS fits (key TEXT PRIMARY KEY, value BLOB)")
+        db.execute("CREATE TABLE IF NOT EXISTS fits (key TEXT PRIMARY KEY, fitter TEXT, value BLOB)")
         return db
 
     def read(self, route_keys) -> dict:
@@ -103,13 +105,19 @@ class FitCache:
         return found
 
     def write(self, outcomes: dict) -> None:
-        """Keep ``outcomes`` (route key -> outcome), in one transaction."""
+        """Keep ``outcomes`` (route key -> outcome), in one transaction; the fits of any
+        other version of the fitter go, so the file holds this code's fits only."""
         if not outcomes:
             return
-        rows = [(self.key(k), pickle.dumps(v, protocol=pickle.HIGHEST_PROTOCOL)) for k, v in outcomes.items()]
+        fitter = fitter_digest()
+        rows = [
+            (self.key(k), fitter, pickle.dumps(v, protocol=pickle.HIGHEST_PROTOCOL))
+            for k, v in outcomes.items()
+        ]
         try:
             with self._connect() as db:
-                db.executemany("INSERT OR REPLACE INTO fits VALUES (?, ?)", rows)
+                db.execute("DELETE FROM fits WHERE fitter != ?", (fitter,))
+                db.executemany("INSERT OR REPLACE INTO fits VALUES (?, ?, ?)", rows)
         except sqlite3.DatabaseError:
             self.file.unlink(missing_ok=True)  # damaged: the next run starts it anew
 

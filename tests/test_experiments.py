@@ -18,6 +18,7 @@ from experiments.interrupts import Interrupted, interrupts_raise
 from experiments.runner import run_experiment
 
 SMALL = Path(__file__).resolve().parent / "data" / "small.toml"
+SPIDER = Path(__file__).resolve().parents[1] / "networks" / "data" / "spider.net.xml"
 VOLATILE = ["run_seconds"]
 
 
@@ -236,7 +237,7 @@ def test_fits_are_kept_on_disk_a_second_run_fits_nothing_and_an_edited_network_r
 
     monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
     net = tmp_path / "spider.net.xml"
-    shutil.copy(SMALL.parent / "../../networks/data/spider.net.xml", net)
+    shutil.copy(SPIDER, net)
     key = fleets.routes_key(fleets.traffic_experiment(network=str(net), route_count=12))
 
     def fit():
@@ -256,6 +257,22 @@ def test_fits_are_kept_on_disk_a_second_run_fits_nothing_and_an_edited_network_r
     net.write_text(net.read_text() + "<!-- edited -->\n")
     _, counted = fit()
     assert counted == {"fitted": 12, "cached": 0}
+
+
+def test_the_fit_cache_keeps_only_this_fitters_fits(tmp_path, monkeypatch):
+    import sqlite3
+
+    from experiments import fit_cache, fleets
+
+    monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
+    key = fleets.routes_key(fleets.traffic_experiment(network=str(SPIDER), route_count=4))
+    for fitter in ("an older fitter", fit_cache.fitter_digest()):
+        monkeypatch.setattr(fit_cache, "fitter_digest", lambda fitter=fitter: fitter)
+        fleets.route_set.cache_clear()
+        fleets.route_set(key, "passenger", "g2", False)
+    with sqlite3.connect(fit_cache.cache_file()) as db:
+        kept = db.execute("SELECT fitter, COUNT(*) FROM fits GROUP BY fitter").fetchall()
+    assert kept == [(fitter, 4)]  # the older fitter's 4 fits went as this one's were written
 
 
 def test_a_sweep_with_its_fits_from_disk_gives_the_rows_of_one_that_fitted(reference, tmp_path, monkeypatch):
