@@ -96,6 +96,8 @@ class FitCache:
         except sqlite3.DatabaseError:  # a damaged file: fit again, and start it anew
             self.file.unlink(missing_ok=True)
             return {}
+        except OSError:  # no cache where there is no room for one (a read-only home): fit
+            return {}
         found = {}
         for key, value in rows:
             try:
@@ -120,6 +122,8 @@ class FitCache:
                 db.executemany("INSERT OR REPLACE INTO fits VALUES (?, ?, ?)", rows)
         except sqlite3.DatabaseError:
             self.file.unlink(missing_ok=True)  # damaged: the next run starts it anew
+        except OSError:
+            pass  # nowhere to keep it: the next run fits again
 
 
 __all__ = ["FITTER_SOURCES", "FitCache", "cache_file", "fitter_digest"]

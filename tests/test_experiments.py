@@ -275,6 +275,18 @@ def test_the_fit_cache_keeps_only_this_fitters_fits(tmp_path, monkeypatch):
     assert kept == [(fitter, 4)]  # the older fitter's 4 fits went as this one's were written
 
 
+def test_without_room_for_the_fit_cache_routes_are_fitted_all_the_same(tmp_path, monkeypatch):
+    from experiments import fleets
+
+    (tmp_path / "a file").write_text("not a folder")
+    monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "a file"))  # no cache can go there
+    fleets.route_set.cache_clear()
+    before = fleets.FIT_COUNTS["fitted"]
+    key = fleets.routes_key(fleets.traffic_experiment(network=str(SPIDER), route_count=3))
+    routes = fleets.route_set(key, "passenger", "g2", False)
+    assert len(routes.geometries) == 3 and fleets.FIT_COUNTS["fitted"] - before == 3
+
+
 def test_a_sweep_with_its_fits_from_disk_gives_the_rows_of_one_that_fitted(reference, tmp_path, monkeypatch):
     monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
     for folder in ("cold", "warm"):
