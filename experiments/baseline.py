@@ -19,12 +19,14 @@ experiment on the same scenario reuses it, and an edited file makes a new one.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import math
 import os
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -57,11 +59,17 @@ def content_key(files, options, version: int) -> str:
 
 
 def write_cached(file: Path, value: dict) -> None:
-    """Keep ``value`` as ``file``, whole or not at all: a parallel worker may read it."""
-    file.parent.mkdir(parents=True, exist_ok=True)
+    """Keep ``value`` as ``file``, whole or not at all: a parallel worker may read it.
+    Where nothing can be kept (a read-only home, a cache path that is a file), nothing is:
+    the next run computes it again."""
     tmp = file.with_name(f".{file.stem}.{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(value))
-    os.replace(tmp, file)
+    try:
+        file.parent.mkdir(parents=True, exist_ok=True)
+        tmp.write_text(json.dumps(value))
+        os.replace(tmp, file)
+    except OSError:
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
 
 
 def read_cached(file: Path) -> dict | None:
@@ -123,19 +131,17 @@ def sumo_alone(spec: dict, say=None) -> dict:
     if say:
         window = spec["end"] - spec["begin"]
         say(f"SUMO alone on {Path(spec['routes'][0]).name}, {window:g} s: the baseline, once")
-    file.parent.mkdir(parents=True, exist_ok=True)
-    tmp = file.with_name(f".{key}.{os.getpid()}.tmp")
-    done = subprocess.run(
-        [sys.executable, "-m", "experiments.baseline", json.dumps(spec), str(tmp)],
-        capture_output=True, text=True, timeout=TIMEOUT_S, cwd=Path(__file__).resolve().parents[1],
-    )  # fmt: skip
-    if done.returncode != 0 or not tmp.exists():
-        tmp.unlink(missing_ok=True)
-        lines = [line for line in (done.stderr or "").splitlines() if line.strip()]
-        why = lines[-1] if lines else f"exit status {done.returncode}"
-        raise RuntimeError(f"{spec['routes'][0]}: SUMO alone (the baseline) failed: {why}")
-    result = {**json.loads(tmp.read_text()), "key": key}
-    tmp.unlink()
+    with tempfile.TemporaryDirectory(prefix="pathfleet-baseline-") as work:
+        out = Path(work) / "baseline.json"
+        done = subprocess.run(
+            [sys.executable, "-m", "experiments.baseline", json.dumps(spec), str(out)],
+            capture_output=True, text=True, timeout=TIMEOUT_S, cwd=Path(__file__).resolve().parents[1],
+        )  # fmt: skip
+        if done.returncode != 0 or not out.exists():
+            lines = [line for line in (done.stderr or "").splitlines() if line.strip()]
+            why = lines[-1] if lines else f"exit status {done.returncode}"
+            raise RuntimeError(f"{spec['routes'][0]}: SUMO alone (the baseline) failed: {why}")
+        result = {**json.loads(out.read_text()), "key": key}
     write_cached(file, result)
     return {**result, "cached": False}
 

@@ -282,6 +282,22 @@ def test_the_baseline_is_sumo_alone_as_its_own_binary_runs_the_scenario(cross_ru
     assert np.allclose(done["time_ratio_vs_sumo"], done["traversal_time_s"] / done["sumo_alone_time_s"])
 
 
+def test_without_room_for_a_cache_the_baseline_is_run_all_the_same(tmp_path, monkeypatch):
+    import sumo
+
+    from experiments.baseline import sumo_alone
+
+    (tmp_path / "a file").write_text("not a folder")
+    monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "a file"))  # nothing can be kept there
+    game = Path(sumo.SUMO_HOME) / "tools" / "game" / "cross"
+    spec = {"net": str(game / "cross.net.xml"), "routes": [str(game / "cross.rou.xml")],
+            "additional": [str(game / "cross.tls.add.xml")], "begin": 0.0, "end": 30.0, "dt": 0.1,
+            "seed": 3}  # fmt: skip
+    first, again = sumo_alone(spec), sumo_alone(spec)
+    assert not first["cached"] and not again["cached"] and first["durations"] == again["durations"]
+    assert first["departed"] > 0
+
+
 def test_the_baseline_is_cached_by_its_files_and_redone_when_one_changes(tmp_path, monkeypatch):
     import shutil
 
