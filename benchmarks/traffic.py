@@ -31,10 +31,12 @@ and with fits cached, and the loop's wall time per stage (``stage:<name>``).
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import tempfile
 import time
 from pathlib import Path
+from unittest import mock
 
 import numpy as np
 
@@ -95,15 +97,14 @@ def rows_for(vehicles: int, routes: int, repeats: int) -> list[dict]:
 
 def scenario_rows(sumocfg: Path, max_time_s: float) -> list[dict]:
     """SUMO alone and the co-simulation on a scenario of the user's, every vehicle an agent."""
-    import os
-
     exp = fleets.traffic_experiment(scenario=str(sumocfg.resolve()), dt=DT, max_time_s=max_time_s)
     point = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0, "localization": "gps1m4hz"}
     steps = int(max_time_s / DT)
-    given = os.environ.get("PATHFLEET_CACHE")
-    with tempfile.TemporaryDirectory() as tmp:
-        os.environ["PATHFLEET_CACHE"] = str(Path(tmp) / "cache")  # cold fits, SUMO alone's routes run once
-        fleets.build(exp, point, seed=1)  # SUMO's routes at insertion (cached), not the fit, are timed below
+    with (
+        tempfile.TemporaryDirectory() as tmp,
+        mock.patch.dict(os.environ, {"PATHFLEET_CACHE": f"{tmp}/cache"}),
+    ):
+        fleets.build(exp, point, seed=1)  # runs SUMO's routes at insertion once: only the fit is timed below
         fleets.route_set.cache_clear()
         (Path(tmp) / "cache" / "fits.sqlite").unlink(missing_ok=True)
         start = time.perf_counter()
@@ -122,10 +123,6 @@ def scenario_rows(sumocfg: Path, max_time_s: float) -> list[dict]:
         start = time.perf_counter()
         result = fleet.run(max_time_s, state=state)
         coupled_s = time.perf_counter() - start
-    if given is None:
-        del os.environ["PATHFLEET_CACHE"]
-    else:
-        os.environ["PATHFLEET_CACHE"] = given
     vehicles = len(built.crowd.demands)
     sumo = {"system": "sumo", "vehicles": vehicles, "agents": 0, "vehicle_steps": alone["vehicle_steps"],
             "wall_s": alone_s, "fit_s": 0.0, "build_s": 0.0}  # fmt: skip
