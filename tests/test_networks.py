@@ -185,13 +185,70 @@ def test_inspect_fits_99_percent_and_counts_every_flag(name):
     # a route counts under each cause it has, and every flagged route has one
     assert summary["routes_flagged"] <= sum(summary["flagged_by_cause"].values())
     assert set(summary["flagged_by_cause"]) <= {"hairpin", "tight-junction", "s-bend", "short-ramp"}
-    # each route beyond its allowance by over 0.25 m has one junction shape, and only they
-    assert sum(summary["beyond_by_junction_shape"].values()) == summary["routes_beyond_0_25m"]
     assert summary["routes_beyond_0_25m"] <= summary["routes_flagged"]
     assert set(summary["beyond_by_junction_shape"]) <= set(JUNCTION_SHAPES)
     assert summary["max_heading_jump_rad"] < 1e-9
     assert summary["max_curvature_jump_per_m"] < 1e-9  # G2: no curvature jump anywhere
     assert summary["max_curvature_per_m"] <= 1 / R_CAR + 1e-9
+
+
+def _heading(a, b) -> float:
+    return math.atan2(b[1] - a[1], b[0] - a[0])
+
+
+def _turns(points):
+    """Each inner vertex's turn [rad] of a polyline (a repeated point is one vertex)."""
+    chords = np.diff(np.asarray(points, float)[:, :2], axis=0)
+    chords = chords[np.hypot(*chords.T) > 1e-9]
+    return np.abs(wrap_angle(np.diff(np.arctan2(chords[:, 1], chords[:, 0]))))
+
+
+def test_routes_beyond_their_allowance_are_counted_once_each_under_the_junction_shape_sumolib_reads():
+    """Ingolstadt, 300 routes: every route whose worst flag is over 0.25 m beyond its
+    allowance (counted here from the flags) is counted under one shape, and the shapes
+    are SUMO's, read with sumolib: for a route called kinked, the junction passage nearest
+    the flag (its internal lanes, with the lanes either side) turns by over 35 degrees at a
+    vertex; one called a turnaround has a connection whose lanes meet at over 120 degrees."""
+    import shapely
+    import sumolib
+
+    from experiments.config import resco_home
+    from networks.inspect import junction_shape
+
+    path = resco_home() / "ingolstadt21" / "ingolstadt21.net.xml"
+    report = inspect_network(path, routes=300, seed=0, vehicle="passenger")
+    summary = report.summary()
+    beyond = [
+        r for r in report.fitted if any(f.cause != "short-ramp" and f.excess_m > 0.25 for f in r.fit.flags)
+    ]
+    assert summary["routes_beyond_0_25m"] == len(beyond) == sum(summary["beyond_by_junction_shape"].values())
+    net = sumolib.net.readNet(str(path), withInternal=True)
+    seen = set()
+    for r in beyond:
+        worst = max((f for f in r.fit.flags if f.cause != "short-ramp"), key=lambda f: f.excess_m)
+        shape = junction_shape(r.polyline, worst, report.min_radius)
+        lanes = [st.lane for st in r.polyline.stretches]
+        passages = [(i, j) for i in range(1, len(lanes)) for j in range(i, len(lanes) - 1)
+                    if lanes[i].startswith(":") and not lanes[i - 1].startswith(":")
+                    and lanes[j].startswith(":") and not lanes[j + 1].startswith(":")
+                    and all(lane.startswith(":") for lane in lanes[i : j + 1])]  # fmt: skip
+        if shape == "kinked internal lane":  # the junction passage nearest the flag, by shapely
+            chains = [[*net.getLane(lanes[i - 1]).getShape()[-2:],
+                       *[p for lane in lanes[i : j + 1] for p in net.getLane(lane).getShape()],
+                       *net.getLane(lanes[j + 1]).getShape()[:2]] for i, j in passages]  # fmt: skip
+            flag = shapely.Point(worst.x, worst.y)
+            nearest = min(chains, key=lambda c: shapely.LineString(np.asarray(c)[:, :2]).distance(flag))
+            assert np.max(_turns(nearest)) > math.radians(35), r.edges
+        if shape == "turnaround or hairpin junction":
+            meets = []
+            for i, j in passages:
+                before, after = net.getLane(lanes[i - 1]).getShape(), net.getLane(lanes[j + 1]).getShape()
+                meets.append(
+                    abs(float(wrap_angle(_heading(after[0], after[1]) - _heading(before[-2], before[-1]))))
+                )
+            assert max(meets, default=0.0) > math.radians(120), r.edges
+        seen.add(shape)
+    assert {"kinked internal lane", "turnaround or hairpin junction"} <= seen
 
 
 @pytest.mark.parametrize("name", ["grid", "spider", "curvy"])
