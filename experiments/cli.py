@@ -76,6 +76,7 @@ def cmd_net(args) -> int:
         vehicle=args.vehicle,
         min_radius=args.min_radius,
         geometry=args.geometry,
+        turnarounds=args.turnarounds,
     )
     summary = report.summary()
     if args.action == "inspect":
@@ -468,6 +469,11 @@ def _net_parser(sub) -> None:
             choices=GEOMETRIES,
             default="g2",
             help="g2: clothoid transitions (default); g1: the thesis's lines and arcs",
+        )
+        a.add_argument(
+            "--turnarounds",
+            action="store_true",
+            help="let the random routes use the network's turnarounds (U-turn connections)",
         )
         if action == "inspect":
             a.add_argument("--json", action="store_true", help="print the summary as JSON")

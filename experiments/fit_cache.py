@@ -27,6 +27,7 @@ FITTER_SOURCES = (
     "networks/sumo.py",
     "networks/routes.py",
     "networks/best_lanes.py",
+    "networks/uturns.py",
     "fleet/path.py",
     "fleet/fleet.py",
     "fleet/vehicle.py",

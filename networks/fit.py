@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fleet.jit import kernel
-from fleet.path import Path, chain, wrap_angle
+from fleet.path import PackedPaths, Path, chain, wrap_angle
 from fleet.speed import DEFAULT_STEER_RATE_MARGIN
 
 DEFAULT_LANE_TOLERANCE = 0.05
@@ -543,6 +543,8 @@ def _merge_short_chords(pts, tol, span, min_radius, transitions):
             if need[j] <= length[j] * (1 + 1e-12):
                 break
             j = int(j)
+            if not must[j] and 0 < j < len(pts) - 2 and abs(turn[j - 1] + turn[j]) > _REVERSAL:
+                continue  # one corner for a U-turn would swallow the straight lanes around it
             candidate = _merge(pts, tol, j, turn, heading, span)
             if not must[j]:
                 limit = _SAFETY * min(tol[j], tol[j + 1])
@@ -819,19 +821,18 @@ def measure_fit(
     bends = fit.bends if fit.geometry == "g2" else None
     allow, turn = allowances(points, tol, min_radius, transitions, bends)
     station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
-    total = station[-1]
     q, qs, qa, q_tol = _polyline_samples(points, station, allow, tol, spacing)
-    scale = fit.path.length / max(total, 1e-9)
-    s_fit, e_fit = fit.path.project(q[:, 0], q[:, 1], s_last=qs * scale, window=(15.0, 15.0))
+    s_fit = aligned_stations(fit.path, q, qs)
     fx, fy = fit.path.position(s_fit)
     dev = np.hypot(q[:, 0] - fx, q[:, 1] - fy)
     in_junction = q_tol > lane_tol * (1 + 1e-9)
-    # Fit samples against the polyline.
+    # Fit samples against the polyline, each near the polyline station it aligns with.
     fs = np.linspace(0.0, fit.path.length, max(2, int(fit.path.length / spacing) + 1))
     fxs, fys = fit.path.position(fs)
-    back = polyline_distance(points, np.column_stack([fxs, fys]), station, fs / scale)
-    back_allow = np.interp(fs / scale, qs, qa)
-    back_junction = np.interp(fs / scale, qs, in_junction.astype(float)) > 0.5
+    fs_poly = np.interp(fs, np.maximum.accumulate(s_fit), qs)
+    back = polyline_distance(points, np.column_stack([fxs, fys]), station, fs_poly)
+    back_allow = np.interp(fs_poly, qs, qa)
+    back_junction = np.interp(fs_poly, qs, in_junction.astype(float)) > 0.5
     fit.max_lane_deviation = max(
         np.max(dev[~in_junction], initial=0.0), np.max(back[~back_junction], initial=0.0)
     )
@@ -850,11 +851,38 @@ def measure_fit(
                 fxs[worst_back],
                 fys[worst_back],
                 over_back[worst_back],
-                fs[worst_back] / scale,
+                fs_poly[worst_back],
             )
         cause = _cause(points, turn, station, s_at, tol, min_radius)
         fit.flags.append(Flag(cause, float(x), float(y), float(excess)))
     return fit
+
+
+#: :func:`aligned_stations` projects a polyline onto its fit in runs this long [m], each
+#: searched from where the run before it ended.
+ALIGN_RUN_M = 10.0
+
+
+def aligned_stations(path, q, qs, run: float = ALIGN_RUN_M) -> np.ndarray:
+    """Station on ``path`` of each polyline sample ``q`` (at polyline stations ``qs``,
+    increasing): the closest point within a window that follows the path as a driver
+    does (thesis Appendix B step 4, searched forward from the last closest point), run
+    by run. A global scale of stations drifts wherever the fit is longer or shorter than
+    its polyline (a loop driven wider than drawn, a cut chain of corners), and a
+    drifted window finds the wrong pass of a route that comes back past itself."""
+    packed = PackedPaths([path])  # packed once: Path.project packs on every call
+    x, y = np.ascontiguousarray(q[:, 0]), np.ascontiguousarray(q[:, 1])
+    s = np.empty(len(q))
+    edges = np.searchsorted(qs, np.arange(0.0, qs[-1] + run, run), side="left")
+    edges = np.unique(np.append(edges, len(q)))
+    reached = 0.0
+    for a, b in zip(edges[:-1], edges[1:]):
+        guess = reached + (qs[a:b] - qs[a])
+        first = path.segment_index(np.clip(guess - run, 0.0, path.length)).astype(np.int64)
+        last = path.segment_index(np.clip(guess + 1.5 * run, 0.0, path.length)).astype(np.int64)
+        s[a:b] = packed.project_span(x[a:b], y[a:b], first, last)[0]
+        reached = max(reached, float(s[b - 1]))
+    return s
 
 
 def _polyline_samples(points, station, allow, tol, spacing: float):

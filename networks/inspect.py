@@ -42,6 +42,7 @@ class Report:
     lanes: int
     min_radius: float
     geometry: str = "g2"
+    turnarounds: bool = False
     results: list[RouteResult] = field(default_factory=list)
     seconds: float = 0.0
 
@@ -66,6 +67,7 @@ class Report:
             "lanes": self.lanes,
             "min_radius_m": self.min_radius,
             "geometry": self.geometry,
+            "turnarounds": self.turnarounds,
             "routes_tried": len(self.results),
             "routes_fitted": len(fits),
             "routes_flagged": sum(f.flagged for f in fits),
@@ -214,14 +216,15 @@ def inspect_network(
     junction_tol: float = DEFAULT_JUNCTION_TOLERANCE,
     lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH,
     geometry: str = "g2",
+    turnarounds: bool = False,
 ) -> Report:
-    """Draw ``routes`` seeded random routes, build and fit each (``geometry`` ``"g2"`` or
-    ``"g1"``), and report."""
+    """Draw ``routes`` seeded random routes (using the network's turnarounds if
+    ``turnarounds``), build and fit each (``geometry`` ``"g2"`` or ``"g1"``), and report."""
     start = time.perf_counter()
     radius = min_radius_for(vehicle, min_radius)
     car = preset(vehicle or "passenger")
-    net = RoadNetwork(path)
-    report = Report(str(path), net.lane_count, radius, geometry)
+    net = RoadNetwork(path, allow_turnarounds=turnarounds)
+    report = Report(str(path), net.lane_count, radius, geometry, turnarounds)
     for edges in random_routes(net, routes, seed):
         result = RouteResult(edges)
         try:

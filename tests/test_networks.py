@@ -551,3 +551,48 @@ def test_highway_racetrack_lanes_are_exact():
             assert abs(wrap_angle(lane.heading_at(s) - seg.heading_at(s))) < 1e-12
     lap = route_path(road, route)
     assert abs(lap.length - sum(lane.length for lane in lanes)) / lap.length < 0.01
+
+
+@pytest.mark.parametrize(
+    "where, edges",
+    [
+        ("grid", ["A0A1", "A1A0"]),  # a turnaround between a two-lane road's two directions
+        ("ingolstadt", ["24634510#16", "201238726#0", "201238726#0.117", "201238726#1", "201238719#0",
+                        "137133006#0", "137133006#1", "-201238726#1", "-201238726#0"]),  # fmt: skip
+    ],
+)
+def test_a_u_turn_narrower_than_the_cars_circle_is_driven_round_not_cut_short(where, edges):
+    """A U-turn whose lanes end closer than the car's turning circle (issue 25, item 3):
+    the fit goes round it, past both lane ends, instead of turning back early. Checked
+    against the lanes as sumolib reads them: every point of the route's own lanes (not the
+    U-turn's internal lanes) lies within the junction tolerance, 2 m, of the fit; the fit
+    is at least as long as those lanes; its curvature stays within 1/R. The fit before the
+    keyhole turned back about 100 m early on Ingolstadt."""
+    import sumolib
+
+    from experiments.config import resco_home
+
+    path = BUNDLED["grid"] if where == "grid" else resco_home() / "ingolstadt21" / "ingolstadt21.net.xml"
+    net = RoadNetwork(path, allow_turnarounds=True)
+    route = build_route(net, edges, CAR)
+    sumo_net = sumolib.net.readNet(str(path), withInternal=True)
+    lanes = [sumo_net.getLane(st.lane) for st in route.stretches if not st.internal]
+    meets = [abs(float(wrap_angle(_heading(*b.getShape()[:2]) - _heading(*a.getShape()[-2:]))))
+             for a, b in zip(lanes[:-1], lanes[1:])]  # fmt: skip
+    assert max(meets) > math.radians(150)  # the route does turn back
+    s = np.linspace(0.0, route.path.length, int(route.path.length / 0.2) + 2)
+    tree = cKDTree(np.column_stack(route.path.position(s)))
+    points = np.vstack([_densify(np.asarray(lane.getShape())[:, :2], 0.5) for lane in lanes])
+    distance, _ = tree.query(points)
+    assert distance.max() <= 2.0, f"{distance.max():.2f} m from the fit at {points[distance.argmax()]}"
+    assert route.path.length >= sum(lane.getLength() for lane in lanes)
+    assert route.fit.max_curvature <= 1.0 / R_CAR * (1 + 1e-9)
+
+
+def _densify(points, spacing: float):
+    """Points along a polyline at most ``spacing`` [m] apart, its vertices included."""
+    out = [points[:1]]
+    for a, b in zip(points[:-1], points[1:]):
+        k = max(1, int(math.ceil(math.hypot(*(b - a)) / spacing)))
+        out.append(a + (b - a) * (np.arange(1, k + 1) / k)[:, None])
+    return np.vstack(out)
