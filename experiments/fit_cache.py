@@ -27,7 +27,7 @@ FITTER_SOURCES = (
     "networks/sumo.py",
     "networks/routes.py",
     "networks/best_lanes.py",
-    "networks/uturns.py",
+    "networks/drivable.py",
     "fleet/path.py",
     "fleet/fleet.py",
     "fleet/vehicle.py",

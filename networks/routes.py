@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fleet.vehicle import VehiclePreset, preset
+from networks.drivable import drivable_passages
 from networks.fit import (
     DEFAULT_JUNCTION_TOLERANCE,
     DEFAULT_LANE_TOLERANCE,
@@ -18,7 +19,6 @@ from networks.fit import (
     fit_polyline,
 )
 from networks.sumo import DEFAULT_LANE_CHANGE_LENGTH, NetworkError, RoadNetwork, RoutePolyline
-from networks.uturns import drivable_uturns
 
 
 def reachable_core(net: RoadNetwork) -> list[str]:
@@ -128,7 +128,7 @@ def build_route(
         raise ValueError(f"geometry {geometry!r} is unknown; choose one of {list(GEOMETRIES)}")
     transitions = Transitions.for_vehicle(car) if geometry == "g2" else None
     radius = car.min_radius if min_radius is None else min_radius
-    poly = drivable_uturns(net.route_polyline(edges, lane_change_length), radius)
+    poly = drivable_passages(net.route_polyline(edges, lane_change_length), radius)
     fit = fit_polyline(poly.points, poly.junction, radius, lane_tol, junction_tol, transitions=transitions)
     seg = np.hypot(*np.diff(poly.points, axis=0).T)
     station = np.concatenate([[0.0], np.cumsum(seg)])
@@ -186,7 +186,7 @@ def lane_check(route: FittedRoute, slack: float = LANE_CHECK_SLACK) -> str | Non
         stations, positions = st.lane_map
         on_path = float(stations[-1] - stations[0])
         on_lane = float(positions[-1] - positions[0])
-        # A U-turn redrawn wider than SUMO draws it (networks.uturns) is longer than its lane.
+        # A U-turn redrawn wider than SUMO draws it (networks.drivable) is longer than its lane.
         drawn = float(np.hypot(*np.diff(points[drawn_st.start : drawn_st.stop], axis=0).T).sum())
         if min(abs(on_path - on_lane), abs(on_path - drawn)) > max(5.0, 0.5 * on_lane):
             return (f"stretch on lane {st.lane} is {on_path:.1f} m of path for {on_lane:.1f} m of lane; "

@@ -589,6 +589,46 @@ def test_a_u_turn_narrower_than_the_cars_circle_is_driven_round_not_cut_short(wh
     assert route.fit.max_curvature <= 1.0 / R_CAR * (1 + 1e-9)
 
 
+def test_a_lane_shift_drawn_as_a_sideways_step_is_driven_as_an_s_curve():
+    """Ingolstadt's node gneJ26 joins a lane to the one beside its continuation by an
+    internal lane that steps 3.2 m sideways in 3.2 m (issue 25: 8 % of the city's random
+    routes left their allowance there by 2.3 m). The fit spreads the step over the lanes
+    either side, as a driver does. Checked against the lanes as sumolib reads them: every
+    point of the route's lanes within 25 m of the step lies within the junction tolerance,
+    2 m, of the fit, and within half the step (the S-curve's midpoint, where SUMO's vehicle
+    jumps) plus the lane tolerance; the fit keeps to its allowance; the route passes the lane check that lets
+    an agent drive it in traffic; its curvature stays within 1/R."""
+    import sumolib
+
+    from experiments.config import resco_home
+    from networks.inspect import beyond
+    from networks.routes import lane_check
+
+    path = resco_home() / "ingolstadt21" / "ingolstadt21.net.xml"
+    edges = ["-26677216#0", "-26677214#4", "-26677214#3", "-26677214#2", "-26677213#5", "136436468#1",
+             "-201201945#1", "-201201945#0", "-201201945#0.78", "201201953#0", "201201953#2",
+             "201201953#4", "201201953#10", "201201953#12", "176550246", "-201238726#1"]  # fmt: skip
+    route = build_route(RoadNetwork(path), edges, CAR)
+    sumo_net = sumolib.net.readNet(str(path), withInternal=True)
+    assert ":gneJ26_0_0" in [st.lane for st in route.stretches]  # the sideways step
+    step = sumo_net.getLane(":gneJ26_0_0").getShape()
+    sideways = math.hypot(step[-1][0] - step[0][0], step[-1][1] - step[0][1])
+    assert sideways > 3.0
+    lanes = [sumo_net.getLane(st.lane) for st in route.stretches if not st.internal]
+    s = np.linspace(0.0, route.path.length, int(route.path.length / 0.2) + 2)
+    tree = cKDTree(np.column_stack(route.path.position(s)))
+    points = np.vstack([_densify(np.asarray(lane.getShape())[:, :2], 0.5) for lane in lanes])
+    middle = 0.5 * (np.asarray(step[0]) + np.asarray(step[-1]))[:2]
+    points = points[np.hypot(*(points - middle).T) <= 25.0]  # the shift's lanes, not the corners beyond
+    distance, _ = tree.query(points)
+    worst = f"{distance.max():.2f} m from the fit at {points[distance.argmax()]}"
+    assert distance.max() <= min(JUNCTION_TOL, 0.5 * sideways + LANE_TOL), worst
+    assert distance.max() >= 0.5 * sideways - 0.2  # it does shift across, not stay in one lane
+    assert beyond(route.fit) is None
+    assert lane_check(route) is None
+    assert route.fit.max_curvature <= 1.0 / R_CAR * (1 + 1e-9)
+
+
 def _densify(points, spacing: float):
     """Points along a polyline at most ``spacing`` [m] apart, its vertices included."""
     out = [points[:1]]

@@ -1,0 +1,266 @@
+"""Junction passages a car can drive, where SUMO draws ones it cannot.
+
+SUMO joins two lanes by an internal lane drawn between their ends, however close or
+offset they are. Two shapes no car can follow are redrawn before the fit, and the fit
+is measured against the redraw (it is what the car is asked to drive):
+
+* **U-turns** (:func:`drivable_uturns`). A turnaround connection, or a left turn into the
+  other carriageway of a divided road, joins lane ends often only a few metres apart:
+  closer than the car's turning circle (``2*min_radius``, 7.7 m for the passenger car). No
+  curve of radius ``min_radius`` joins them, and a fit of the lane as drawn merged the
+  U-turn's corners into one that turned the route back a hundred metres early
+  (Ingolstadt: 56 of 1,000 routes). A driver swings wide: the passage becomes a keyhole
+  (:func:`keyhole`), a circle through the lane's end and the other lane's start, ahead of
+  them, drawn as a polygon whose corners the fitter rounds as any other.
+* **Lane shifts** (:func:`drivable_shifts`). Where a road widens or its lanes are offset,
+  SUMO may join a lane to one beside its continuation by an internal lane that steps
+  sideways: Ingolstadt's node ``gneJ26`` steps 3.2 m in 3.2 m (a right angle, twice), on 8 %
+  of its random routes. A driver drifts across over tens of metres: the step becomes an
+  S-curve (:func:`shift_curve`) spread over the lanes either side, as SUMO's own lane
+  changes are drawn (:func:`networks.sumo.lane_change`), never further than half the step
+  from either lane.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from fleet.path import wrap_angle
+from networks.sumo import COMFORT_LANE_CHANGE_LENGTH, RoutePolyline
+
+#: A passage whose way out heads more than this [rad] from its way in is a U-turn.
+UTURN_RAD = math.radians(150.0)
+#: The keyhole's radius, as a share of the car's least radius: room for the fitter's
+#: curves, which cut each polygon corner with a radius of at least ``min_radius``.
+KEYHOLE_RADIUS_SHARE = 1.3
+#: The polygon's corners, at most this many radians of the circle apart.
+KEYHOLE_STEP_RAD = math.radians(45.0)
+#: Each chord is this much longer than the two arcs at its ends need.
+KEYHOLE_ROOM = 1.2
+#: A passage that turns less than this [rad] and steps more than :data:`SHIFT_MIN_M`
+#: sideways is a lane shift.
+SHIFT_TURN_RAD = math.radians(20.0)
+SHIFT_MIN_M = 1.0
+#: A shift is spread over this many metres per metre sideways, as a lane change is over a
+#: 3.2 m lane (:data:`networks.sumo.COMFORT_LANE_CHANGE_LENGTH`) ...
+SHIFT_LENGTH_PER_M = COMFORT_LANE_CHANGE_LENGTH / 3.2
+#: ... each half over at most this share of the shorter lane either side, so that the
+#: shifts at both ends of a lane never meet.
+SHIFT_LANE_SHARE = 0.4
+#: ... and not redrawn where the lanes leave less than this [m] either side.
+SHIFT_MIN_HALF_M = 5.0
+
+
+def passages(poly: RoutePolyline) -> list[tuple[int, int, list[int]]]:
+    """Runs of internal lanes along the route: ``(first point, last point, stretch indices)``."""
+    out, k, stretches = [], 0, poly.stretches
+    while k < len(stretches):
+        if stretches[k].internal:
+            first = k
+            while k + 1 < len(stretches) and stretches[k + 1].internal:
+                k += 1
+            out.append(
+                (
+                    stretches[first].start,
+                    min(stretches[k].stop, len(poly.points)) - 1,
+                    list(range(first, k + 1)),
+                )
+            )
+        k += 1
+    return out
+
+
+def keyhole(a, heading_in, b, min_radius: float) -> np.ndarray | None:
+    """The keyhole polygon from lane end ``a`` (entered at ``heading_in``) to lane start
+    ``b``, its ends included, or ``None`` where ``b`` is a circle's width away or more
+    (the passage as drawn leaves room for the turn).
+
+    The keyhole is a circle through ``a`` and ``b`` with its centre ahead of them: the
+    car turns away from ``b`` at ``a`` onto the circle, goes round its far side and turns
+    into ``b``'s lane. Its corners (every :data:`KEYHOLE_STEP_RAD` or less) and its radius
+    (:data:`KEYHOLE_RADIUS_SHARE` times ``min_radius`` or more) leave each chord room for
+    the arcs of radius ``min_radius`` at both its ends, :data:`KEYHOLE_ROOM` over, so
+    that the fit rounds each corner rather than merging them into one that turns back."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    u = np.array([math.cos(heading_in), math.sin(heading_in)])
+    n = np.array([-u[1], u[0]])
+    if float((b - a) @ n) < 0.0:
+        n = -n  # the frame's second axis points to the side the route turns to
+    half = 0.5 * math.hypot(*(b - a))
+    if half >= min_radius * KEYHOLE_RADIUS_SHARE:
+        return None
+    across = (b - a) / max(2.0 * half, 1e-9)
+    ahead = np.array([across[1], -across[0]])
+    if float(ahead @ u) < 0.0:
+        ahead = -ahead
+    radius = KEYHOLE_RADIUS_SHARE * min_radius
+    for _ in range(40):
+        depth = math.sqrt(radius**2 - half**2)
+        centre = 0.5 * (a + b) + depth * ahead
+        start = math.atan2(float((a - centre) @ n), float((a - centre) @ u))
+        stop = math.atan2(float((b - centre) @ n), float((b - centre) @ u))
+        sweep = (stop - start) % (2.0 * math.pi)
+        steps = max(2, math.ceil(sweep / KEYHOLE_STEP_RAD))
+        step = sweep / steps
+        # The turn at a: from the lane's heading onto the first chord.
+        first = start + 0.5 * math.pi + 0.5 * step
+        turn_a = abs(math.atan2(math.sin(first), math.cos(first)))
+        chord = 2.0 * radius * math.sin(0.5 * step)
+        if min_radius * (math.tan(0.5 * turn_a) + math.tan(0.5 * step)) * KEYHOLE_ROOM <= chord:
+            break
+        radius *= 1.05
+    angles = start + step * np.arange(1, steps)
+    ring = centre + radius * (np.cos(angles)[:, None] * u + np.sin(angles)[:, None] * n)
+    return np.vstack([a, ring, b])
+
+
+def drivable_passages(poly: RoutePolyline, min_radius: float) -> RoutePolyline:
+    """``poly`` with its U-turns and lane shifts redrawn as a car drives them."""
+    return drivable_shifts(drivable_uturns(poly, min_radius))
+
+
+def drivable_uturns(poly: RoutePolyline, min_radius: float) -> RoutePolyline:
+    """``poly`` with each U-turn passage narrower than the car's circle redrawn as a
+    keyhole (:func:`keyhole`); the passage's internal lanes share its points in
+    proportion to their lengths as drawn. Unchanged where there is none."""
+    for first, last, owners in reversed(passages(poly)):
+        pts = poly.points
+        if first < 1 or last > len(pts) - 2:
+            continue
+        h_in, h_out = _heading(pts[first - 1], pts[first]), _heading(pts[last], pts[last + 1])
+        if abs(float(wrap_angle(h_out - h_in))) <= UTURN_RAD:
+            continue
+        ring = keyhole(pts[first], h_in, pts[last], min_radius)
+        if ring is None:
+            continue
+        bounds = _shares(poly, owners, first, len(ring))
+        poly = _splice(poly, first, last, ring, np.ones(len(ring), bool), bounds)
+    return poly
+
+
+def shift_curve(before, after, ahead: float, half: float, inside: float, step: float = 1.0):
+    """The S-curve that spreads a lane shift: from the lane ``before`` (its points, ending
+    where the shift's passage starts) onto the lane ``after`` (its points, from where the
+    passage ends), ``ahead`` metres further on along ``before``'s last heading.
+
+    Over ``half`` metres either side of the passage (and the passage between) the car
+    blends from ``before`` (its end produced straight on) to ``after`` (its start produced
+    straight back) with the weight ``(1 - cos(pi*u))/2``, as a lane change does.
+    Returns the points, every ``step`` metres or less, and the indices of the first and
+    last of the middle ``inside`` metres (the internal lane's share)."""
+    before, after = np.asarray(before, float), np.asarray(after, float)
+    u_in = _unit(before[-1] - before[-2])
+    u_out = _unit(after[1] - after[0])
+    span = ahead + 2.0 * half
+    middle = 0.5 * ahead + 0.5 * min(inside, span - 2.0 * step) * np.array([-1.0, 1.0])
+    tau = np.unique(np.concatenate([
+        np.linspace(-half, middle[0], max(2, math.ceil((middle[0] + half) / step) + 1)),
+        np.linspace(middle[0], middle[1], max(2, math.ceil((middle[1] - middle[0]) / step) + 1)),
+        np.linspace(middle[1], ahead + half, max(2, math.ceil((ahead + half - middle[1]) / step) + 1)),
+    ]))  # fmt: skip
+    left = np.where(
+        (tau <= 0.0)[:, None], _along(before[::-1], -tau), before[-1] + np.maximum(tau, 0.0)[:, None] * u_in
+    )
+    right = np.where(
+        (tau >= ahead)[:, None],
+        _along(after, tau - ahead),
+        after[0] - np.maximum(ahead - tau, 0.0)[:, None] * u_out,
+    )
+    weight = 0.5 * (1.0 - np.cos(np.pi * (tau + half) / span))
+    curve = (1.0 - weight)[:, None] * left + weight[:, None] * right
+    return curve, int(np.searchsorted(tau, middle[0] - 1e-9)), int(np.searchsorted(tau, middle[1] - 1e-9))
+
+
+def drivable_shifts(poly: RoutePolyline) -> RoutePolyline:
+    """``poly`` with each lane shift (:data:`SHIFT_TURN_RAD`, :data:`SHIFT_MIN_M`) drawn
+    shorter than :data:`SHIFT_LENGTH_PER_M` per metre sideways redrawn as an S-curve
+    (:func:`shift_curve`) over the lanes either side; the passage's internal lanes keep its
+    middle, as long as they are drawn. Unchanged where there is none."""
+    for first, last, owners in reversed(passages(poly)):
+        pts, st = poly.points, poly.stretches
+        k_in, k_out = owners[0] - 1, owners[-1] + 1
+        if k_in < 0 or k_out >= len(st) or st[k_in].internal or st[k_out].internal:
+            continue
+        u_in = _unit(pts[first] - pts[first - 1])
+        turn = abs(
+            float(wrap_angle(_heading(pts[last], pts[last + 1]) - _heading(pts[first - 1], pts[first])))
+        )
+        step = pts[last] - pts[first]
+        sideways = abs(float(u_in[0] * step[1] - u_in[1] * step[0]))
+        ahead = max(float(step @ u_in), 0.0)
+        if turn >= SHIFT_TURN_RAD or sideways <= SHIFT_MIN_M:
+            continue
+        before, after = pts[st[k_in].start : first + 1], pts[last : st[k_out].stop]
+        half = min(
+            0.5 * SHIFT_LENGTH_PER_M * sideways, SHIFT_LANE_SHARE * min(_length(before), _length(after))
+        )
+        if half < SHIFT_MIN_HALF_M or ahead >= 2.0 * half:
+            continue
+        inside = _length(pts[first : last + 1])
+        curve, mid_a, mid_b = shift_curve(before, after, ahead, half, inside)
+        station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+        i0 = int(np.searchsorted(station, station[first] - half, side="right"))
+        j0 = int(np.searchsorted(station, station[last] + half, side="left")) - 1
+        junction = np.zeros(len(curve), bool)
+        junction[mid_a + 1 : mid_b + 1] = True  # as route_polyline flags an internal lane's points
+        bounds = {k_in: (st[k_in].start, i0 + mid_a + 1)}
+        bounds.update(_shares(poly, owners, i0 + mid_a, mid_b - mid_a + 1))
+        bounds[k_out] = (i0 + mid_b, None)
+        poly = _splice(poly, i0, j0, curve, junction, bounds)
+    return poly
+
+
+def _shares(poly: RoutePolyline, owners, base: int, count: int) -> dict[int, tuple[int, int]]:
+    """Points ``base .. base+count-1`` shared out among the internal lanes ``owners`` in
+    proportion to their lengths as drawn: ``{stretch: (start, stop)}``."""
+    drawn = np.array([_length(poly.points[poly.stretches[k].start : poly.stretches[k].stop]) for k in owners])
+    share = np.cumsum(drawn) / max(drawn.sum(), 1e-9)
+    cuts = np.concatenate([[0], np.round(share * (count - 1)).astype(int)])
+    bounds = {
+        k: (base + int(lo), base + int(max(hi, lo + 1)) + 1) for k, lo, hi in zip(owners, cuts[:-1], cuts[1:])
+    }
+    bounds[owners[-1]] = (bounds[owners[-1]][0], base + count)
+    return bounds
+
+
+def _splice(poly: RoutePolyline, i0: int, j0: int, new_points, new_junction, bounds) -> RoutePolyline:
+    """``poly`` with its points ``i0 .. j0`` (inclusive) replaced by ``new_points``.
+
+    ``bounds`` gives the new ``(start, stop)`` of each stretch the redraw touches (``None``:
+    the old one, moved with the points after the redraw); stretches before it keep their
+    points and those after move with them."""
+    added = len(new_points) - (j0 + 1 - i0)
+    stretches = []
+    for k, s in enumerate(poly.stretches):
+        if k in bounds:
+            lo, hi = bounds[k]
+            s = replace(s, start=lo, stop=s.stop + added if hi is None else hi)
+        elif s.start >= j0:
+            s = replace(s, start=s.start + added, stop=s.stop + added)
+        stretches.append(s)
+    points = np.vstack([poly.points[:i0], new_points, poly.points[j0 + 1 :]])
+    junction = np.concatenate([poly.junction[:i0], new_junction, poly.junction[j0 + 1 :]])
+    return replace(poly, points=points, junction=junction.astype(bool), stretches=stretches)
+
+
+def _heading(a, b) -> float:
+    return math.atan2(b[1] - a[1], b[0] - a[0])
+
+
+def _unit(v) -> np.ndarray:
+    return np.asarray(v, float) / max(math.hypot(v[0], v[1]), 1e-12)
+
+
+def _along(shape, distance) -> np.ndarray:
+    """Points ``distance`` [m] along the polyline ``shape`` from its first point (clamped)."""
+    shape = np.asarray(shape, float)
+    station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
+    d = np.clip(distance, 0.0, station[-1])
+    return np.column_stack([np.interp(d, station, shape[:, 0]), np.interp(d, station, shape[:, 1])])
+
+
+def _length(shape) -> float:
+    return float(np.hypot(*np.diff(shape, axis=0).T).sum()) if len(shape) > 1 else 0.0
