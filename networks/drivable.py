@@ -33,6 +33,9 @@ from networks.sumo import COMFORT_LANE_CHANGE_LENGTH, RoutePolyline
 
 #: A passage whose way out heads more than this [rad] from its way in is a U-turn.
 UTURN_RAD = math.radians(150.0)
+#: Chords shorter than this [m] are drawing noise, not turns (DRT draws one 0.1 m chord
+#: back on itself in a straight passage).
+NOISE_CHORD_M = 0.25
 #: The keyhole's radius, as a share of the car's least radius: room for the fitter's
 #: curves, which cut each polygon corner with a radius of at least ``min_radius``.
 KEYHOLE_RADIUS_SHARE = 1.3
@@ -41,7 +44,7 @@ KEYHOLE_STEP_RAD = math.radians(45.0)
 #: Each chord is this much longer than the two arcs at its ends need.
 KEYHOLE_ROOM = 1.2
 #: A passage that turns less than this [rad] and steps more than :data:`SHIFT_MIN_M`
-#: sideways is a lane shift.
+#: sideways (:func:`shift_offset`) is a lane shift.
 SHIFT_TURN_RAD = math.radians(20.0)
 SHIFT_MIN_M = 1.0
 #: A shift is spread over this many metres per metre sideways, as a lane change is over a
@@ -124,16 +127,16 @@ def drivable_passages(poly: RoutePolyline, min_radius: float) -> RoutePolyline:
 
 def drivable_uturns(poly: RoutePolyline, min_radius: float) -> RoutePolyline:
     """``poly`` with each U-turn passage narrower than the car's circle redrawn as a
-    keyhole (:func:`keyhole`); the passage's internal lanes share its points in
+    keyhole (:func:`keyhole`), a U-turn being a passage that turns more than
+    :data:`UTURN_RAD` (:func:`_turned`); the passage's internal lanes share its points in
     proportion to their lengths as drawn. Unchanged where there is none."""
     for first, last, owners in reversed(passages(poly)):
         pts = poly.points
         if first < 1 or last > len(pts) - 2:
             continue
-        h_in, h_out = _heading(pts[first - 1], pts[first]), _heading(pts[last], pts[last + 1])
-        if abs(float(wrap_angle(h_out - h_in))) <= UTURN_RAD:
+        if _turned(pts[first - 1 : last + 2]) <= UTURN_RAD:
             continue
-        ring = keyhole(pts[first], h_in, pts[last], min_radius)
+        ring = keyhole(pts[first], _heading(pts[first - 1], pts[first]), pts[last], min_radius)
         if ring is None:
             continue
         bounds = _shares(poly, owners, first, len(ring))
@@ -184,12 +187,10 @@ def drivable_shifts(poly: RoutePolyline) -> RoutePolyline:
         k_in, k_out = owners[0] - 1, owners[-1] + 1
         if k_in < 0 or k_out >= len(st) or st[k_in].internal or st[k_out].internal:
             continue
-        u_in = _unit(pts[first] - pts[first - 1])
-        turn = abs(
-            float(wrap_angle(_heading(pts[last], pts[last + 1]) - _heading(pts[first - 1], pts[first])))
-        )
+        u_in, u_out = _unit(pts[first] - pts[first - 1]), _unit(pts[last + 1] - pts[last])
+        turn = abs(float(wrap_angle(math.atan2(u_out[1], u_out[0]) - math.atan2(u_in[1], u_in[0]))))
         step = pts[last] - pts[first]
-        sideways = abs(float(u_in[0] * step[1] - u_in[1] * step[0]))
+        sideways = shift_offset(u_in, u_out, step)
         ahead = max(float(step @ u_in), 0.0)
         if turn >= SHIFT_TURN_RAD or sideways <= SHIFT_MIN_M:
             continue
@@ -244,6 +245,35 @@ def _splice(poly: RoutePolyline, i0: int, j0: int, new_points, new_junction, bou
     points = np.vstack([poly.points[:i0], new_points, poly.points[j0 + 1 :]])
     junction = np.concatenate([poly.junction[:i0], new_junction, poly.junction[j0 + 1 :]])
     return replace(poly, points=points, junction=junction.astype(bool), stretches=stretches)
+
+
+def shift_offset(u_in, u_out, step) -> float:
+    """How far [m] a passage ``step`` (its end less its start) puts the lane out beside
+    the lane in, both ways: from the line of the way in produced forward, and from the line
+    of the way out produced back. A lane shift is off both lines to the same side; a curve
+    is off them to opposite sides (a gentle bend drawn long is not a shift). ``u_in`` and
+    ``u_out`` are the unit headings of the lanes either side."""
+    ahead_of_in = float(u_in[0] * step[1] - u_in[1] * step[0])
+    behind_out = float(u_out[0] * step[1] - u_out[1] * step[0])
+    if ahead_of_in * behind_out <= 0.0:
+        return 0.0
+    return min(abs(ahead_of_in), abs(behind_out))
+
+
+def _turned(shape) -> float:
+    """How far [rad] the polyline ``shape`` turns from its first chord to its last: the
+    larger of the headings' difference and the sum of its vertices' turns, so that a
+    passage SUMO draws zigzagging back on itself (Ingolstadt's node ``1423242665``: 172
+    degrees, three small turns, 173 degrees, between lane ends 1.9 m apart) is a U-turn,
+    although its ends' headings differ by 73 degrees. Chords under :data:`NOISE_CHORD_M`
+    are left out but for the ways in and out."""
+    chords = np.diff(np.asarray(shape, float), axis=0)
+    kept = np.hypot(chords[:, 0], chords[:, 1]) >= NOISE_CHORD_M
+    kept[[0, -1]] = True  # the ways in and out
+    chords = chords[kept]
+    heading = np.arctan2(chords[:, 1], chords[:, 0])
+    ends = abs(float(wrap_angle(heading[-1] - heading[0])))
+    return max(ends, abs(float(np.sum(wrap_angle(np.diff(heading))))))
 
 
 def _heading(a, b) -> float:

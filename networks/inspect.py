@@ -12,6 +12,7 @@ import numpy as np
 
 from fleet.path import wrap_angle
 from fleet.vehicle import preset
+from networks import drivable
 from networks.fit import (
     DEFAULT_JUNCTION_TOLERANCE,
     DEFAULT_LANE_TOLERANCE,
@@ -95,7 +96,6 @@ class Report:
 BEYOND_M = 0.25
 #: Junction shapes, for :func:`junction_shape`.
 KINK_RAD = math.radians(35.0)  # a vertex of an internal lane turning more than this
-SHIFT_TURN_RAD, SHIFT_M = math.radians(20.0), 1.0  # a lane shift: little turn, much sideways
 HAIRPIN_RAD = math.radians(120.0)
 JUNCTION_SHAPES = (
     "turnaround or hairpin junction",
@@ -120,19 +120,13 @@ def junction_shape(poly: RoutePolyline, flag, min_radius: float) -> str:
     internal lanes) nearest it, within a circle's length of ``min_radius``; one of
     :data:`JUNCTION_SHAPES`, tested in that order: a turn of more than 120 degrees; a
     passage less than a circle's diameter from the next one; an internal lane with a vertex
-    turning more than 35 degrees; a lane shift (under 20 degrees of turn, over 1 m
-    sideways); a turn whose internal lanes are shorter than the car's circle needs."""
-    pts, st = poly.points, poly.stretches
+    turning more than 35 degrees; a lane shift (under 20 degrees of turn, over 1 m beside
+    both lanes, :func:`networks.drivable.shift_offset`); a turn whose internal lanes are
+    shorter than the car's circle needs."""
+    pts = poly.points
     station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
     at = station[int(np.argmin(np.hypot(pts[:, 0] - flag.x, pts[:, 1] - flag.y)))]
-    passages, k = [], 0
-    while k < len(st):
-        if st[k].internal:
-            first = k
-            while k + 1 < len(st) and st[k + 1].internal:
-                k += 1
-            passages.append((st[first].start, min(st[k].stop, len(pts)) - 1))
-        k += 1
+    passages = [(first, last) for first, last, _ in drivable.passages(poly)]
     if not passages:
         return "bends on a lane, no junction near"
     gaps = [max(station[a] - at, at - station[b], 0.0) for a, b in passages]
@@ -149,8 +143,8 @@ def junction_shape(poly: RoutePolyline, flag, min_radius: float) -> str:
     inside = pts[max(a - 1, 0) : b + 2]
     heads = np.arctan2(*np.diff(inside, axis=0).T[::-1])
     kink = float(np.max(np.abs(wrap_angle(np.diff(heads))), initial=0.0))
-    d = pts[b] - pts[a]
-    sideways = abs(-math.sin(h_in) * d[0] + math.cos(h_in) * d[1])
+    headings = np.array([[math.cos(h_in), math.sin(h_in)], [math.cos(h_out), math.sin(h_out)]])
+    sideways = drivable.shift_offset(*headings, pts[b] - pts[a])
     length = station[b] - station[a]
     if turn > HAIRPIN_RAD:
         return "turnaround or hairpin junction"
@@ -158,7 +152,7 @@ def junction_shape(poly: RoutePolyline, flag, min_radius: float) -> str:
         return "short lane between close junctions"
     if kink > KINK_RAD:
         return "kinked internal lane"
-    if turn < SHIFT_TURN_RAD and sideways > SHIFT_M:
+    if turn < drivable.SHIFT_TURN_RAD and sideways > drivable.SHIFT_MIN_M:
         return "lane shift"
     if turn > 1e-3 and length / turn < min_radius:
         return "turn sharper than the car's circle"

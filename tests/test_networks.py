@@ -578,7 +578,7 @@ def test_a_u_turn_narrower_than_the_cars_circle_is_driven_round_not_cut_short(wh
     sumo_net = sumolib.net.readNet(str(path), withInternal=True)
     lanes = [sumo_net.getLane(st.lane) for st in route.stretches if not st.internal]
     meets = [abs(float(wrap_angle(_heading(*b.getShape()[:2]) - _heading(*a.getShape()[-2:]))))
-             for a, b in zip(lanes[:-1], lanes[1:])]  # fmt: skip
+             for i, a in enumerate(lanes) for b in lanes[i + 1 :]]  # fmt: skip
     assert max(meets) > math.radians(150)  # the route does turn back
     s = np.linspace(0.0, route.path.length, int(route.path.length / 0.2) + 2)
     tree = cKDTree(np.column_stack(route.path.position(s)))
@@ -587,6 +587,38 @@ def test_a_u_turn_narrower_than_the_cars_circle_is_driven_round_not_cut_short(wh
     assert distance.max() <= 2.0, f"{distance.max():.2f} m from the fit at {points[distance.argmax()]}"
     assert route.path.length >= sum(lane.getLength() for lane in lanes)
     assert route.fit.max_curvature <= 1.0 / R_CAR * (1 + 1e-9)
+
+
+def test_a_turnaround_drawn_zigzagging_back_is_driven_round_not_dropped():
+    """Ingolstadt's dead end at node 1423242665 turns round through an internal lane that
+    SUMO draws zigzagging back on itself (172, then 173 degrees) between lane ends 1.9 m
+    apart; its ends' headings differ by only 73 degrees. It was not taken for a U-turn, and
+    the fitter's clean-up dropped the reversal point by point down the whole way back: a
+    3.2 m fit for 212 m of lanes (22 of 1,000 random routes). Now: the fit is at least as
+    long as the route's own lanes; every point of them farther than 3 R from the node lies
+    within the junction tolerance, 2 m, of the fit, and those nearer within R (there the
+    lanes themselves turn 143 degrees in 10 m, round faster than the car can); the
+    independent check of the allowances holds."""
+    import sumolib
+
+    from experiments.config import resco_home
+
+    path = resco_home() / "ingolstadt21" / "ingolstadt21.net.xml"
+    edges = ["24634517#4", "24634518#0", "-24634518#2", "-24634518#1", "-24634518#0", "-24634517#5"]
+    route = build_route(RoadNetwork(path), edges, CAR)
+    sumo_net = sumolib.net.readNet(str(path), withInternal=True)
+    lanes = [sumo_net.getLane(st.lane) for st in route.stretches if not st.internal]
+    assert route.path.length >= sum(lane.getLength() for lane in lanes)
+    s = np.linspace(0.0, route.path.length, int(route.path.length / 0.2) + 2)
+    distance, _ = cKDTree(np.column_stack(route.path.position(s))).query(
+        points := np.vstack([_densify(np.asarray(lane.getShape())[:, :2], 0.5) for lane in lanes])
+    )
+    near = np.hypot(*(points - np.asarray(sumo_net.getNode("1423242665").getCoord()[:2])).T) <= 3 * R_CAR
+    assert distance[~near].max() <= 2.0
+    assert distance[near].max() <= R_CAR
+    deviates = any(f.cause != "short-ramp" for f in route.fit.flags)
+    assert not deviates
+    check_route(route.polyline.points, route.polyline.junction, route.fit, R_CAR, deviates)
 
 
 def test_a_lane_shift_drawn_as_a_sideways_step_is_driven_as_an_s_curve():
