@@ -594,8 +594,8 @@ def test_a_turnaround_drawn_zigzagging_back_is_driven_round_not_dropped():
     SUMO draws zigzagging back on itself (172, then 173 degrees) between lane ends 1.9 m
     apart; its ends' headings differ by only 73 degrees. It was not taken for a U-turn, and
     the fitter's clean-up dropped the reversal point by point down the whole way back: a
-    3.2 m fit for 212 m of lanes (22 of 1,000 random routes). Now: the fit is at least as
-    long as the route's own lanes; every point of them farther than 3 R from the node lies
+    3.2 m fit for 212 m of lanes (25 of 1,000 random routes pass there). Now: the fit is
+    at least as long as the route's own lanes; every point of them farther than 3 R from the node lies
     within the junction tolerance, 2 m, of the fit, and those nearer within R (there the
     lanes themselves turn 143 degrees in 10 m, round faster than the car can); the
     independent check of the allowances holds."""
