@@ -222,6 +222,7 @@ def test_routes_beyond_their_allowance_are_counted_once_each_under_the_junction_
         r for r in report.fitted if any(f.cause != "short-ramp" and f.excess_m > 0.25 for f in r.fit.flags)
     ]
     assert summary["routes_beyond_0_25m"] == len(beyond) == sum(summary["beyond_by_junction_shape"].values())
+    assert len(beyond) <= 0.10 * 300  # issue 25: at most 10 % of a city's routes (it found 70); now 18
     net = sumolib.net.readNet(str(path), withInternal=True)
     seen = set()
     for r in beyond:
