@@ -262,15 +262,8 @@ def _fit_one(net, key, geometry: str, junction_tol) -> tuple[str, object]:
         fitted = build_route(net, list(edges), preset(name), geometry, **options)
     except NetworkError as exc:
         return "failed", str(exc).split(": ", 1)[-1]
-    if junction_tol is not None and (why := lane_check(fitted)) is not None:
-        # In traffic a fit off its lanes is SUMO's to drive; a turnaround tighter than the
-        # vehicle's circle is the commonest cause in a city.
-        turn = net.turnaround_in(list(edges))
-        if turn is not None:
-            radius = preset(name).min_radius
-            why = f"a turnaround after edge {turn!r} the {name} cannot make within its lanes " \
-                  f"(turning radius {radius:.1f} m); {why}"  # fmt: skip
-        return "failed", why
+    if junction_tol is not None and (why := lane_check(fitted, car=preset(name), net=net)) is not None:
+        return "failed", why  # in traffic a fit off its lanes is SUMO's to drive
     return "fitted", RouteGeometry.from_route(fitted)
 
 

@@ -129,7 +129,8 @@ def drivable_uturns(poly: RoutePolyline, min_radius: float) -> RoutePolyline:
     """``poly`` with each U-turn passage narrower than the car's circle redrawn as a
     keyhole (:func:`keyhole`), a U-turn being a passage that turns more than
     :data:`UTURN_RAD` (:func:`_turned`); the passage's internal lanes share its points in
-    proportion to their lengths as drawn. Unchanged where there is none."""
+    proportion to their lengths as drawn, and the first of them is listed in
+    ``keyholes``. Unchanged where there is none."""
     for first, last, owners in reversed(passages(poly)):
         pts = poly.points
         if first < 1 or last > len(pts) - 2:
@@ -141,6 +142,7 @@ def drivable_uturns(poly: RoutePolyline, min_radius: float) -> RoutePolyline:
             continue
         bounds = _shares(poly, owners, first, len(ring))
         poly = _splice(poly, first, last, ring, np.ones(len(ring), bool), bounds)
+        poly = replace(poly, keyholes=(poly.stretches[owners[0]].lane, *poly.keyholes))
     return poly
 
 

@@ -167,7 +167,9 @@ ALLOWANCE_FLAGS = ("hairpin", "tight-junction", "s-bend")
 LANE_CHECK_SLACK = 0.5
 
 
-def lane_check(route: FittedRoute, slack: float = LANE_CHECK_SLACK) -> str | None:
+def lane_check(
+    route: FittedRoute, slack: float = LANE_CHECK_SLACK, car: VehiclePreset | None = None, net=None
+) -> str | None:
     """Why a fitted route must not be driven as its lanes (``None``: it may).
 
     The fit against its own lanes, before anything drives it: the greatest distance both
@@ -175,20 +177,38 @@ def lane_check(route: FittedRoute, slack: float = LANE_CHECK_SLACK) -> str | Non
     fitter states (its flags say by how much it does not), and each stretch's length on
     the path must match its lane's length within what cutting a corner can change (a
     stretch the fit collapsed, or one whose lane positions run past its lane, maps the
-    agent to a place its SUMO vehicle is not)."""
+    agent to a place its SUMO vehicle is not). A U-turn the car cannot make within its
+    lanes, driven round a keyhole (:mod:`networks.drivable`), fails too: in traffic SUMO's
+    vehicle takes the turn as SUMO draws it, metres from where the agent would be, and
+    where the car cannot make the turn the vehicle is SUMO's (issue 21). In the soak,
+    keyhole agents put cologne8's separation p99 at 11.2 m (0.89 m without them). With the
+    ``car`` and its :class:`~networks.sumo.RoadNetwork` ``net``, a refusal on a route
+    with a turnaround names the turnaround and the car's turning radius."""
+    why = _lane_refusal(route, slack)
+    if why is None or car is None:
+        return why
+    circle = f"the {car.name} cannot make within its lanes (turning radius {car.min_radius:.1f} m)"
+    if route.polyline.keyholes:
+        return f"the U-turn through {route.polyline.keyholes[0]} is one {circle}; SUMO drives it as drawn"
+    if net is not None and (turn := net.turnaround_in(route.edges)) is not None:
+        return f"a turnaround after edge {turn!r} {circle}; {why}"
+    return why
+
+
+def _lane_refusal(route: FittedRoute, slack: float) -> str | None:
+    if route.polyline.keyholes:
+        return (f"the U-turn through {route.polyline.keyholes[0]} is tighter than the car's circle: "
+                "its path swings out of its lanes, round a keyhole")  # fmt: skip
     worst = max((f for f in route.fit.flags if f.cause in ALLOWANCE_FLAGS), key=lambda f: f.excess_m,
                 default=None)  # fmt: skip
     if worst is not None and worst.excess_m > slack:
         return (f"the fit leaves its lanes: {worst.cause} {worst.excess_m:.1f} m beyond its allowance "
                 f"near ({worst.x:.0f}, {worst.y:.0f})")  # fmt: skip
-    points = route.polyline.points
-    for st, drawn_st in zip(route.stretches, route.polyline.stretches):
+    for st in route.stretches:
         stations, positions = st.lane_map
         on_path = float(stations[-1] - stations[0])
         on_lane = float(positions[-1] - positions[0])
-        # A U-turn redrawn wider than SUMO draws it (networks.drivable) is longer than its lane.
-        drawn = float(np.hypot(*np.diff(points[drawn_st.start : drawn_st.stop], axis=0).T).sum())
-        if min(abs(on_path - on_lane), abs(on_path - drawn)) > max(5.0, 0.5 * on_lane):
+        if abs(on_path - on_lane) > max(5.0, 0.5 * on_lane):
             return (f"stretch on lane {st.lane} is {on_path:.1f} m of path for {on_lane:.1f} m of lane; "
                     "the fit does not follow the lane")  # fmt: skip
     return None

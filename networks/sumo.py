@@ -101,6 +101,8 @@ class RoutePolyline:
     junction: np.ndarray  # (M,) bool: point lies on an internal lane
     stretches: list[Stretch] = field(default_factory=list)
     lane_changes: int = 0
+    #: The internal lanes whose U-turns were redrawn as keyholes (:mod:`networks.drivable`).
+    keyholes: tuple[str, ...] = ()
 
 
 class RoadNetwork:

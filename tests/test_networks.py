@@ -19,7 +19,7 @@ from fleet.vehicle import preset
 from networks.fit import Transitions, fit_polyline
 from networks.inspect import JUNCTION_SHAPES, inspect_network, segment_records
 from networks.route_files import read_route_file
-from networks.routes import build_route, random_routes
+from networks.routes import build_route, lane_check, random_routes
 from networks.sumo import NetworkError, RoadNetwork
 
 DATA = Path(__file__).resolve().parents[1] / "networks" / "data"
@@ -588,6 +588,9 @@ def test_a_u_turn_narrower_than_the_cars_circle_is_driven_round_not_cut_short(wh
     assert distance.max() <= 2.0, f"{distance.max():.2f} m from the fit at {points[distance.argmax()]}"
     assert route.path.length >= sum(lane.getLength() for lane in lanes)
     assert route.fit.max_curvature <= 1.0 / R_CAR * (1 + 1e-9)
+    # In traffic the car cannot make this turn within its lanes: SUMO's (issue 21, item 2).
+    why = lane_check(route)
+    assert why is not None and route.polyline.keyholes[0] in why and "keyhole" in why
 
 
 def test_a_turnaround_drawn_zigzagging_back_is_driven_round_not_dropped():
@@ -635,7 +638,6 @@ def test_a_lane_shift_drawn_as_a_sideways_step_is_driven_as_an_s_curve():
 
     from experiments.config import resco_home
     from networks.inspect import beyond
-    from networks.routes import lane_check
 
     path = resco_home() / "ingolstadt21" / "ingolstadt21.net.xml"
     edges = ["-26677216#0", "-26677214#4", "-26677214#3", "-26677214#2", "-26677213#5", "136436468#1",

@@ -144,7 +144,7 @@ def test_in_a_real_city_every_agents_path_stays_on_its_own_lanes_and_turnarounds
         lanes = shapely.MultiLineString([net.getLane(lane).getShape() for lane in ids])
         worst = max(worst, shapely.hausdorff_distance(path, lanes))
     assert worst <= 5.0, worst
-    turning = [why for _, why in routes.sumo_driven if why.startswith("a turnaround after edge")]
+    turning = [why for _, why in routes.sumo_driven if why.startswith(("the U-turn", "a turnaround after"))]
     assert len(turning) >= 0.8 * len(routes.sumo_driven) > 0
     assert len(routes.sumo_driven) <= 0.2 * len(routes.demands)
 
