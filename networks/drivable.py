@@ -1,7 +1,7 @@
 """Junction passages a car can drive, where SUMO draws ones it cannot.
 
 SUMO joins two lanes by an internal lane drawn between their ends, however close or
-offset they are. Two shapes no car can follow are redrawn before the fit, and the fit
+offset they are. Shapes no car can follow are redrawn before the fit, and the fit
 is measured against the redraw (it is what the car is asked to drive):
 
 * **U-turns** (:func:`drivable_uturns`). A turnaround connection, or a left turn into the
@@ -18,7 +18,10 @@ is measured against the redraw (it is what the car is asked to drive):
   of its random routes. A driver drifts across over tens of metres: the step becomes an
   S-curve (:func:`shift_curve`) spread over the lanes either side, as SUMO's own lane
   changes are drawn (:func:`networks.sumo.lane_change`), never further than half the step
-  from either lane.
+  from either lane. A passage between lanes in line that SUMO draws swinging out and back
+  (:data:`WIGGLE_M` to :data:`WIGGLE_MAX_M` from the straight line; Ingolstadt's node
+  ``30624890``, 3 m) is blended the same way, so the car drives straight through. A lane
+  shorter than :data:`SHIFT_BRIDGE_M` between two junctions counts as part of the passage.
 """
 
 from __future__ import annotations
@@ -36,6 +39,8 @@ UTURN_RAD = math.radians(150.0)
 #: Chords shorter than this [m] are drawing noise, not turns (DRT draws one 0.1 m chord
 #: back on itself in a straight passage).
 NOISE_CHORD_M = 0.25
+#: A vertex turning more than this [rad] reverses the line: which way it turns is noise.
+REVERSAL_RAD = math.radians(176.0)
 #: The keyhole's radius, as a share of the car's least radius: room for the fitter's
 #: curves, which cut each polygon corner with a radius of at least ``min_radius``.
 KEYHOLE_RADIUS_SHARE = 1.3
@@ -55,15 +60,35 @@ SHIFT_LENGTH_PER_M = COMFORT_LANE_CHANGE_LENGTH / 3.2
 SHIFT_LANE_SHARE = 0.4
 #: ... and not redrawn where the lanes leave less than this [m] either side.
 SHIFT_MIN_HALF_M = 5.0
+#: A passage whose lanes line up (under :data:`SHIFT_MIN_M` apart) but that SUMO draws
+#: wandering further than this [m] from the straight line between them is driven straight,
+#: as a shift of its offset (Ingolstadt's node ``30624890`` swings 1.5 m out and back).
+WIGGLE_M = 0.5
+#: ... up to a lane's width [m]: a passage drawn further out goes round something.
+WIGGLE_MAX_M = 3.5
+#: A lane shorter than this [m] between two junctions is part of the passage: Ingolstadt's
+#: ``164078530`` steps 3.2 m sideways in its 3.3 m, between internal lanes.
+SHIFT_BRIDGE_M = 5.0
 
 
-def passages(poly: RoutePolyline) -> list[tuple[int, int, list[int]]]:
-    """Runs of internal lanes along the route: ``(first point, last point, stretch indices)``."""
+def passages(poly: RoutePolyline, bridge: float = 0.0) -> list[tuple[int, int, list[int]]]:
+    """Runs of internal lanes along the route: ``(first point, last point, stretch indices)``;
+    a lane shorter than ``bridge`` [m] between two internal lanes joins their runs."""
     out, k, stretches = [], 0, poly.stretches
+
+    def joins(j: int) -> bool:  # stretch j continues the run
+        if j >= len(stretches):
+            return False
+        if stretches[j].internal:
+            return True
+        s = stretches[j]
+        short = _length(poly.points[s.start : s.stop]) < bridge
+        return short and j + 1 < len(stretches) and stretches[j + 1].internal
+
     while k < len(stretches):
         if stretches[k].internal:
             first = k
-            while k + 1 < len(stretches) and stretches[k + 1].internal:
+            while joins(k + 1):
                 k += 1
             out.append(
                 (
@@ -184,7 +209,7 @@ def drivable_shifts(poly: RoutePolyline) -> RoutePolyline:
     shorter than :data:`SHIFT_LENGTH_PER_M` per metre sideways redrawn as an S-curve
     (:func:`shift_curve`) over the lanes either side; the passage's internal lanes keep its
     middle, as long as they are drawn. Unchanged where there is none."""
-    for first, last, owners in reversed(passages(poly)):
+    for first, last, owners in reversed(passages(poly, bridge=SHIFT_BRIDGE_M)):
         pts, st = poly.points, poly.stretches
         k_in, k_out = owners[0] - 1, owners[-1] + 1
         if k_in < 0 or k_out >= len(st) or st[k_in].internal or st[k_out].internal:
@@ -194,11 +219,13 @@ def drivable_shifts(poly: RoutePolyline) -> RoutePolyline:
         step = pts[last] - pts[first]
         sideways = shift_offset(u_in, u_out, step)
         ahead = max(float(step @ u_in), 0.0)
-        if turn >= SHIFT_TURN_RAD or sideways <= SHIFT_MIN_M:
+        wiggle = _wiggle(pts[first : last + 1])
+        if turn >= SHIFT_TURN_RAD or (sideways <= SHIFT_MIN_M and not WIGGLE_M < wiggle <= WIGGLE_MAX_M):
             continue
         before, after = pts[st[k_in].start : first + 1], pts[last : st[k_out].stop]
         half = min(
-            0.5 * SHIFT_LENGTH_PER_M * sideways, SHIFT_LANE_SHARE * min(_length(before), _length(after))
+            max(0.5 * SHIFT_LENGTH_PER_M * sideways, SHIFT_MIN_HALF_M),
+            SHIFT_LANE_SHARE * min(_length(before), _length(after)),
         )
         if half < SHIFT_MIN_HALF_M or ahead >= 2.0 * half:
             continue
@@ -214,6 +241,15 @@ def drivable_shifts(poly: RoutePolyline) -> RoutePolyline:
         bounds[k_out] = (i0 + mid_b, None)
         poly = _splice(poly, i0, j0, curve, junction, bounds)
     return poly
+
+
+def _wiggle(shape) -> float:
+    """How far [m] the polyline ``shape`` strays from the chord between its ends."""
+    shape = np.asarray(shape, float)
+    d = shape[-1] - shape[0]
+    norm = max(math.hypot(d[0], d[1]), 1e-9)
+    rel = shape - shape[0]
+    return float(np.max(np.abs(d[0] * rel[:, 1] - d[1] * rel[:, 0]), initial=0.0) / norm)
 
 
 def _shares(poly: RoutePolyline, owners, base: int, count: int) -> dict[int, tuple[int, int]]:
@@ -268,14 +304,19 @@ def _turned(shape) -> float:
     passage SUMO draws zigzagging back on itself (Ingolstadt's node ``1423242665``: 172
     degrees, three small turns, 173 degrees, between lane ends 1.9 m apart) is a U-turn,
     although its ends' headings differ by 73 degrees. Chords under :data:`NOISE_CHORD_M`
-    are left out but for the ways in and out."""
+    are left out but for the ways in and out; a vertex turning more than
+    :data:`REVERSAL_RAD` turns either way, and leaves the ends' headings to decide
+    (Ingolstadt's node ``3214665944`` draws a straight passage back on itself for 2.8 m)."""
     chords = np.diff(np.asarray(shape, float), axis=0)
     kept = np.hypot(chords[:, 0], chords[:, 1]) >= NOISE_CHORD_M
     kept[[0, -1]] = True  # the ways in and out
     chords = chords[kept]
     heading = np.arctan2(chords[:, 1], chords[:, 0])
     ends = abs(float(wrap_angle(heading[-1] - heading[0])))
-    return max(ends, abs(float(np.sum(wrap_angle(np.diff(heading))))))
+    turns = wrap_angle(np.diff(heading))
+    if np.any(np.abs(turns) > REVERSAL_RAD):  # a drawn reversal: its turn's side is noise
+        return ends
+    return max(ends, abs(float(np.sum(turns))))
 
 
 def _heading(a, b) -> float:

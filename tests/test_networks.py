@@ -625,6 +625,39 @@ def test_a_turnaround_drawn_zigzagging_back_is_driven_round_not_dropped():
     check_route(route.polyline.points, route.polyline.junction, route.fit, R_CAR, deviates)
 
 
+def test_a_passage_drawn_swinging_out_between_lanes_in_line_is_driven_straight():
+    """Ingolstadt's node 30624890 joins two lanes in line (0.34 m apart) by an internal lane
+    and a 0.2 m edge that SUMO draws swinging 3 m out and back; the fit, 1.3 m beyond the
+    1 m junction tolerance of traffic there, left 61 of the city's 1,030 vehicles to SUMO in
+    the soak. Now the car drives straight through: the route passes its own lanes' check
+    at that tolerance; the lanes either side, beyond the blend's 5 m, lie within 5 cm (and
+    the fit's sampling) of the path; no point of the passage as drawn is more than its
+    swing, 3.0 m as shapely measures it from the straight line, from the path."""
+    import shapely
+    import sumolib
+
+    from experiments.config import resco_home
+
+    path = resco_home() / "ingolstadt21" / "ingolstadt21.net.xml"
+    edges = ["315358244", "164078530", "379897806", "315358250#0"]
+    route = build_route(RoadNetwork(path), edges, CAR, junction_tol=1.0)
+    assert lane_check(route) is None
+    net = sumolib.net.readNet(str(path), withInternal=True)
+    s = np.linspace(0.0, route.path.length, int(route.path.length / 0.1) + 2)
+    tree = cKDTree(np.column_stack(route.path.position(s)))
+    passage = [":30624890_3_0", "164078530_1", ":3214665956_2_0"]
+    drawn = np.vstack([np.asarray(net.getLane(lane).getShape())[:, :2] for lane in passage])
+    line = shapely.LineString([drawn[0], drawn[-1]])
+    swing = max(line.distance(shapely.Point(p)) for p in drawn)
+    assert 2.9 < swing < 3.1
+    assert tree.query(_densify(drawn, 0.2))[0].max() <= swing + 0.05
+    ends = shapely.MultiPoint([drawn[0], drawn[-1]])
+    for lane in ("315358244_1", "379897806_1"):
+        pts = _densify(np.asarray(net.getLane(lane).getShape())[:, :2], 0.2)
+        far = np.array([ends.distance(shapely.Point(p)) > 5.0 for p in pts])
+        assert tree.query(pts[far])[0].max() <= 0.05 + 0.01
+
+
 def test_a_lane_shift_drawn_as_a_sideways_step_is_driven_as_an_s_curve():
     """Ingolstadt's node gneJ26 joins a lane to the one beside its continuation by an
     internal lane that steps 3.2 m sideways in 3.2 m (issue 25: 8 % of the city's random

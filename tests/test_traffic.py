@@ -15,7 +15,7 @@ from pathfleet_cli import pathfleet
 
 from experiments.runner import row_files
 from experiments.traffic_validation import run_case
-from fleet.bodies import centres, overlapping_pairs
+from fleet.bodies import centres, overlap_depths, overlapping_pairs
 
 
 @functools.cache
@@ -228,15 +228,23 @@ def test_each_overlap_episode_is_recorded_once_as_the_fcd_shows_it(cross_run):
         dims = np.array([bodies[v] for v in ids]).reshape(-1, 2)
         cx, cy = centres(fx, fy, heading, dims[:, 0])
         i, j = overlapping_pairs(cx, cy, heading, dims[:, 0], dims[:, 1])
-        now = {tuple(sorted((ids[a], ids[b]))) for a, b in zip(i.tolist(), j.tolist())}
-        for pair in now - previous:
-            starts.setdefault(pair, []).append(float(step.get("time")))
-        previous = now
+        depth = overlap_depths(cx, cy, heading, dims[:, 0], dims[:, 1], i, j)
+        now = {tuple(sorted((ids[a], ids[b]))): float(d) for a, b, d in zip(i.tolist(), j.tolist(), depth)}
+        for pair in now.keys() - previous:
+            starts.setdefault(pair, []).append((float(step.get("time")), now[pair]))
+        previous = set(now)
     deep = overlaps[overlaps["depth_m"] > 0.02]
     for r in deep.itertuples():
-        assert any(abs(r.time_s - t) < 0.11 for t in starts[(r.vehicle_a, r.vehicle_b)]), r
-    found = sum(len(v) for v in starts.values())
-    assert abs(found - len(overlaps)) <= len(overlaps) - len(deep)  # only a graze may differ
+        assert any(abs(r.time_s - t) < 0.11 for t, _ in starts[(r.vehicle_a, r.vehicle_b)]), r
+    # and every episode the FCD shows that no record starts is a graze there, as deep as
+    # the 1 cm rounding of its poses (cross: one of 3.7 mm between two deep ones)
+    recorded = {(r.vehicle_a, r.vehicle_b): [] for r in overlaps.itertuples()}
+    for r in overlaps.itertuples():
+        recorded[(r.vehicle_a, r.vehicle_b)].append(r.time_s)
+    for pair, episodes in starts.items():
+        for t, d in episodes:
+            if not any(abs(t - rt) < 0.11 for rt in recorded.get(pair, [])):
+                assert d <= 0.02, (pair, t, d)
 
 
 def _cross_bodies(exp_file) -> dict:
