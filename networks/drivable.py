@@ -39,6 +39,8 @@ UTURN_RAD = math.radians(150.0)
 #: Chords shorter than this [m] are drawing noise, not turns (DRT draws one 0.1 m chord
 #: back on itself in a straight passage).
 NOISE_CHORD_M = 0.25
+#: ... or more than this [rad], where the lanes' own ends turn it the rest of the way back.
+UTURN_PASSAGE_RAD = math.radians(120.0)
 #: A vertex turning more than this [rad] reverses the line: which way it turns is noise.
 REVERSAL_RAD = math.radians(176.0)
 #: The keyhole's radius, as a share of the car's least radius: room for the fitter's
@@ -46,8 +48,10 @@ REVERSAL_RAD = math.radians(176.0)
 KEYHOLE_RADIUS_SHARE = 1.3
 #: The polygon's corners, at most this many radians of the circle apart.
 KEYHOLE_STEP_RAD = math.radians(45.0)
-#: Each chord is this much longer than the two arcs at its ends need.
-KEYHOLE_ROOM = 1.2
+#: Each chord is this much longer than the two arcs at its ends need: room for their
+#: clothoid ramps too (at 1.2 the fitter merged a keyhole's corners into one that cut the
+#: turn by up to 9 m; A10KW's routes with turnarounds, 32 of 1,000 beyond, now none).
+KEYHOLE_ROOM = 2.0
 #: A passage that turns less than this [rad] and steps more than :data:`SHIFT_MIN_M`
 #: sideways (:func:`shift_offset`) is a lane shift.
 SHIFT_TURN_RAD = math.radians(20.0)
@@ -160,7 +164,7 @@ def drivable_uturns(poly: RoutePolyline, min_radius: float) -> RoutePolyline:
         pts = poly.points
         if first < 1 or last > len(pts) - 2:
             continue
-        if _turned(pts[first - 1 : last + 2]) <= UTURN_RAD:
+        if not _is_uturn(pts, first, last, min_radius):
             continue
         ring = keyhole(pts[first], _heading(pts[first - 1], pts[first]), pts[last], min_radius)
         if ring is None:
@@ -296,6 +300,22 @@ def shift_offset(u_in, u_out, step) -> float:
     if ahead_of_in * behind_out <= 0.0:
         return 0.0
     return min(abs(ahead_of_in), abs(behind_out))
+
+
+def _is_uturn(pts, first: int, last: int, min_radius: float) -> bool:
+    """Whether the passage ``pts[first..last]`` turns the route back: it turns more than
+    :data:`UTURN_RAD` itself, or more than :data:`UTURN_PASSAGE_RAD` and, with the lanes
+    within the car's circle (``2*min_radius``) either side, more than :data:`UTURN_RAD`
+    (Ingolstadt's node ``370357925``: 121 degrees in the passage, 175 with the lanes'
+    ends)."""
+    turned = _turned(pts[first - 1 : last + 2])
+    if turned > UTURN_RAD or turned <= UTURN_PASSAGE_RAD:
+        return turned > UTURN_RAD
+    station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+    reach = 2.0 * min_radius
+    i0 = max(int(np.searchsorted(station, station[first] - reach, side="right")) - 1, 0)
+    j0 = min(int(np.searchsorted(station, station[last] + reach, side="left")), len(pts) - 1)
+    return _turned(pts[min(i0, first - 1) : max(j0, last + 1) + 1]) > UTURN_RAD
 
 
 def _turned(shape) -> float:

@@ -208,11 +208,13 @@ def test_routes_beyond_their_allowance_are_counted_once_each_under_the_junction_
     allowance (counted here from the flags) is counted under one shape, and the shapes
     are SUMO's, read with sumolib: for a route called kinked, the junction passage nearest
     the flag (its internal lanes, with the lanes either side) turns by over 35 degrees at a
-    vertex; one called a turnaround has a connection whose lanes meet at over 120 degrees."""
-    import shapely
+    vertex; one called a turnaround has a connection whose lanes meet at over 120 degrees.
+    No route of the 300 is beyond at a turnaround any more, so that label is checked on the
+    hairpin at node 370357925 as SUMO draws it (the fit cut it by 22.6 m before)."""
     import sumolib
 
     from experiments.config import resco_home
+    from networks.fit import Flag
     from networks.inspect import junction_shape
 
     path = resco_home() / "ingolstadt21" / "ingolstadt21.net.xml"
@@ -222,34 +224,47 @@ def test_routes_beyond_their_allowance_are_counted_once_each_under_the_junction_
         r for r in report.fitted if any(f.cause != "short-ramp" and f.excess_m > 0.25 for f in r.fit.flags)
     ]
     assert summary["routes_beyond_0_25m"] == len(beyond) == sum(summary["beyond_by_junction_shape"].values())
-    assert len(beyond) <= 0.10 * 300  # issue 25: at most 10 % of a city's routes (it found 70); now 18
+    assert len(beyond) <= 0.10 * 300  # issue 25: at most 10 % of a city's routes (it found 70); now 7
     net = sumolib.net.readNet(str(path), withInternal=True)
     seen = set()
     for r in beyond:
         worst = max((f for f in r.fit.flags if f.cause != "short-ramp"), key=lambda f: f.excess_m)
         shape = junction_shape(r.polyline, worst, report.min_radius)
-        lanes = [st.lane for st in r.polyline.stretches]
-        passages = [(i, j) for i in range(1, len(lanes)) for j in range(i, len(lanes) - 1)
-                    if lanes[i].startswith(":") and not lanes[i - 1].startswith(":")
-                    and lanes[j].startswith(":") and not lanes[j + 1].startswith(":")
-                    and all(lane.startswith(":") for lane in lanes[i : j + 1])]  # fmt: skip
-        if shape == "kinked internal lane":  # the junction passage nearest the flag, by shapely
-            chains = [[*net.getLane(lanes[i - 1]).getShape()[-2:],
-                       *[p for lane in lanes[i : j + 1] for p in net.getLane(lane).getShape()],
-                       *net.getLane(lanes[j + 1]).getShape()[:2]] for i, j in passages]  # fmt: skip
-            flag = shapely.Point(worst.x, worst.y)
-            nearest = min(chains, key=lambda c: shapely.LineString(np.asarray(c)[:, :2]).distance(flag))
-            assert np.max(_turns(nearest)) > math.radians(35), r.edges
-        if shape == "turnaround or hairpin junction":
-            meets = []
-            for i, j in passages:
-                before, after = net.getLane(lanes[i - 1]).getShape(), net.getLane(lanes[j + 1]).getShape()
-                meets.append(
-                    abs(float(wrap_angle(_heading(after[0], after[1]) - _heading(before[-2], before[-1]))))
-                )
-            assert max(meets, default=0.0) > math.radians(120), r.edges
+        _check_junction_label(net, r.polyline, worst, shape)
         seen.add(shape)
-    assert {"kinked internal lane", "turnaround or hairpin junction"} <= seen
+    assert "kinked internal lane" in seen
+    drawn = RoadNetwork(path).route_polyline(["201956820", "124812856#0"], 40.0)
+    k = next(k for k, st in enumerate(drawn.stretches) if st.lane.startswith(":370357925_"))
+    x, y = drawn.points[drawn.stretches[k].start + 2]
+    at_hairpin = Flag("hairpin", float(x), float(y), 22.6)
+    shape = junction_shape(drawn, at_hairpin, report.min_radius)
+    assert shape == "turnaround or hairpin junction"
+    _check_junction_label(net, drawn, at_hairpin, shape)
+
+
+def _check_junction_label(net, poly, flag, shape) -> None:
+    """The label ``shape`` of ``flag`` on ``poly`` holds for SUMO's lanes, read by sumolib."""
+    import shapely
+
+    lanes = [st.lane for st in poly.stretches]
+    passages = [(i, j) for i in range(1, len(lanes)) for j in range(i, len(lanes) - 1)
+                if lanes[i].startswith(":") and not lanes[i - 1].startswith(":")
+                and lanes[j].startswith(":") and not lanes[j + 1].startswith(":")
+                and all(lane.startswith(":") for lane in lanes[i : j + 1])]  # fmt: skip
+    if shape == "kinked internal lane":  # the junction passage nearest the flag, by shapely
+        chains = [[*net.getLane(lanes[i - 1]).getShape()[-2:],
+                   *[p for lane in lanes[i : j + 1] for p in net.getLane(lane).getShape()],
+                   *net.getLane(lanes[j + 1]).getShape()[:2]] for i, j in passages]  # fmt: skip
+        point = shapely.Point(flag.x, flag.y)
+        nearest = min(chains, key=lambda c: shapely.LineString(np.asarray(c)[:, :2]).distance(point))
+        assert np.max(_turns(nearest)) > math.radians(35), poly.edges
+    if shape == "turnaround or hairpin junction":
+        meets = []
+        for i, j in passages:
+            before, after = net.getLane(lanes[i - 1]).getShape(), net.getLane(lanes[j + 1]).getShape()
+            turn = wrap_angle(_heading(after[0], after[1]) - _heading(before[-2], before[-1]))
+            meets.append(abs(float(turn)))
+        assert max(meets, default=0.0) > math.radians(120), poly.edges
 
 
 @pytest.mark.parametrize("name", ["grid", "spider", "curvy"])
