@@ -32,15 +32,15 @@ from dataclasses import replace
 import numpy as np
 
 from fleet.path import wrap_angle
-from networks.sumo import COMFORT_LANE_CHANGE_LENGTH, RoutePolyline
+from networks.sumo import COMFORT_LANE_CHANGE_LENGTH, RoutePolyline, blend_weight, polyline_length, resample
 
-#: A passage whose way out heads more than this [rad] from its way in is a U-turn.
+#: A passage whose way out heads more than this [rad] from its way in is a U-turn ...
 UTURN_RAD = math.radians(150.0)
+#: ... or more than this [rad], where the lanes' own ends turn it the rest of the way back.
+UTURN_PASSAGE_RAD = math.radians(120.0)
 #: Chords shorter than this [m] are drawing noise, not turns (DRT draws one 0.1 m chord
 #: back on itself in a straight passage).
 NOISE_CHORD_M = 0.25
-#: ... or more than this [rad], where the lanes' own ends turn it the rest of the way back.
-UTURN_PASSAGE_RAD = math.radians(120.0)
 #: A vertex turning more than this [rad] reverses the line: which way it turns is noise.
 REVERSAL_RAD = math.radians(176.0)
 #: The keyhole's radius, as a share of the car's least radius: room for the fitter's
@@ -49,8 +49,8 @@ KEYHOLE_RADIUS_SHARE = 1.3
 #: The polygon's corners, at most this many radians of the circle apart.
 KEYHOLE_STEP_RAD = math.radians(45.0)
 #: Each chord is this much longer than the two arcs at its ends need: room for their
-#: clothoid ramps too (at 1.2 the fitter merged a keyhole's corners into one that cut the
-#: turn by up to 9 m; A10KW's routes with turnarounds, 32 of 1,000 beyond, now none).
+#: clothoid ramps too (at 1.2 the fitter merged the keyhole at Ingolstadt's node
+#: ``1526094877`` into one corner that cut the turn by 9.3 m).
 KEYHOLE_ROOM = 2.0
 #: A passage that turns less than this [rad] and steps more than :data:`SHIFT_MIN_M`
 #: sideways (:func:`shift_offset`) is a lane shift.
@@ -66,7 +66,7 @@ SHIFT_LANE_SHARE = 0.4
 SHIFT_MIN_HALF_M = 5.0
 #: A passage whose lanes line up (under :data:`SHIFT_MIN_M` apart) but that SUMO draws
 #: wandering further than this [m] from the straight line between them is driven straight,
-#: as a shift of its offset (Ingolstadt's node ``30624890`` swings 1.5 m out and back).
+#: as a shift of its offset (Ingolstadt's node ``30624890`` swings 3 m out and back).
 WIGGLE_M = 0.5
 #: ... up to a lane's width [m]: a passage drawn further out goes round something.
 WIGGLE_MAX_M = 3.5
@@ -86,7 +86,7 @@ def passages(poly: RoutePolyline, bridge: float = 0.0) -> list[tuple[int, int, l
         if stretches[j].internal:
             return True
         s = stretches[j]
-        short = _length(poly.points[s.start : s.stop]) < bridge
+        short = polyline_length(poly.points[s.start : s.stop]) < bridge
         return short and j + 1 < len(stretches) and stretches[j + 1].internal
 
     while k < len(stretches):
@@ -196,14 +196,14 @@ def shift_curve(before, after, ahead: float, half: float, inside: float, step: f
         np.linspace(middle[1], ahead + half, max(2, math.ceil((ahead + half - middle[1]) / step) + 1)),
     ]))  # fmt: skip
     left = np.where(
-        (tau <= 0.0)[:, None], _along(before[::-1], -tau), before[-1] + np.maximum(tau, 0.0)[:, None] * u_in
+        (tau <= 0.0)[:, None], resample(before[::-1], -tau), before[-1] + np.maximum(tau, 0.0)[:, None] * u_in
     )
     right = np.where(
         (tau >= ahead)[:, None],
-        _along(after, tau - ahead),
+        resample(after, tau - ahead),
         after[0] - np.maximum(ahead - tau, 0.0)[:, None] * u_out,
     )
-    weight = 0.5 * (1.0 - np.cos(np.pi * (tau + half) / span))
+    weight = blend_weight((tau + half) / span)
     curve = (1.0 - weight)[:, None] * left + weight[:, None] * right
     return curve, int(np.searchsorted(tau, middle[0] - 1e-9)), int(np.searchsorted(tau, middle[1] - 1e-9))
 
@@ -229,11 +229,11 @@ def drivable_shifts(poly: RoutePolyline) -> RoutePolyline:
         before, after = pts[st[k_in].start : first + 1], pts[last : st[k_out].stop]
         half = min(
             max(0.5 * SHIFT_LENGTH_PER_M * sideways, SHIFT_MIN_HALF_M),
-            SHIFT_LANE_SHARE * min(_length(before), _length(after)),
+            SHIFT_LANE_SHARE * min(polyline_length(before), polyline_length(after)),
         )
         if half < SHIFT_MIN_HALF_M or ahead >= 2.0 * half:
             continue
-        inside = _length(pts[first : last + 1])
+        inside = polyline_length(pts[first : last + 1])
         curve, mid_a, mid_b = shift_curve(before, after, ahead, half, inside)
         station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
         i0 = int(np.searchsorted(station, station[first] - half, side="right"))
@@ -259,7 +259,8 @@ def _wiggle(shape) -> float:
 def _shares(poly: RoutePolyline, owners, base: int, count: int) -> dict[int, tuple[int, int]]:
     """Points ``base .. base+count-1`` shared out among the internal lanes ``owners`` in
     proportion to their lengths as drawn: ``{stretch: (start, stop)}``."""
-    drawn = np.array([_length(poly.points[poly.stretches[k].start : poly.stretches[k].stop]) for k in owners])
+    st = poly.stretches
+    drawn = np.array([polyline_length(poly.points[st[k].start : st[k].stop]) for k in owners])
     share = np.cumsum(drawn) / max(drawn.sum(), 1e-9)
     cuts = np.concatenate([[0], np.round(share * (count - 1)).astype(int)])
     bounds = {
@@ -309,8 +310,10 @@ def _is_uturn(pts, first: int, last: int, min_radius: float) -> bool:
     (Ingolstadt's node ``370357925``: 121 degrees in the passage, 175 with the lanes'
     ends)."""
     turned = _turned(pts[first - 1 : last + 2])
-    if turned > UTURN_RAD or turned <= UTURN_PASSAGE_RAD:
-        return turned > UTURN_RAD
+    if turned > UTURN_RAD:
+        return True
+    if turned <= UTURN_PASSAGE_RAD:
+        return False
     station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
     reach = 2.0 * min_radius
     i0 = max(int(np.searchsorted(station, station[first] - reach, side="right")) - 1, 0)
@@ -345,15 +348,3 @@ def _heading(a, b) -> float:
 
 def _unit(v) -> np.ndarray:
     return np.asarray(v, float) / max(math.hypot(v[0], v[1]), 1e-12)
-
-
-def _along(shape, distance) -> np.ndarray:
-    """Points ``distance`` [m] along the polyline ``shape`` from its first point (clamped)."""
-    shape = np.asarray(shape, float)
-    station = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
-    d = np.clip(distance, 0.0, station[-1])
-    return np.column_stack([np.interp(d, station, shape[:, 0]), np.interp(d, station, shape[:, 1])])
-
-
-def _length(shape) -> float:
-    return float(np.hypot(*np.diff(shape, axis=0).T).sum()) if len(shape) > 1 else 0.0

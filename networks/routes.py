@@ -182,23 +182,22 @@ def lane_check(
     vehicle takes the turn as SUMO draws it, metres from where the agent would be, and
     where the car cannot make the turn the vehicle is SUMO's (issue 21). In the soak,
     keyhole agents put cologne8's separation p99 at 11.2 m (0.89 m without them). With the
-    ``car`` and its :class:`~networks.sumo.RoadNetwork` ``net``, a refusal on a route
-    with a turnaround names the turnaround and the car's turning radius."""
-    why = _lane_refusal(route, slack)
-    if why is None or car is None:
-        return why
-    circle = f"the {car.name} cannot make within its lanes (turning radius {car.min_radius:.1f} m)"
+    ``car``, a refusal names its turning radius, and with its
+    :class:`~networks.sumo.RoadNetwork` ``net`` the turnaround a refused route takes."""
+    circle = "the car cannot make within its lanes"
+    if car is not None:
+        circle = f"the {car.name} cannot make within its lanes (turning radius {car.min_radius:.1f} m)"
     if route.polyline.keyholes:
-        return f"the U-turn through {route.polyline.keyholes[0]} is one {circle}; SUMO drives it as drawn"
-    if net is not None and (turn := net.turnaround_in(route.edges)) is not None:
+        return (f"the U-turn through {route.polyline.keyholes[0]} is one {circle}: its path swings out "
+                "of them round a keyhole, so SUMO drives it as drawn")  # fmt: skip
+    why = _fit_refusal(route, slack)
+    if why is not None and net is not None and (turn := net.turnaround_in(route.edges)) is not None:
         return f"a turnaround after edge {turn!r} {circle}; {why}"
     return why
 
 
-def _lane_refusal(route: FittedRoute, slack: float) -> str | None:
-    if route.polyline.keyholes:
-        return (f"the U-turn through {route.polyline.keyholes[0]} is tighter than the car's circle: "
-                "its path swings out of its lanes, round a keyhole")  # fmt: skip
+def _fit_refusal(route: FittedRoute, slack: float) -> str | None:
+    """Why the fit itself does not follow its lanes (:func:`lane_check`), or ``None``."""
     worst = max((f for f in route.fit.flags if f.cause in ALLOWANCE_FLAGS), key=lambda f: f.excess_m,
                 default=None)  # fmt: skip
     if worst is not None and worst.excess_m > slack:

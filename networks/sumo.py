@@ -348,13 +348,19 @@ def polyline_length(shape) -> float:
     return float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
 
 
-def _resample(shape, stations):
+def resample(shape, stations):
     """Points at arc-length ``stations`` along a polyline (clamped to its ends)."""
     pts = np.asarray(shape, dtype=float)[:, :2]
     seg = np.hypot(*np.diff(pts, axis=0).T)
     cum = np.concatenate([[0.0], np.cumsum(seg)])
     stations = np.clip(stations, 0.0, cum[-1])
     return np.column_stack([np.interp(stations, cum, pts[:, 0]), np.interp(stations, cum, pts[:, 1])])
+
+
+def blend_weight(u):
+    """The smooth weight ``(1 - cos(pi*u))/2`` of a lane change at share ``u`` of it: 0 to 1,
+    tangent at both ends."""
+    return 0.5 * (1.0 - np.cos(np.pi * np.asarray(u, float)))
 
 
 def lane_change(shapes, length, samples_per_m: float = 1.0):
@@ -378,9 +384,9 @@ def lane_change(shapes, length, samples_per_m: float = 1.0):
     for k in range(len(shapes) - 1):
         a = start + k * piece
         stations = np.linspace(a, a + piece, max(8, int(piece * samples_per_m) + 1))
-        weight = 0.5 * (1.0 - np.cos(np.pi * (stations - a) / piece))
-        left = _resample(shapes[k], stations * scales[k])
-        entered = _resample(shapes[k + 1], stations * scales[k + 1])
+        weight = blend_weight((stations - a) / piece)
+        left = resample(shapes[k], stations * scales[k])
+        entered = resample(shapes[k + 1], stations * scales[k + 1])
         middles.append([*((1 - weight)[:, None] * left + weight[:, None] * entered)])
     first = [*pts[0][cums[0] < start - 1e-6]]
     last = [*pts[-1][cums[-1] / max(scales[-1], 1e-9) > start + length + 1e-6]]
