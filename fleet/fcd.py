@@ -12,9 +12,11 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 
-def sumo_angle(heading):
-    """SUMO's vehicle angle [deg]: clockwise from north, from a heading counter-clockwise from east."""
-    return np.mod(90.0 - np.degrees(heading), 360.0)
+def sumo_angle(heading, decimals: int = 2):
+    """SUMO's vehicle angle [deg]: clockwise from north, from a heading counter-clockwise
+    from east, rounded to ``decimals`` as the FCD writes it and within [0, 360) after the
+    rounding (359.996 would print as 360.00)."""
+    return np.mod(np.round(np.mod(90.0 - np.degrees(heading), 360.0), decimals), 360.0)
 
 
 def write_fcd(path, trace, fleet, vehicle_type: str = "passenger") -> int:
