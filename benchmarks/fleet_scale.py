@@ -1,7 +1,8 @@
 """Agent-steps per second and memory per agent of independent agents, beside highway-env
 and libsumo.
 
-    python benchmarks/fleet_scale.py [--agents 1000 10000 100000] [--routes 200] [--json]
+    python benchmarks/fleet_scale.py [--agents 1000 10000 100000] [--routes 200]
+        [--waiting 10000] [--on-road-share 0.1] [--json]
 
 pathfleet runs the full stack for every agent: time-optimal profile, steering, bicycle
 plant, GPS (1 m, 4 Hz) and 4-slot wheel encoders, the default EKF. The agents are
@@ -17,6 +18,11 @@ number of vehicles, all departing at t = 0 at random free places (plain
 ``simulationStep``; its rate is per vehicle actually running). ``bytes_per_agent`` is
 the traced peak of the fleet's state and one step, per agent, beyond the shared
 geometry.
+
+The ``--waiting`` rows are fleets where only ``--on-road-share`` of the agents drive and
+the rest wait to depart, as in a city's demand: timed with the active set (only the
+agents on the road step, issue 23) and with the whole batch stepping; their rates count
+the driving agents' steps.
 """
 
 from __future__ import annotations
@@ -42,6 +48,7 @@ from networks.sumo import RoadNetwork
 single_core()
 
 WARMUP_STEPS = 30
+WHOLE_BATCH = ", whole batch stepped"
 
 
 def build_routes(count=200, seed=1):
@@ -50,16 +57,33 @@ def build_routes(count=200, seed=1):
     return net, edges, [RouteGeometry.from_route(build_route(net, e)) for e in edges]
 
 
-def pathfleet_row(n, net, routes, steps=10):
-    # Routes get agents in proportion to their length, so that long and short ones are as full.
+def town_fleet(n, routes, depart=0.0):
+    """``n`` agents on the routes (each getting agents in proportion to its length, so that
+    long and short ones are as full) at random stations, departing at ``depart`` [s]."""
     length = np.array([r.path.length for r in routes])
     route_of = np.random.default_rng(0).choice(len(routes), n, p=length / length.sum())
     car = preset("passenger")
     params = AgentParams.designed(n, 0.05, 3.0, vehicle_preset=car)
     station = np.random.default_rng(1).uniform(0.0, 0.9, n) * length[route_of]
-    tracemalloc.start()
     fleet = Fleet(routes, route_of, params, Controller(dt=0.1), sensors=NOISE_CASES["gps4hz"],
-                  localizer="default")  # fmt: skip
+                  localizer="default", depart=depart)  # fmt: skip
+    return fleet, station
+
+
+def best_steps_per_s(fleet, state, agents_per_step: int, steps: int):
+    """The best of three runs of ``steps`` steps, as agent-steps per second; and the state."""
+    best = 0.0
+    for _ in range(3):
+        start = time.perf_counter()
+        for _ in range(steps):
+            state = fleet.step(state)
+        best = max(best, agents_per_step * steps / (time.perf_counter() - start))
+    return best, state
+
+
+def pathfleet_row(n, net, routes, steps=10):
+    tracemalloc.start()
+    fleet, station = town_fleet(n, routes)
     fleet.step(fleet.initial_state(station=station, on_road=True))  # loads the compiled kernels
     base = tracemalloc.get_traced_memory()[0]
     tracemalloc.reset_peak()
@@ -69,18 +93,41 @@ def pathfleet_row(n, net, routes, steps=10):
     tracemalloc.stop()
     for _ in range(WARMUP_STEPS - 1):
         state = fleet.step(state)
-    best = 0.0
-    for _ in range(3):
-        start = time.perf_counter()
-        for _ in range(steps):
-            state = fleet.step(state)
-        best = max(best, n * steps / (time.perf_counter() - start))
+    best, state = best_steps_per_s(fleet, state, n, steps)
     return {
         "system": "pathfleet",
         "agents": n,
         "agent_steps_per_s": best,
         "bytes_per_agent": peak / n,
         "mean_speed_m_s": float(state.agents.v.mean()),
+    }
+
+
+def waiting_row(n, routes, on_road_share: float, active_set: bool, steps=10):
+    """``n`` agents of which ``on_road_share`` drive and the rest wait to depart (after the
+    run), as a city's demand spreads its departures; agent-steps count the ones driving.
+    Without ``active_set`` the whole batch steps (what the fleet does when most agents
+    drive, and what every fleet did before issue 23)."""
+    import fleet.fleet as module
+
+    driving = int(round(on_road_share * n))
+    depart = np.where(np.arange(n) < driving, 0.0, 1e9)
+    fleet, station = town_fleet(n, routes, depart)
+    saved = module.ACTIVE_SET_SHARE
+    module.ACTIVE_SET_SHARE = saved if active_set else 0.0
+    try:
+        state = fleet.initial_state(station=station)
+        for _ in range(WARMUP_STEPS):
+            state = fleet.step(state)
+        best, state = best_steps_per_s(fleet, state, driving, steps)
+    finally:
+        module.ACTIVE_SET_SHARE = saved
+    return {
+        "system": f"pathfleet, {on_road_share:.0%} on the road" + ("" if active_set else WHOLE_BATCH),
+        "agents": n,
+        "agent_steps_per_s": best,
+        "bytes_per_agent": float("nan"),
+        "mean_speed_m_s": float(state.agents.v[:driving].mean()),
     }
 
 
@@ -166,6 +213,9 @@ def main(argv=None) -> int:
     )
     parser.add_argument("--agents", type=int, nargs="+", default=[1000, 10_000, 100_000])
     parser.add_argument("--routes", type=int, default=200, help="random routes to spread the agents over")
+    parser.add_argument("--waiting", type=int, nargs="*", default=[10_000],
+                        help="fleets of these sizes with most agents waiting to depart")
+    parser.add_argument("--on-road-share", type=float, default=0.1, help="their share on the road")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     net, edges, routes = build_routes(args.routes)
@@ -173,6 +223,8 @@ def main(argv=None) -> int:
     for n in args.agents:
         rows.append(pathfleet_row(n, net, routes))
         rows.append(libsumo_row(n, edges))
+    for n in args.waiting:
+        rows += [waiting_row(n, routes, args.on_road_share, active) for active in (True, False)]
     peer = rows[0]["agent_steps_per_s"]
     for row in rows:
         row["ratio_to_highway_env"] = row["agent_steps_per_s"] / peer
@@ -200,6 +252,13 @@ def main(argv=None) -> int:
                 f"pathfleet ({asked:,} agents) / libsumo ({r['agents']:,} of {asked:,} inserted), "
                 f"per agent-step: {pf[asked]['agent_steps_per_s'] / r['agent_steps_per_s']:.2f}"
             )
+    for n in args.waiting:
+        own, whole = (r for r in rows if r["system"].startswith("pathfleet,") and r["agents"] == n)
+        notes.append(
+            f"{n:,} agents, {args.on_road_share:.0%} on the road: the active set / the whole batch, "
+            f"per driving agent-step: {own['agent_steps_per_s'] / whole['agent_steps_per_s']:.2f}"
+
+        )  # fmt: skip
     emit(rows, columns, args.json, notes)
     return 0
 

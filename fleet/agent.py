@@ -16,13 +16,14 @@ code. :meth:`AgentBatch.step` reads as the thesis's loop, one named stage per ca
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from typing import NamedTuple
 
 import numpy as np
 
-from fleet import speed, steering, vehicle
+from fleet import rows, speed, steering, vehicle
 from fleet.localizer import LOCALIZERS, OdometryFilter, ThesisFilter
 from fleet.metrics import Metrics
 from fleet.path import PackedPaths, Path, wrap_angle
@@ -406,8 +407,33 @@ class AgentBatch:
         self.scheduled = bool(np.any(params.design_speed > 0))
         self.knee_speed = np.sqrt(params.amaxlat * params.wheelbase / np.tan(params.max_steer))
         self.sensors, self.localizer = _localization(sensors, localizer, agent_ids, self.n, controller)
+        self._choose_stages()
+
+    def _choose_stages(self) -> None:
+        """The planner and the plant, chosen once."""
+        thesis = self.controller.planner == "thesis"
         self.speed_command = self._thesis_speed if thesis else self._profile_speed
-        self._drive = self._point_mass if controller.plant == "point-mass" else self._bicycle
+        self._drive = self._point_mass if self.controller.plant == "point-mass" else self._bicycle
+
+    #: The per-agent arrays a batch holds besides its params, profiles, sensors and filter.
+    _PER_AGENT = ("path_of_agent", "planned_vmax", "planned_amaxlon", "planned_amaxlat", "end_station",
+                  "last_seg", "knee_speed")  # fmt: skip
+
+    def subset(self, idx) -> AgentBatch:
+        """The batch of agents ``idx`` only, sharing this one's paths, profile tables and
+        choices (gain scheduling, channels): the agents on the road step alone in it, on
+        their rows of the state (:mod:`fleet.rows`), exactly as in the whole batch."""
+        idx = np.asarray(idx, dtype=np.int64)
+        out = copy.copy(self)
+        for name in self._PER_AGENT:
+            setattr(out, name, getattr(self, name)[idx])
+        out.params = rows.take(self.params, idx, self.n)
+        out.profiles = self.profiles.subset(idx)
+        if self.localizer is not None:
+            out.sensors = self.sensors.subset(idx)
+            out.localizer = self.localizer.subset(idx, out.sensors.model)
+        out._choose_stages()
+        return out
 
     @property
     def n(self) -> int:

@@ -15,15 +15,25 @@ every agent). It has no traffic model of its own:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, is_dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from fleet import rows
 from fleet.agent import AgentBatch, AgentParams, AgentState, Controller, Trace, TraceRecorder
 from fleet.sensors import SensorModel
 
 #: Stretch index scale in the key ``stretch*_STRETCH_KEY + station`` of the lane maps [m].
 _STRETCH_KEY = 1e7
+#: The agents on the road step as a batch of their own when they are at most this share
+#: of the fleet and at least this many others are idle: below that, gathering their rows
+#: costs more than the idle ones' work (a step's fixed cost is a few hundred agents').
+ACTIVE_SET_SHARE = 0.75
+ACTIVE_SET_MIN_IDLE = 1000
+#: A pool of agents stepping on their own also takes those due to depart within this [s]...
+POOL_LOOKAHEAD_S = 30.0
+#: ... and is made again once it holds more than twice the agents on the road and this many.
+POOL_SLACK = 64
 #: Why an agent's run ended, as its ``reason`` column says.
 REASONS = {
     "arrived": "reached the end of its route",
@@ -72,7 +82,9 @@ class RouteGeometry:
 
 @dataclass(frozen=True)
 class FleetState:
-    """The fleet between steps, arrays over agents; a step returns a new one (``replace``)."""
+    """The fleet between steps, arrays over agents. A step returns a new one and may write
+    its agents' rows into the arrays of the one it stepped from (:meth:`Fleet._step_agents`):
+    keep the newest only, or a deep copy."""
 
     agents: AgentState
     departed: np.ndarray
@@ -144,6 +156,7 @@ class Fleet:
         )
         self.params, self.controller = params, controller
         self.depart = np.broadcast_to(np.asarray(depart, float), (n,)).copy()
+        self._pool = self._pool_batch = None  # the agents stepping as a batch of their own (_pool_for)
         self._pack_stretches(routes)
 
     def _pack_stretches(self, routes: list[RouteGeometry]) -> None:
@@ -255,17 +268,22 @@ class Fleet:
         no = np.zeros(n, bool)
         return FleetState(agents, np.full(n, bool(on_road)), depart, np.full(n, np.nan), stretch, no, no)
 
-    def place(self, state: FleetState, idx, station, speed) -> FleetState:
-        """Agents ``idx`` restarted at ``station`` [m] of their routes at ``speed`` [m/s] (where
-        and how fast SUMO inserted their vehicles, for a demand's ``departPos`` and
-        ``departSpeed``); the other agents are untouched."""
+    def place(self, state: FleetState, idx, station=None, speed=None) -> FleetState:
+        """Agents ``idx`` start afresh, as they depart: at ``station`` [m] of their routes
+        (default where they stand) at ``speed`` [m/s] (default ``v_start``), their sensors,
+        filter and metrics new. A coupled fleet's departures are placed where and as fast
+        as SUMO inserted their vehicles; what an agent's sensors and filter did while it
+        waited is gone, so it does not matter whether it waited in the whole batch or
+        idle outside the pool (:meth:`_pool_for`). The other agents are untouched; ``state``
+        is spent (its agents' arrays are written into)."""
         idx = np.asarray(idx, dtype=np.int64)
         if not idx.size:
             return state
-        stations, speeds = state.agents.truth.s.copy(), state.agents.v.copy()
-        stations[idx], speeds[idx] = station, speed
-        fresh = self.batch.initial_state(station=stations, speed=speeds)
-        agents = _take_rows(state.agents, fresh, idx, self.n)
+        batch = self.batch.subset(idx)
+        station = state.agents.truth.s[idx] if station is None else station
+        speed = self.params.v_start[idx] if speed is None else speed
+        fresh = batch.initial_state(station=station, speed=speed)
+        agents = rows.put(state.agents, fresh, idx, self.n, in_place=True, keep_scalars=True)
         stretch = state.stretch.copy()
         route = self.route_of_agent[idx]
         stretch[idx] = self.locate_stretch(self.stretch_first[route], agents.truth.s[idx], route)
@@ -306,17 +324,20 @@ class Fleet:
         being finite (a diverged plant or filter) leaves the road and is reported as
         ``diverged``.
         """
-        agents = state.agents
-        clock = agents.t if clock is None else clock
+        clock = state.agents.t if clock is None else clock
         diverged = _diverged(state)
         if entering is None:
-            entering = ~state.departed & ~diverged & (agents.t + 1e-9 >= state.depart_time)
+            entering = ~state.departed & ~diverged & (state.agents.t + 1e-9 >= state.depart_time)
+            state = self.place(state, np.flatnonzero(entering))
         entering = entering & ~state.departed
+        agents = state.agents
         departed = state.departed | entering
         active = departed & ~agents.arrived & ~diverged & ~state.lost
-        new_agents, _ = self.batch.step(agents, active, speed_cap, cap_brake, planned)
-        arrived_now = new_agents.arrived & ~agents.arrived
-        arrival = np.where(arrived_now, clock + (new_agents.arrival_time - agents.t), state.arrival_time)
+        arrived_before, t_before = agents.arrived.copy(), agents.t
+        due = ~departed & ~diverged & (state.depart_time <= clock + POOL_LOOKAHEAD_S)
+        new_agents = self._step_agents(agents, active, due, speed_cap, cap_brake, planned)  # agents is spent
+        arrived_now = new_agents.arrived & ~arrived_before
+        arrival = np.where(arrived_now, clock + (new_agents.arrival_time - t_before), state.arrival_time)
         return replace(
             state,
             agents=new_agents,
@@ -327,6 +348,72 @@ class Fleet:
             diverged=diverged,
             steps=state.steps + 1,
         )
+
+    def _step_agents(self, agents: AgentState, active, due, speed_cap, cap_brake, planned) -> AgentState:
+        """The agents' step (:meth:`AgentBatch.step`) for the ``active`` ones. In a large
+        fleet with few of them on the road, only the pool's agents (:meth:`_pool_for`)
+        step, as a batch of their own on their rows of the state, put back into
+        ``agents``' arrays (``agents`` is spent): the others do no work (issue 23 item 1).
+        Otherwise the whole batch steps; the idle agents' sensors and filters then run on
+        where they stand, which is harmless: an agent starts afresh when it departs
+        (:meth:`place`), and an arrived one counts no more. ``planned`` rows that are NaN
+        are planned here."""
+        pool = None if active.all() else self._pool_for(active, due)
+        if pool is None:
+            return self.batch.step(agents, active, speed_cap, cap_brake, self._planned(agents, planned))[0]
+        own = rows.take(agents, pool, self.n)
+        mine = None if planned is None else tuple(p[pool] for p in planned)
+        stepped, _ = self._pool_batch.step(
+            own, active[pool], _rows_of(speed_cap, pool), _rows_of(cap_brake, pool),
+            self._planned(own, mine, self._pool_batch),
+        )  # fmt: skip
+        return rows.put(agents, stepped, pool, self.n, in_place=True)
+
+    def _planned(self, agents: AgentState, planned, batch: AgentBatch | None = None):
+        """``planned`` with its NaN rows (or all, if ``None``) planned by ``batch``
+        (default the fleet's) from ``agents``."""
+        batch = self.batch if batch is None else batch
+        if planned is None:
+            return batch.speed_command(agents.nav, agents.v)
+        missing = np.isnan(planned[0])
+        if not missing.any():
+            return planned
+        fresh = batch.speed_command(agents.nav, agents.v)
+        return tuple(np.where(missing, new, old) for new, old in zip(fresh, planned))
+
+    def _pool_for(self, active, due) -> np.ndarray | None:
+        """The agents that step as a batch of their own (sorted indices, every ``active``
+        one among them), or ``None`` when too many are active for that to pay. The pool,
+        and its batch (:meth:`AgentBatch.subset`), is made again only when an agent
+        outside it becomes active or when it is mostly idle: then it takes the active
+        agents and those ``due`` to depart (within :data:`POOL_LOOKAHEAD_S`), so that a
+        departure rarely costs a new batch."""
+        k = int(np.count_nonzero(active))
+        if k > ACTIVE_SET_SHARE * self.n or self.n - k < ACTIVE_SET_MIN_IDLE:
+            return None
+        pool = self._pool
+        if pool is not None and pool.size <= 2 * k + POOL_SLACK and active[pool].sum() == k:
+            return pool
+        pool = np.flatnonzero(active | due)
+        if pool.size > ACTIVE_SET_SHARE * self.n or self.n - pool.size < ACTIVE_SET_MIN_IDLE:
+            self._pool = self._pool_batch = None
+            return None
+        self._pool, self._pool_batch = pool, self.batch.subset(pool)
+        return pool
+
+    def plan(self, agents: AgentState):
+        """The agents' own speed plan (:meth:`AgentBatch.speed_command`: end speed, distance,
+        moving time) as arrays over all agents: for the pool stepping on its own, if
+        there is one (NaN for the rest: :meth:`step` plans any of them that it steps),
+        else for every agent."""
+        if self._pool is None:
+            return self.batch.speed_command(agents.nav, agents.v)
+        pool = self._pool
+        own = self._pool_batch.speed_command(rows.take(agents.nav, pool, self.n), agents.v[pool])
+        out = tuple(np.full(self.n, np.nan) for _ in range(3))
+        for whole, part in zip(out, own):
+            whole[pool] = part
+        return out
 
     def run(self, max_time: float, trace_agents=None, state: FleetState | None = None) -> FleetResult:
         """Step until every agent has arrived or ``max_time`` [s]; per-agent results."""
@@ -386,19 +473,9 @@ class Fleet:
         }
 
 
-def _take_rows(old, new, idx, n: int):
-    """``old`` with the rows ``idx`` of every per-agent array (leading axis ``n``) taken from
-    ``new``, through nested state dataclasses; scalars (the clock) stay ``old``'s."""
-    if isinstance(old, np.ndarray):
-        if old.ndim == 0 or old.shape[0] != n:
-            return old
-        out = old.copy()
-        out[idx] = new[idx]
-        return out
-    if is_dataclass(old) and not isinstance(old, type):
-        return replace(old, **{f.name: _take_rows(getattr(old, f.name), getattr(new, f.name), idx, n)
-                               for f in fields(old)})  # fmt: skip
-    return old
+def _rows_of(values, idx):
+    """Rows ``idx`` of a per-agent array (a scalar or ``None`` is everyone's)."""
+    return values if values is None or np.ndim(values) == 0 else np.asarray(values)[idx]
 
 
 def _diverged(state: FleetState) -> np.ndarray:

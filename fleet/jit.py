@@ -9,11 +9,26 @@ from batch kernels and, through thin wrappers, from Python, so a formula is writ
 from __future__ import annotations
 
 import numba
+import numpy as np
 
 kernel = numba.njit(cache=True, nogil=True, error_model="numpy")
 
-__all__ = ["inline", "kernel"]
+__all__ = ["argument", "inline", "kernel"]
 
 #: The same, inlined into its callers at compile time: for the small helpers of a
 #: per-agent loop, where a call costs more than the arithmetic.
 inline = numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+
+
+def argument(value, shape, dtype=np.float64) -> np.ndarray:
+    """``value`` as a kernel takes it: a C-contiguous array of ``shape`` and ``dtype``, a
+    scalar broadcast. An array that already is one passes as it is: the per-step calls
+    pay no copy and none of ``np.broadcast_to``'s overhead (a few microseconds each)."""
+    if (
+        type(value) is np.ndarray
+        and value.dtype == dtype
+        and value.shape == (shape if isinstance(shape, tuple) else (shape,))
+        and value.flags.c_contiguous
+    ):
+        return value
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(value, dtype), shape))

@@ -21,12 +21,13 @@ are counted by the default. Neither ever lets them reach the state.
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, replace
 
 import numpy as np
 
-from fleet.jit import inline, kernel
+from fleet.jit import argument, inline, kernel
 from fleet.path import half_turn_sinc
 from fleet.sensors import Readings, SensorModel
 from fleet.vehicle import point_mass_step
@@ -79,6 +80,10 @@ class ThesisFilter:
 
     def __init__(self, model: SensorModel, dt: float):
         self.model, self.dt = model, dt
+
+    def subset(self, idx, model: SensorModel) -> ThesisFilter:
+        """The filter of agents ``idx`` only, on their sensors' ``model``."""
+        return ThesisFilter(model, self.dt)
 
     def initial_state(self, x, y, heading) -> ThesisFilterState:
         n = np.size(x)
@@ -237,6 +242,12 @@ class OdometryFilter:
         floors = (f.position, f.heading, f.speed, f.steering, f.slip_walk)
         self.floor_table = np.array([floors], dtype=FLOORS)[0]
 
+    def subset(self, idx, model: SensorModel) -> OdometryFilter:
+        """The filter of agents ``idx`` only, on their sensors' ``model``."""
+        out = copy.copy(self)
+        out.model, out.constants = model, self.constants[idx]
+        return out
+
     def initial_state(self, x, y, heading, v=None, position_sigma=None, heading_sigma=None):
         """Start at a known pose: ``position_sigma`` [m] and ``heading_sigma`` [rad] (default
         the thesis's ``P0 = 0.1*I`` and 0.1 rad), speed ``v`` (default rest), no slip
@@ -277,9 +288,9 @@ class OdometryFilter:
             readings.encoder_x, readings.encoder_y, readings.heading, n=n,
         )  # fmt: skip
         _odometry_step(
-            state.x, state.P, *inputs, np.broadcast_to(readings.gps_valid, n).astype(bool),
+            state.x, state.P, *inputs, argument(readings.gps_valid, n, np.bool_),
             self.constants, self.floor_table, self.dt, bool(self.latency_steps),
-            in_a_row.astype(np.int64), x, P, counts,
+            argument(in_a_row, n, np.int64), x, P, counts,
         )  # fmt: skip
         if self.latency_steps:
             history = np.concatenate([state.history[:, 1:], x[:, None, :2]], axis=1)
@@ -291,7 +302,7 @@ class OdometryFilter:
 
 
 def _floats(*arrays, n):
-    return [np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), n)) for a in arrays]
+    return [argument(a, n) for a in arrays]
 
 
 @inline

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fleet.jit import inline, kernel
+from fleet.jit import argument, inline, kernel
 
 #: A limit counts as exceeded beyond this relative margin (float round-off).
 LIMIT_MARGIN = 1e-6
@@ -62,6 +62,10 @@ class Metrics:
     counts: np.ndarray
     histogram: np.ndarray
 
+    # For fleet.rows: the agents run along the fields' second axis; the histogram grows in place.
+    AGENT_AXES = {"floats": 1, "counts": 1}
+    ACCUMULATORS = ("histogram",)
+
     @classmethod
     def zeros(cls, n: int) -> Metrics:
         return cls(
@@ -88,13 +92,13 @@ class Metrics:
         new ``floats`` and ``counts``, the histogram added to in place."""
         n = self.counts.shape[1]
         arrays = [
-            np.ascontiguousarray(np.broadcast_to(np.asarray(v, float), n))
+            argument(v, n)
             for v in (
                 cross_track, speed, lateral_accel, longitudinal_accel, estimate_error,
                 vmax, amaxlat, amaxlon, error_bound, distance,
             )
         ]  # fmt: skip
-        active = np.ascontiguousarray(np.broadcast_to(active, n), dtype=bool)
+        active = argument(active, n, np.bool_)
         floats, counts = self.floats.copy(), self.counts.copy()
         _accumulate(active, *arrays, floats, counts, self.histogram)
         return Metrics(floats, counts, self.histogram)

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fleet.jit import inline, kernel
+from fleet.jit import argument, inline, kernel
 
 #: Joints must meet to this distance [m] and heading [rad] to count as tangent.
 JOINT_POSITION_TOLERANCE = 1e-6
@@ -562,7 +562,7 @@ class PackedPaths:
         calls end after zero or one step.
         """
         seg = np.array(seg, dtype=np.int64, copy=True)
-        s = np.ascontiguousarray(np.broadcast_to(np.asarray(s, float), seg.shape))
+        s = argument(s, seg.shape)
         _locate(seg.reshape(-1), s.reshape(-1), self.s0, self.length, self.path_of, self.first, self.last)
         return seg
 
@@ -591,8 +591,7 @@ class PackedPaths:
         searches its own span (:func:`_project_spans`).
         """
         x, y = np.ascontiguousarray(x, float), np.ascontiguousarray(y, float)
-        first = np.ascontiguousarray(np.broadcast_to(np.asarray(first, np.int64), x.shape))
-        last = np.ascontiguousarray(np.broadcast_to(np.asarray(last, np.int64), x.shape))
+        first, last = argument(first, x.shape, np.int64), argument(last, x.shape, np.int64)
         s, e, seg = np.empty(x.shape), np.empty(x.shape), np.empty(x.shape, np.int64)
         _project_spans(first, last, x, y, self.frames, s, e, seg)
         return s, e, seg

@@ -26,12 +26,13 @@ Channels per control step, read after the plant has moved:
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-from fleet import noise
+from fleet import noise, rows
 from fleet.vehicle import wheel_speeds_from_curvature
 
 # Noise channels per agent and step; a normal pair takes two.
@@ -241,6 +242,16 @@ class Sensors:
         self._gyro = m.gyro_rate_hz > 0
         self.has_gyro = bool(self._gyro.any())
 
+    def subset(self, idx) -> Sensors:
+        """The sensors of agents ``idx`` only, drawing the same noise (their streams are
+        their ids'); which channels exist stays the whole batch's, as its state's layout does."""
+        out = copy.copy(self)
+        out.ids, out.model = self.ids[idx], rows.take(self.model, idx, self.ids.size)
+        out.streams = noise.Streams(self.model.seed, out.ids)
+        out._encoder_fix, out._heading = self._encoder_fix[idx], self._heading[idx]
+        out._gyro = self._gyro[idx]
+        return out
+
     def initial_state(self, x, y) -> SensorState:
         m, n = self.model, self.ids.size
         phase = self.streams.uniform(0, _PHASE) / m.gps_rate_hz
@@ -280,7 +291,10 @@ class Sensors:
         else:
             history = xy[:, None, :]
         due = t + 1e-9 >= state.next_fix
-        next_fix = np.where(due, state.next_fix + 1.0 / m.gps_rate_hz, state.next_fix)
+        # The next fix is the first of the receiver's clock after now: an agent that waited
+        # off the road (its sensors idle) does not catch up on the fixes it missed.
+        missed = np.floor(np.maximum(t + 1e-9 - state.next_fix, 0.0) * m.gps_rate_hz)
+        next_fix = np.where(due, state.next_fix + (missed + 1.0) / m.gps_rate_hz, state.next_fix)
         idx = np.flatnonzero(due)
         if self._any["gps_dropout"] and idx.size:
             idx = idx[rng.uniform(k, _GPS_DROP, idx) >= m.gps_dropout[idx]]

@@ -21,12 +21,13 @@ Two planners share the limits ``vmax``, ``amaxlat`` and ``amaxlon``:
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from fleet.jit import kernel
+from fleet.jit import argument, kernel
 from fleet.path import PackedPaths, Path
 
 #: Share of the vehicle's steering rate the default profile plans to use (per agent:
@@ -542,6 +543,12 @@ class SpeedProfiles:
         self.time_of_agent = np.asarray(times)[inverse]
         self.rows = np.concatenate(tables) if tables else np.zeros(0, dtype=ROW)
 
+    def subset(self, idx) -> SpeedProfiles:
+        """The profiles of agents ``idx`` only (their tables shared)."""
+        out = copy.copy(self)
+        out.offset, out.time_of_agent = self.offset[idx], self.time_of_agent[idx]
+        return out
+
     def speed2(self, packed: PackedPaths, seg, s, agents=None):
         """Optimal ``v^2`` of each agent at station ``s`` on global segment ``seg``, and its slope.
 
@@ -551,7 +558,7 @@ class SpeedProfiles:
         offset = self.offset if agents is None else self.offset[agents]
         seg = np.asarray(seg, dtype=np.int64)
         row = np.ascontiguousarray(offset + seg)
-        u = np.ascontiguousarray(np.broadcast_to(np.asarray(s, float) - packed.s0[seg], row.shape))
+        u = argument(np.asarray(s, float) - packed.s0[seg], row.shape)
         v2, slope = np.empty(row.shape), np.empty(row.shape)
         _speed2_batch(self.rows, row.reshape(-1), u.reshape(-1), v2.reshape(-1), slope.reshape(-1))
         return v2, slope

@@ -603,7 +603,7 @@ def run_coupled(fleet, state, steps: int, recorder):
                 fleet.locate_stretch(state.stretch[idx], front, fleet.route_of_agent[idx]), front
             )
             # The agents' own plan, once: SUMO's wish now, and the agents' step below.
-            planned = fleet.batch.speed_command(state.agents.nav, state.agents.v)
+            planned = fleet.plan(state.agents)
             lap("plan and route distances")
             far = traffic.command(idx, planned[0][idx], distance[idx])
             _steer_lane_changes(fleet, state, traffic)
@@ -614,9 +614,8 @@ def run_coupled(fleet, state, steps: int, recorder):
             state = _sumo_arrivals(state, events)
             if not fleet.on_road(state).any() and traffic.finished():
                 break
-            placed = _place_insertions(fleet, state, traffic, events.departed)
-            if placed is not state:  # restarted agents plan from where they now are
-                state, planned = placed, fleet.batch.speed_command(placed.agents.nav, placed.agents.v)
+            state = _start_departures(fleet, state, traffic, events.departed)
+            planned = _unplanned(planned, events.departed)  # they plan from their start, in the step
             _start_odometers(fleet, state, traffic, events.departed)
             traffic.odometer_zero[events.departed[traffic.placed[events.departed]]] = np.nan  # after the step
             lap("insertions and arrivals")
@@ -655,11 +654,13 @@ def run_coupled(fleet, state, steps: int, recorder):
     return state, totals
 
 
-def _place_insertions(fleet, state, traffic, departed):
-    """Agents inserted now by their demand's ``departPos`` / ``departSpeed``: restarted where
-    SUMO put their vehicles (front bumper on the path's first lane) at SUMO's speed. A
-    vehicle whose rear SUMO puts before the lane's start has its agent start at the start
-    (the distance feedback closes the gap)."""
+def _start_departures(fleet, state, traffic, departed):
+    """Agents whose vehicles SUMO inserted now start (:meth:`Fleet.place`): where they
+    stand, or, inserted by their demand's ``departPos`` / ``departSpeed``, where SUMO put
+    their vehicles (front bumper on the path's first lane) at SUMO's speed. A vehicle
+    whose rear SUMO puts before the lane's start has its agent start at the start (the
+    distance feedback closes the gap)."""
+    state = fleet.place(state, departed[~traffic.placed[departed]])
     idx = departed[traffic.placed[departed]]
     if not idx.size:
         return state
@@ -668,6 +669,14 @@ def _place_insertions(fleet, state, traffic, departed):
     # SUMO inserted them at the end of its step; the agents' step that follows ends there.
     station = fleet.station_at(first, front) - traffic.front_offset[idx] - speed * fleet.controller.dt
     return fleet.place(state, idx, np.maximum(station, 0.0), speed)
+
+
+def _unplanned(planned, idx):
+    """``planned`` with rows ``idx`` NaN: the fleet's step plans them afresh."""
+    out = tuple(p.copy() for p in planned)
+    for p in out:
+        p[idx] = np.nan
+    return out
 
 
 def _start_odometers(fleet, state, traffic, departed) -> None:

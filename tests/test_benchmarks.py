@@ -39,8 +39,12 @@ def test_scalar_port_follows_the_path_like_the_batched_thesis_loop():
 
 
 def test_fleet_scale_benchmark_json_rows():
-    rows = json_rows("fleet_scale.py", "--agents", "300", "--routes=20")
-    assert {r["system"] for r in rows} == {"pathfleet", "highway-env", "libsumo"}
+    rows = json_rows("fleet_scale.py", "--agents", "300", "--routes=20", "--waiting", "1500")
+    waiting = ["pathfleet, 10% on the road", "pathfleet, 10% on the road, whole batch stepped"]
+    assert {r["system"] for r in rows} == {"pathfleet", "highway-env", "libsumo", *waiting}
+    for name in waiting:  # timed while the tenth that departed drives
+        row = next(r for r in rows if r["system"] == name)
+        assert row["agents"] == 1500 and row["mean_speed_m_s"] > 5.0
     for row in rows:
         assert row["agent_steps_per_s"] > 0
     fleet = next(r for r in rows if r["system"] == "pathfleet")

@@ -86,6 +86,7 @@ def test_fcd_export_replays_in_sumo_terms(grid, tmp_path):
     vehicles = root.findall("./timestep/vehicle")
     assert root.tag == "fcd-export" and len(vehicles) == rows > 0
     assert abs(sumo_angle(0.0) - 90.0) < 1e-12 and abs(sumo_angle(np.pi / 2)) < 1e-12
+    assert f"{sumo_angle(np.radians(90.0 - 359.996)):.2f}" == "0.00"  # not 360.00: SUMO's range is [0, 360)
     # Every row on a normal lane is within a lane of that edge as SUMO's network draws it, at
     # SUMO's lane position.
     import sumolib
@@ -123,3 +124,101 @@ def test_an_agent_that_diverges_leaves_the_road_and_the_others_finish(grid, who)
     assert cols["reason"][who] == "diverged" and not cols["completed"][who]
     others = np.arange(n) != who
     assert cols["completed"][others].all() and np.isfinite(cols["traversal_time_s"][others]).all()
+
+
+# -- idle agents do no work (issue 23 item 1) ---------------------------------------------
+
+CAR_GPS = dict(
+    gps_sigma=1.0, gps_rate_hz=4.0, gps_latency_s=0.2, gps_dropout=0.1, encoder_sigma=np.inf,
+    wheel_travel_sigma=0.002, slip_sigma=0.01, track=1.6, wheel_diameter=0.65, encoder_slots=96,
+    gyro_rate_hz=10.0, seed=7,
+)  # fmt: skip
+RESULT_COLUMNS = ("depart_s", "arrival_s", "traversal_time_s", "max_cross_track_m", "rms_cross_track_m",
+                  "p95_cross_track_m", "max_estimate_error_m", "distance_m")  # fmt: skip
+
+
+def noisy_fleet(routes, route_of_agent, depart, agent_ids=None, localizer="default"):
+    from fleet.sensors import SensorModel
+
+    n = len(route_of_agent)
+    return Fleet(routes, route_of_agent, car_params(n), Controller(dt=0.1), depart=depart,
+                 sensors=SensorModel(**CAR_GPS), localizer=localizer, agent_ids=agent_ids)  # fmt: skip
+
+
+@pytest.fixture(params=["always", "never"])
+def active_set(request, monkeypatch):
+    """The agents on the road step as a batch of their own always, or never (the whole
+    batch steps and the idle rows are put back)."""
+    import fleet.fleet as module
+
+    monkeypatch.setattr(module, "ACTIVE_SET_SHARE", 1.0 if request.param == "always" else 0.0)
+    return request.param
+
+
+@pytest.mark.parametrize("localizer", ["default", "thesis"])
+def test_an_agent_among_idle_ones_drives_exactly_as_it_would_alone(grid, active_set, localizer):
+    """Each agent of a staggered fleet, with GPS, encoders, a gyro and its filter, does
+    exactly what a fleet of it alone does with the same noise stream and departure:
+    while it waits and after it arrives it does no work, and the others' changing
+    number on the road never touches it."""
+    _, routes = grid
+    n, headway = 24, 4.0
+    route_of_agent = np.arange(n) % len(routes)
+    depart = np.arange(n) * headway
+    cols = noisy_fleet(routes, route_of_agent, depart, localizer=localizer).run(150.0).columns
+    # Some arrived while others still waited, and some were still on the road at the end.
+    assert np.nanmin(cols["arrival_s"]) < depart.max() and (~cols["completed"]).sum() >= 2
+    for j in (0, 7, 15, 23):
+        alone = noisy_fleet(routes, [route_of_agent[j]], [depart[j]], agent_ids=[j], localizer=localizer)
+        own = alone.run(150.0).columns
+        for name in RESULT_COLUMNS:
+            np.testing.assert_allclose(cols[name][j], own[name][0], rtol=1e-9, atol=1e-9, err_msg=name)
+        assert cols["reason"][j] == own["reason"][0]
+
+
+def test_an_agent_starts_afresh_when_it_departs_and_its_first_fix_comes_on_its_clock(grid, active_set):
+    _, routes = grid
+    fleet = noisy_fleet(routes, [0, 1], [0.0, 60.0])
+    state = start = fleet.initial_state()
+    start_p = start.agents.localizer.P.copy()
+    phase = start.agents.sensors.next_fix[1]
+    while not state.departed[1]:
+        state = fleet.step(state)
+    # Its filter ran while it waited in the whole batch, or not at all outside the pool:
+    # it starts from its prior (0.1 m^2) either way. Had it run on through 240 fixes of its
+    # 1 m receiver, its variance would be a few hundredths.
+    assert start_p[1, 0, 0] == 0.1 and 0.05 < state.agents.localizer.P[1, 0, 0] <= 0.1 + 1e-3
+    next_fix = state.agents.sensors.next_fix[1]
+    assert state.agents.t < next_fix <= state.agents.t + 0.25 + 1e-9
+    assert (next_fix - phase) * 4.0 == pytest.approx(round((next_fix - phase) * 4.0), abs=1e-6)
+
+
+def test_every_per_agent_array_of_a_batch_is_taken_by_its_subset(grid):
+    """A batch of some agents (:meth:`AgentBatch.subset`) holds each per-agent array of the
+    whole batch at those agents' rows: none is left at the whole batch's length."""
+    _, routes = grid
+    n = 9
+    whole = noisy_fleet(routes, np.arange(n) % len(routes), np.zeros(n)).batch
+    idx = np.array([1, 4, 8])
+    part = whole.subset(idx)
+
+    SHARED = ("paths", "packed", "controller")  # the geometry and settings every subset shares
+
+    def arrays(obj, prefix=""):
+        for name, value in vars(obj).items():
+            if isinstance(value, np.ndarray) and value.ndim and value.shape[0] == n:
+                yield prefix + name, value
+            elif hasattr(value, "__dict__") and not callable(value) and name not in SHARED:
+                yield from arrays(value, f"{prefix}{name}.")
+
+    found = dict(arrays(whole))
+    expected = {"path_of_agent", "end_station", "params.vmax", "profiles.offset", "sensors.ids",
+                "localizer.constants"}  # fmt: skip
+    assert expected <= set(found)
+    taken = dict(arrays(part))
+    assert not taken  # nothing of the whole batch's length is left
+    for name, value in found.items():
+        obj = part
+        for attr in name.split("."):
+            obj = getattr(obj, attr)
+        np.testing.assert_array_equal(obj, value[idx], err_msg=name)
