@@ -1,7 +1,7 @@
 """Vehicle-steps per second of SUMO's traffic, alone and with every vehicle a pathfleet agent.
 
     python benchmarks/traffic.py [--vehicles 1000 10000] [--routes 200] [--json]
-    python benchmarks/traffic.py --scenario FILE.sumocfg [--max-time 900] [--json]
+    python benchmarks/traffic.py --scenario FILE.sumocfg [--max-time 900] [--fcd] [--json]
 
 Both systems run the bundled ``town`` (a 12x12 grid of 4 km three-lane avenues with
 traffic lights, ``networks/data/town.net.xml.gz``) with the same route file: N vehicles
@@ -25,7 +25,10 @@ agent, over ``--max-time`` seconds of its window: SUMO alone with the options th
 co-simulation gives SUMO, and the co-simulation. Its rows add ``fit_s`` (the routes
 fitted with an empty fit cache), ``build_s`` (the fleet built again, its fits from the
 cache), ``wall_s`` (the loop), the whole run's cost against SUMO alone's wall time, cold
-and with fits cached, and the loop's wall time per stage (``stage:<name>``).
+and with fits cached, and the loop's wall time per stage (``stage:<name>``). With
+``--fcd`` both write their FCD (SUMO alone its ``--fcd-output``, the co-simulation
+:class:`fleet.fcd.FcdStream`), every figure includes it, and ``fcd_s`` is what writing
+it cost each: SUMO alone against a run of it without, the co-simulation its FCD stage.
 """
 
 from __future__ import annotations
@@ -95,8 +98,9 @@ def rows_for(vehicles: int, routes: int, repeats: int) -> list[dict]:
     return [sumo, coupled]
 
 
-def scenario_rows(sumocfg: Path, max_time_s: float) -> list[dict]:
-    """SUMO alone and the co-simulation on a scenario of the user's, every vehicle an agent."""
+def scenario_rows(sumocfg: Path, max_time_s: float, fcd: bool = False) -> list[dict]:
+    """SUMO alone and the co-simulation on a scenario of the user's, every vehicle an agent;
+    with ``fcd`` each writes its FCD too, and SUMO alone also runs without it."""
     exp = fleets.traffic_experiment(scenario=str(sumocfg.resolve()), dt=DT, max_time_s=max_time_s)
     point = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0, "localization": "gps1m4hz"}
     steps = int(max_time_s / DT)
@@ -119,6 +123,12 @@ def scenario_rows(sumocfg: Path, max_time_s: float) -> list[dict]:
         start = time.perf_counter()
         alone = run_alone(fleet.traffic.run, None, steps)
         alone_s = time.perf_counter() - start
+        fcd_alone_s = 0.0
+        if fcd:  # both write FCD: SUMO alone its own, timed against the run without
+            start = time.perf_counter()
+            run_alone(fleet.traffic.run, Path(tmp) / "alone.fcd.xml", steps)
+            alone_s, fcd_alone_s = time.perf_counter() - start, time.perf_counter() - start - alone_s
+            fleet.traffic.fcd_file = Path(tmp) / "coupled.fcd.xml"
         state = fleets.start_state(built)
         start = time.perf_counter()
         result = fleet.run(max_time_s, state=state)
@@ -126,6 +136,8 @@ def scenario_rows(sumocfg: Path, max_time_s: float) -> list[dict]:
     vehicles = len(built.crowd.demands)
     sumo = {"system": "sumo", "vehicles": vehicles, "agents": 0, "vehicle_steps": alone["vehicle_steps"],
             "wall_s": alone_s, "fit_s": 0.0, "build_s": 0.0}  # fmt: skip
+    if fcd:
+        sumo["fcd_s"] = fcd_alone_s
     coupled = {"system": "pathfleet+sumo", "vehicles": vehicles, "agents": len(built.crowd.ids),
                "vehicle_steps": result.meta["vehicle_steps"], "wall_s": coupled_s, "fit_s": fit_s,
                "build_s": build_s}  # fmt: skip
@@ -135,6 +147,8 @@ def scenario_rows(sumocfg: Path, max_time_s: float) -> list[dict]:
         row["run_cold_x_sumo"] = (row["fit_s"] + row["wall_s"]) / alone_s
         row["run_cached_x_sumo"] = (row["build_s"] + row["wall_s"]) / alone_s
     coupled.update({f"stage:{k}": v for k, v in fleet.traffic.stages.seconds.items()})
+    if fcd:
+        coupled["fcd_s"] = coupled.get("stage:FCD output", 0.0)
     return [sumo, coupled]
 
 
@@ -171,13 +185,15 @@ def main(argv=None) -> int:
     parser.add_argument("--repeats", type=int, default=2, help="runs of each system; the best counts")
     parser.add_argument("--scenario", type=Path, metavar="FILE.sumocfg", help="time this scenario instead")
     parser.add_argument("--max-time", type=float, default=900.0, help="with --scenario: its window [s]")
+    parser.add_argument("--fcd", action="store_true", help="with --scenario: both systems write FCD")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)
     if args.scenario is not None:
         if not args.scenario.is_file():
             parser.error(f"--scenario {args.scenario}: no such file; give a SUMO .sumocfg")
-        rows = scenario_rows(args.scenario, args.max_time)
-        emit(rows, SCENARIO_COLUMNS, args.json)
+        rows = scenario_rows(args.scenario, args.max_time, args.fcd)
+        columns = SCENARIO_COLUMNS + ([("fcd_s", "FCD [s]", ".2f")] if args.fcd else [])
+        emit(rows, columns, args.json)
         if not args.json:
             print()
             emit(

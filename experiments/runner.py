@@ -37,7 +37,7 @@ RUNS = "runs"
 #: A run's rows are ``runs/<id>.parquet``; in traffic its overlap episodes, ``runs/<id>.overlaps.parquet``.
 OVERLAPS_SUFFIX = ".overlaps.parquet"
 #: Bumped whenever a change to the code changes the rows a run gives.
-RESULTS_VERSION = 7
+RESULTS_VERSION = 8
 
 
 @dataclass

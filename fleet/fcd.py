@@ -49,28 +49,39 @@ def write_fcd(path, trace, fleet, vehicle_type: str = "passenger") -> int:
     return rows
 
 
+#: A row's values, as SUMO writes them (two decimals), for ``%`` formatting.
+_ROW_VALUES = 'x="%.2f" y="%.2f" angle="%.2f" speed="%.2f"'
+
+
 class FcdStream:
-    """FCD written step by step (``.gz`` compressed), as SUMO writes ``--fcd-output``:
-    each vehicle's front-bumper position, navigational angle and speed."""
+    """FCD written step by step (``.gz`` compressed at zlib's default level, as SUMO's own
+    output is), as SUMO writes ``--fcd-output``: each vehicle's front-bumper position,
+    navigational angle and speed. A step is one format operation over all its rows, each
+    vehicle's quoted id made once: the writer costs less per row than SUMO's own."""
 
     def __init__(self, path):
         import gzip
 
         self.path = str(path)
-        opener = gzip.open if self.path.endswith(".gz") else open
-        self.fh = opener(self.path, "wt", encoding="utf-8")
+        if self.path.endswith(".gz"):
+            self.fh = gzip.open(self.path, "wt", encoding="utf-8", compresslevel=6)
+        else:
+            self.fh = open(self.path, "w", encoding="utf-8")
         self.fh.write('<?xml version="1.0" encoding="UTF-8"?>\n<fcd-export>\n')
         self.rows = 0
+        self._row_format: dict = {}  # vehicle id -> its row's format
+
+    def _format(self, vid) -> str:
+        row = self._row_format.get(vid)
+        if row is None:
+            quoted = quoteattr(str(vid)).replace("%", "%%")
+            row = self._row_format[vid] = f"        <vehicle id={quoted} {_ROW_VALUES}/>\n"
+        return row
 
     def step(self, time: float, ids, x, y, heading, speed) -> None:
-        angle = sumo_angle(np.asarray(heading, float))
-        lines = [f'    <timestep time="{time:.2f}">\n']
-        for vid, px, py, a, v in zip(ids, np.asarray(x).tolist(), np.asarray(y).tolist(), angle.tolist(),
-                                     np.asarray(speed).tolist()):  # fmt: skip
-            where = f'x="{px:.2f}" y="{py:.2f}" angle="{a:.2f}" speed="{v:.2f}"'
-            lines.append(f"        <vehicle id={quoteattr(str(vid))} {where}/>\n")
-        lines.append("    </timestep>\n")
-        self.fh.write("".join(lines))
+        values = np.column_stack([x, y, sumo_angle(np.asarray(heading, float)), speed]).ravel().tolist()
+        rows = "".join([self._format(vid) for vid in ids]) % tuple(values)
+        self.fh.write(f'    <timestep time="{time:.2f}">\n{rows}    </timestep>\n')
         self.rows += len(ids)
 
     def close(self) -> None:

@@ -496,7 +496,9 @@ class SumoTraffic:
         width, v = np.concatenate([self.width[idx], bw]), np.concatenate([speed, bv])
         now_s = self.sumo.simulation.getTime()
         if self.fcd is not None:
+            self.stages.lap("overlap check")
             self.fcd.step(now_s, names, fx, fy, h, v)
+            self.stages.lap("FCD output")
         self._measure_separation(idx, fx[: len(idx)], fy[: len(idx)])
         cx, cy = centres(fx, fy, h, length)
         i, j = overlapping_pairs(cx, cy, h, length, width)

@@ -222,3 +222,19 @@ def test_every_per_agent_array_of_a_batch_is_taken_by_its_subset(grid):
         for attr in name.split("."):
             obj = getattr(obj, attr)
         np.testing.assert_array_equal(obj, value[idx], err_msg=name)
+
+
+def test_the_fcd_stream_writes_any_vehicle_id_and_sumos_two_decimals(tmp_path):
+    from fleet.fcd import FcdStream
+
+    out = FcdStream(tmp_path / "f.xml")
+    ids = np.array(['bus "7"', "50%", "a&b", "veh0"], dtype=object)
+    out.step(3.0, ids, [1.234, -0.001, 2.0, 3.0], [5.0, 6.0, 7.0, 8.0], [0.0, np.pi / 2, np.pi, -np.pi / 2],
+             [1.0, 2.0, 3.0, 4.0])  # fmt: skip
+    out.step(3.1, ids[:0], [], [], [], [])  # a step with no vehicle on the road
+    out.close()
+    steps = ET.parse(tmp_path / "f.xml").getroot().findall("timestep")
+    rows = steps[0].findall("vehicle")
+    assert [r.get("id") for r in rows] == list(ids) and steps[1].findall("vehicle") == []
+    assert [r.get("x") for r in rows] == ["1.23", "-0.00", "2.00", "3.00"]
+    assert [r.get("angle") for r in rows] == ["90.00", "0.00", "270.00", "180.00"]
