@@ -527,14 +527,11 @@ class AgentBatch:
         return v_new, v_new * dt, np.full(self.n, dt)  # Appendix C: ds = velocity*dt after the update
 
     def _profile_speed(self, nav: Tracking, v):
-        """The time-optimal profile's end speed, distance and moving time (the default)."""
-        packed, profiles = self.packed, self.profiles
-
-        def profile_at(station):
-            seg = packed.locate(nav.seg, station)
-            return profiles.speed2(packed, seg, station)
-
-        return speed.track_profile(v, nav.s, self.controller.dt, self.planned_amaxlon, profile_at)
+        """The time-optimal profile's end speed, distance and moving time (the default), in
+        one compiled pass (:func:`speed.track_profile_batch`)."""
+        return speed.track_profile_batch(
+            v, nav.s, nav.seg, self.controller.dt, self.planned_amaxlon, self.packed, self.profiles
+        )
 
     def _cap_speed(self, v, command, speed_cap, cap_brake):
         """The speed command ``(v_new, ds, moving_time)`` under ``speed_cap``, met as closely
@@ -623,33 +620,34 @@ class AgentBatch:
 
     # -- the plant and what follows it (step 16 on) --------------------------------------------
 
-    def _point_mass(self, state: AgentState, curvature, ds):
+    def _point_mass(self, state: AgentState, curvature, ds, active):
         x, y, heading = vehicle.point_mass_step(state.x, state.y, state.heading, curvature, ds)
-        return x, y, heading, state.steer, curvature
 
-    def _bicycle(self, state: AgentState, curvature, ds):
+        def keep(new, old):
+            return np.where(active, new, old)
+
+        return keep(x, state.x), keep(y, state.y), keep(heading, state.heading), state.steer, \
+            keep(curvature, state.curvature)  # fmt: skip
+
+    def _bicycle(self, state: AgentState, curvature, ds, active):
         p = self.params
-        return vehicle.bicycle_step(
-            state.x, state.y, state.heading, state.steer, curvature, ds,
-            self.controller.dt, p.wheelbase, p.max_steer, p.max_steer_rate,
+        return vehicle.bicycle_step_batch(
+            state.x, state.y, state.heading, state.steer, curvature, ds, active,
+            self.controller.dt, p.wheelbase, p.max_steer, p.max_steer_rate, state.curvature,
         )  # fmt: skip
 
     def _move(self, state: AgentState, cmd: Command, active) -> Motion:
         """The plant drives the command plus the unknown bias; agents not ``active`` stay."""
         x, y, heading, steer, curvature = self._drive(
-            state, cmd.curvature + self.params.curvature_bias, cmd.ds
+            state, cmd.curvature + self.params.curvature_bias, cmd.ds, active
         )
-
-        def keep(new, old):
-            return np.where(active, new, old)
-
         return Motion(
-            keep(x, state.x),
-            keep(y, state.y),
-            keep(heading, state.heading),
-            keep(steer, state.steer),
-            keep(curvature, state.curvature),
-            keep(cmd.v, 0.0),
+            x,
+            y,
+            heading,
+            steer,
+            curvature,
+            np.where(active, cmd.v, 0.0),
             np.where(active, cmd.ds, 0.0),
             (cmd.v - state.v) / cmd.moving_time,
             np.maximum(state.v, cmd.v),

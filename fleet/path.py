@@ -245,19 +245,24 @@ def _project_spans(first, last, x, y, frames, s_out, e_out, seg_out):
         s_out[i], e_out[i], seg_out[i] = best_s, best_e, best
 
 
+@inline
+def locate_one(g, s, s0, length, path_of, first, last):
+    """The segment holding station ``s`` on the path of global segment ``g``, walked to from
+    ``g``: at a joint, the segment that starts there; before the start or past the end,
+    the first or last segment."""
+    p = path_of[g]
+    while g < last[p] and s >= s0[g] + length[g]:
+        g += 1
+    while g > first[p] and s < s0[g]:
+        g -= 1
+    return g
+
+
 @kernel
 def _locate(seg, s, s0, length, path_of, first, last):
-    """Walk each agent's ``seg`` (in place) to the segment holding station ``s`` on its path:
-    at a joint, the segment that starts there; before the start or past the end, the
-    first or last segment."""
+    """:func:`locate_one` for each agent's ``seg``, in place."""
     for i in range(seg.size):
-        g = seg[i]
-        p = path_of[g]
-        while g < last[p] and s[i] >= s0[g] + length[g]:
-            g += 1
-        while g > first[p] and s[i] < s0[g]:
-            g -= 1
-        seg[i] = g
+        seg[i] = locate_one(seg[i], s[i], s0, length, path_of, first, last)
 
 
 @kernel

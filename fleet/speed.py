@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fleet.jit import argument, kernel
-from fleet.path import PackedPaths, Path
+from fleet.path import PackedPaths, Path, locate_one
 
 #: Share of the vehicle's steering rate the default profile plans to use (per agent:
 #: ``AgentParams.steer_rate_margin``); the rest is left to the feedback terms.
@@ -562,6 +562,46 @@ class SpeedProfiles:
         v2, slope = np.empty(row.shape), np.empty(row.shape)
         _speed2_batch(self.rows, row.reshape(-1), u.reshape(-1), v2.reshape(-1), slope.reshape(-1))
         return v2, slope
+
+
+@kernel
+def _track_profile_batch(v, s, seg, dt, amaxlon, offset, rows, s0, length, path_of, first, last,
+                         w_out, ds_out, time_out):  # fmt: skip
+    """:func:`track_profile` per agent, in one pass: agent ``i`` on its profile's rows from
+    ``offset[i]``, each landing point located from ``seg[i]`` (:func:`locate_one`)."""
+    for i in range(v.size):
+        vi, si, ai = v[i], s[i], amaxlon[i]
+        ds = vi * dt
+        p = g = w = 0.0
+        for _ in range(2):
+            station = si + ds
+            k = locate_one(seg[i], station, s0, length, path_of, first, last)
+            v2_ref, g = row_speed2(rows[offset[i] + k], station - s0[k])
+            p = v2_ref - g * ds
+            half = 0.25 * g * dt
+            w = half + math.sqrt(max(half * half + p + g * vi * dt * 0.5, 0.0))
+            w = min(max(w, max(vi - ai * dt, 0.0)), vi + ai * dt)
+            ds = 0.5 * (vi + w) * dt
+        moving = dt
+        if g < 0:
+            to_zero = p / -g
+            if to_zero >= 0 and 2.0 * to_zero < vi * dt and vi * vi <= 2.0 * ai * to_zero * (1 + 1e-9):
+                w, ds, moving = 0.0, to_zero, 2.0 * to_zero / (vi if vi > 0 else 1.0)
+        w_out[i], ds_out[i], time_out[i] = w, ds, moving
+
+
+def track_profile_batch(v, s, seg, dt, amaxlon, packed: PackedPaths, profiles: SpeedProfiles):
+    """:func:`track_profile` for every agent on ``profiles`` in one compiled pass, each
+    landing point located from the agent's segment ``seg``: what the agents run
+    (``track_profile`` is its plain reference, the tests hold them equal)."""
+    n = np.size(v)
+    out = [np.empty(n) for _ in range(3)]
+    _track_profile_batch(
+        argument(v, n), argument(s, n), argument(seg, n, np.int64), float(dt), argument(amaxlon, n),
+        profiles.offset, profiles.rows,
+        packed.s0, packed.length, packed.path_of, packed.first, packed.last, *out,
+    )  # fmt: skip
+    return tuple(out)
 
 
 def track_profile(v, s, dt, amaxlon, profile_at):

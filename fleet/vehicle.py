@@ -13,11 +13,13 @@ The wheel functions are eqs. (12)-(20), for dead reckoning from rear-wheel encod
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from fleet.path import advance_pose
+from fleet.jit import argument, kernel
+from fleet.path import advance, advance_pose
 
 
 @dataclass(frozen=True)
@@ -234,6 +236,39 @@ def bicycle_step(x, y, heading, steer, curvature_cmd, ds, dt, wheelbase, max_ste
     curvature = np.tan(steer) / wheelbase
     x, y, heading = advance_pose(x, y, heading, ds, curvature)
     return x, y, heading, steer, curvature
+
+
+@kernel
+def _bicycle_batch(x, y, heading, steer, curvature_cmd, ds, active, dt, wheelbase, max_steer, max_steer_rate,
+                   out_x, out_y, out_heading, out_steer, out_curvature, curvature):  # fmt: skip
+    for i in range(x.size):
+        if not active[i]:  # an agent off the road keeps its pose, wheel and last curvature
+            out_x[i], out_y[i], out_heading[i] = x[i], y[i], heading[i]
+            out_steer[i], out_curvature[i] = steer[i], curvature[i]
+            continue
+        target = min(max(math.atan(wheelbase[i] * curvature_cmd[i]), -max_steer[i]), max_steer[i])
+        change = max_steer_rate[i] * dt
+        wheel = steer[i] + min(max(target - steer[i], -change), change)
+        kappa = math.tan(wheel) / wheelbase[i]
+        out_x[i], out_y[i], out_heading[i] = advance(x[i], y[i], heading[i], ds[i], kappa, 0.0)
+        out_steer[i], out_curvature[i] = wheel, kappa
+
+
+def bicycle_step_batch(x, y, heading, steer, curvature_cmd, ds, active, dt, wheelbase, max_steer,
+                       max_steer_rate, curvature):  # fmt: skip
+    """:func:`bicycle_step` for a batch in one compiled pass, the agents not ``active``
+    kept as they are (their wheel angle and last driven ``curvature`` too): the agents'
+    plant. ``bicycle_step`` is its plain reference (the tests hold them equal).
+
+    Returns ``(x, y, heading, steer, curvature)``.
+    """
+    n = np.size(x)
+    out = [np.empty(n) for _ in range(5)]
+    per_agent = [argument(a, n) for a in (x, y, heading, steer, curvature_cmd, ds)]
+    limits = [argument(a, n) for a in (wheelbase, max_steer, max_steer_rate)]
+    mask = argument(active, n, np.bool_)
+    _bicycle_batch(*per_agent, mask, float(dt), *limits, *out, argument(curvature, n))
+    return tuple(out)
 
 
 # ----------------------------------------------------------------------------- rear-wheel kinematics

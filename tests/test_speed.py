@@ -121,3 +121,34 @@ def test_default_follower_stays_close_to_the_bound():
     state, _, peak = run_planner(path, "time-optimal", vmax=8.0)
     bound = time_optimal_time(path, Limits(8.0, 7.35, 7.35))
     assert 1.0 <= state.arrival_time[0] / bound < 1.02
+
+
+def test_the_compiled_profile_ride_is_the_plain_one():
+    """What the agents run (:func:`track_profile_batch`) is :func:`track_profile` on the
+    same profiles: speeds, distances and moving times, the final stop included."""
+    from fleet.agent import AgentBatch, AgentParams, Controller
+    from fleet.path import appendix_c_path
+    from fleet.speed import track_profile, track_profile_batch
+
+    n = 3000
+    path = appendix_c_path()
+    params = AgentParams.broadcast(n, k_path=1.0, k_heading=1.0, vehicle_preset="rc10t3")
+    batch = AgentBatch([path], np.zeros(n, dtype=np.int64), params, Controller(dt=0.1))
+    rng = np.random.default_rng(5)
+    near_end = path.length - rng.uniform(0, 0.01, 500)
+    station = np.concatenate([rng.uniform(0.0, path.length, n - 500), near_end])
+    state = batch.initial_state(station=station)
+    packed, profiles, nav = batch.packed, batch.profiles, state.nav
+
+    def profile_at(s):
+        return profiles.speed2(packed, packed.locate(nav.seg, s), s)
+
+    # Anywhere at any speed; the last 500 riding the profile into its final stop.
+    v = rng.uniform(0.0, 1.2 * float(params.vmax[0]), n)
+    v[-500:] = np.sqrt(np.maximum(profile_at(nav.s)[0][-500:], 0.0))
+
+    plain = track_profile(v, nav.s, 0.1, batch.planned_amaxlon, profile_at)
+    compiled = track_profile_batch(v, nav.s, nav.seg, 0.1, batch.planned_amaxlon, packed, profiles)
+    for name, a, b in zip(("speed", "distance", "moving time"), plain, compiled):
+        np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12, err_msg=name)
+    assert (plain[2] < 0.1).sum() > 10  # some came to their final stop within the step

@@ -90,3 +90,22 @@ def test_bicycle_drives_an_exact_circle():
 def test_point_mass_turns_before_it_moves():
     x, y, h = point_mass_step(0.0, 0.0, 0.0, 1.0, 0.1)  # Appendix C: heading first
     assert np.allclose((x, y, h), (0.1 * np.cos(0.1), 0.1 * np.sin(0.1), 0.1))
+
+
+def test_the_compiled_plant_is_the_plain_bicycle_and_keeps_the_agents_off_the_road():
+    from fleet.vehicle import bicycle_step_batch
+
+    rng = np.random.default_rng(3)
+    n = 2000
+    x, y, heading = rng.uniform(-50, 50, n), rng.uniform(-50, 50, n), rng.uniform(-4, 4, n)
+    steer, kappa = rng.uniform(-0.6, 0.6, n), rng.uniform(-0.5, 0.5, n)
+    ds, last = rng.uniform(0.0, 3.0, n), rng.uniform(-0.2, 0.2, n)
+    wheelbase, max_steer, rate = rng.uniform(0.3, 3.0, n), rng.uniform(0.3, 0.7, n), rng.uniform(0.5, 5.0, n)
+    active = rng.uniform(size=n) < 0.8
+    plain = bicycle_step(x, y, heading, steer, kappa, ds, 0.1, wheelbase, max_steer, rate)
+    compiled = bicycle_step_batch(x, y, heading, steer, kappa, ds, active, 0.1, wheelbase, max_steer, rate,
+                                  last)  # fmt: skip
+    kept = (x, y, heading, steer, last)
+    for name, a, b, old in zip(("x", "y", "heading", "steer", "curvature"), plain, compiled, kept):
+        np.testing.assert_allclose(b[active], a[active], rtol=1e-12, atol=1e-12, err_msg=name)
+        assert np.array_equal(b[~active], old[~active]), name
