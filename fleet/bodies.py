@@ -103,6 +103,8 @@ def pair_names(names, i, j) -> list[tuple[str, str]]:
 def overlap_depths(cx, cy, heading, length, width, i, j) -> np.ndarray:
     """How deep each overlapping pair ``(i[k], j[k])`` is [m]: the separating-axis
     penetration, the least shift along any of the four edge directions that parts them."""
+    if not np.size(i):  # the usual step: none (the chain below costs tens of microseconds)
+        return np.zeros(0)
     cx, cy, heading = (np.asarray(a, float) for a in (cx, cy, heading))
     length = np.broadcast_to(np.asarray(length, float), cx.shape)
     width = np.broadcast_to(np.asarray(width, float), cx.shape)

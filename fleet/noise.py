@@ -10,7 +10,11 @@ over agents are needed.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+from fleet.jit import inline
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _M1 = np.uint64(0xBF58476D1CE4E5B9)
@@ -26,6 +30,29 @@ def _mix(z):
     z = (z ^ (z >> np.uint64(30))) * _M1
     z = (z ^ (z >> np.uint64(27))) * _M2
     return z ^ (z >> np.uint64(31))
+
+
+@inline
+def mix_one(z):
+    """:func:`_mix` of one ``uint64``, for compiled callers."""
+    z = (z ^ (z >> np.uint64(30))) * _M1
+    z = (z ^ (z >> np.uint64(27))) * _M2
+    return z ^ (z >> np.uint64(31))
+
+
+@inline
+def uniform_one(base, step, channel):
+    """:meth:`Streams.uniform` of one agent (its ``base``), for compiled callers."""
+    bits = mix_one(base + np.uint64(step * CHANNELS + channel) * _GOLDEN)
+    return (float(bits >> np.uint64(11)) + 0.5) * _TO_UNIT
+
+
+@inline
+def normal_pair_one(base, step, channel):
+    """:meth:`Streams.normal_pair` of one agent, for compiled callers."""
+    radius = math.sqrt(-2.0 * math.log(uniform_one(base, step, channel)))
+    angle = 2.0 * math.pi * uniform_one(base, step, channel + 1)
+    return radius * math.cos(angle), radius * math.sin(angle)
 
 
 class Streams:

@@ -33,6 +33,8 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 
 from fleet import noise, rows
+from fleet.jit import argument, kernel
+from fleet.noise import normal_pair_one, uniform_one
 from fleet.vehicle import wheel_speeds_from_curvature
 
 # Noise channels per agent and step; a normal pair takes two.
@@ -182,6 +184,66 @@ def on_vehicle(
     )
 
 
+#: The noise channels a batch may have off everywhere (then it draws nothing for them),
+#: in the order :func:`_read_batch` takes them.
+_CHANNELS_ON = ("wheel_travel_sigma", "gps_dropout", "gps_outlier", "gps_invalid")
+
+
+@kernel
+def _read_batch(
+    k, t, x, y, heading, ds, curvature, travel0, counts0, next_fix0, history0, slip, base,
+    track, count_length, travel_sigma, gps_rate, gps_sigma, dropout, outlier, outlier_m, invalid,
+    encoder_sigma, encoder_fix, heading_sigma, heading_fix, channels,
+    travel, counts, history, next_fix, odometry, gps_valid, gps, encoder, sensed_heading,
+):  # fmt: skip
+    """:meth:`Sensors.read_plain` per agent (without the gyro): the same draws, by stream
+    ``base``, step ``k`` and channel. ``channels``: wheel reading noise, GPS dropouts,
+    outliers and invalid fixes, the encoder position and the heading sensor, each on for
+    some agent of the batch."""
+    wheel_noise, drops, jumps, corrupt, any_encoder, any_heading = channels
+    latency = history0.shape[1] - 1
+    for i in range(x.size):
+        b = base[i]
+        # Wheels: eqs. (15)-(16) per step, slip, then whole counts of the cumulative travel.
+        half = 0.5 * track[i] * curvature[i]
+        jitter = (0.0, 0.0)
+        if wheel_noise:
+            jitter = normal_pair_one(b, k, _WHEELS)
+        for w in range(2):
+            d = ds[i] * (1.0 - half if w == 0 else 1.0 + half)
+            travel[i, w] = travel0[i, w] + d * (1.0 + slip[i, w])
+            counts[i, w] = math.floor((travel[i, w] + travel_sigma[i] * jitter[w]) / count_length[i])
+            odometry[i, w] = (counts[i, w] - counts0[i, w]) * count_length[i]
+        # GPS: a due fix, from the position `latency` steps ago.
+        for j in range(latency):
+            history[i, j, 0], history[i, j, 1] = history0[i, j + 1, 0], history0[i, j + 1, 1]
+        history[i, latency, 0], history[i, latency, 1] = x[i], y[i]
+        due = t + 1e-9 >= next_fix0[i]
+        next_fix[i] = next_fix0[i]
+        if due:
+            missed = math.floor(max(t + 1e-9 - next_fix0[i], 0.0) * gps_rate[i])
+            next_fix[i] = next_fix0[i] + (missed + 1.0) / gps_rate[i]
+        valid = due and not (drops and uniform_one(b, k, _GPS_DROP) < dropout[i])
+        gps_valid[i] = valid
+        gps[i, 0] = gps[i, 1] = math.nan
+        if valid:
+            nx, ny = normal_pair_one(b, k, _GPS_XY)
+            fx, fy = history[i, 0, 0] + gps_sigma[i] * nx, history[i, 0, 1] + gps_sigma[i] * ny
+            if jumps:
+                jump = outlier_m[i] if uniform_one(b, k, _GPS_OUT) < outlier[i] else 0.0
+                angle = 2 * math.pi * uniform_one(b, k, _GPS_DIR)
+                fx, fy = fx + jump * math.cos(angle), fy + jump * math.sin(angle)
+            if corrupt and uniform_one(b, k, _GPS_BAD) < invalid[i]:
+                fx = math.nan
+            gps[i, 0], gps[i, 1] = fx, fy
+        encoder[i, 0] = encoder[i, 1] = sensed_heading[i] = math.nan
+        if any_encoder and encoder_fix[i]:
+            nx, ny = normal_pair_one(b, k, _ENC_XY)
+            encoder[i, 0], encoder[i, 1] = x[i] + encoder_sigma[i] * nx, y[i] + encoder_sigma[i] * ny
+        if any_heading and heading_fix[i]:
+            sensed_heading[i] = heading[i] + heading_sigma[i] * normal_pair_one(b, k, _HEADING)[0]
+
+
 @dataclass(frozen=True)
 class SensorState:
     """What the sensors carry between steps (arrays with a leading agent axis)."""
@@ -271,7 +333,35 @@ class Sensors:
         )
 
     def read(self, state: SensorState, t: float, x, y, heading, ds, curvature):
-        """Readings after a step that drove ``ds`` at ``curvature`` to ``(x, y, heading)`` at ``t``."""
+        """Readings after a step that drove ``ds`` at ``curvature`` to ``(x, y, heading)`` at
+        ``t``: one compiled pass over the batch (:func:`_read_batch`; :meth:`read_plain`
+        is its plain reference, which the tests hold it equal to)."""
+        m, k, n = self.model, state.step + 1, self.ids.size
+        travel, counts = np.empty((n, 2)), np.empty((n, 2))
+        history = np.empty((n, self.latency_steps + 1, 2))
+        next_fix, odometry = np.empty(n), np.empty((n, 2))
+        gps = np.empty((n, 2))
+        gps_valid = np.empty(n, np.bool_)
+        encoder, sensed_heading = np.empty((n, 2)), np.empty(n)
+        channels = np.array([self._any[name] for name in _CHANNELS_ON] + [self._encoder_fix.any(),
+                            self._heading.any()])  # fmt: skip
+        _read_batch(
+            k, float(t), *(argument(a, n) for a in (x, y, heading, ds, curvature)),
+            state.travel, state.counts, state.next_fix, state.history, state.slip, self.streams.base,
+            m.track, m.count_length, m.wheel_travel_sigma, m.gps_rate_hz, m.gps_sigma, m.gps_dropout,
+            m.gps_outlier, m.gps_outlier_m, m.gps_invalid, m.encoder_sigma, self._encoder_fix,
+            m.heading_sigma, self._heading, channels,
+            travel, counts, history, next_fix, odometry, gps_valid, gps, encoder, sensed_heading,
+        )  # fmt: skip
+        state = replace(state, step=k, travel=travel, counts=counts, next_fix=next_fix, history=history)
+        yaw_rate = None
+        if self.has_gyro:
+            state, yaw_rate = self._gyro_reading(state, t, ds * curvature / self.dt)
+        return state, Readings(gps_valid, gps[:, 0], gps[:, 1], odometry[:, 0], odometry[:, 1], encoder[:, 0],
+                               encoder[:, 1], sensed_heading, yaw_rate)  # fmt: skip
+
+    def read_plain(self, state: SensorState, t: float, x, y, heading, ds, curvature):
+        """:meth:`read` in numpy, one stage per call: the reference it is tested against."""
         m, k, rng = self.model, state.step + 1, self.streams
         n = self.ids.size
         # Wheels: eqs. (15)-(16) per step, slip, then whole counts of the cumulative travel.

@@ -351,11 +351,14 @@ class SumoTraffic:
         self.distance_before = self.distance.copy()  # where the vehicles were as the agents are now
         self.reported = s.vehicle.getAllSubscriptionResults()
         self.vehicle_steps += len(self.reported)  # every vehicle is subscribed from its insertion
-        for vid, values in self.reported.items():
-            i = self.index.get(vid)
-            if i is not None and speed in values:
-                self.speed[i], self.distance[i] = values[speed], values[dist]
-                self.position[i] = values[pos]
+        index = self.index
+        agents = [(i, values) for vid, values in self.reported.items()
+                  if (i := index.get(vid)) is not None and speed in values]  # fmt: skip
+        if agents:  # set in bulk: a numpy element set costs more than building the lists
+            idx = [i for i, _ in agents]
+            self.speed[idx] = [values[speed] for _, values in agents]
+            self.distance[idx] = [values[dist] for _, values in agents]
+            self.position[idx] = [values[pos] for _, values in agents]
         self.journal.step(s.simulation.getTime(), len(self.reported))
         return StepEvents(s.simulation.getTime(), departed, arrived, self.speed.copy())
 
@@ -502,6 +505,8 @@ class SumoTraffic:
         self._measure_separation(idx, fx[: len(idx)], fy[: len(idx)])
         cx, cy = centres(fx, fy, h, length)
         i, j = overlapping_pairs(cx, cy, h, length, width)
+        if not i.size and not self.overlaps:  # nothing overlaps, nor did
+            return
         depth = overlap_depths(cx, cy, h, length, width, i, j)
         vx, vy = v * np.cos(h), v * np.sin(h)
         relative = np.hypot(vx[i] - vx[j], vy[i] - vy[j])

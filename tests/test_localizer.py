@@ -424,3 +424,35 @@ def test_sensor_settings_are_validated():
             Controller(),
             sensors=MODEL,
         )
+
+
+def test_the_compiled_sensor_read_is_the_plain_one():
+    """What the agents run (:meth:`Sensors.read`, one compiled pass) reads what
+    :meth:`Sensors.read_plain` does, every channel on for some agents: the same fixes,
+    dropouts, outliers, corrupt fixes, counts, encoder positions and headings."""
+    n, dt = 3000, 0.1
+    rng = np.random.default_rng(11)
+    some = rng.uniform(size=n) < 0.5
+    model = SensorModel(
+        gps_sigma=rng.uniform(0.02, 2.0, n), gps_rate_hz=rng.choice([1.0, 4.0, 10.0, 20.0], n),
+        gps_latency_s=0.2, gps_dropout=np.where(some, 0.3, 0.0), gps_outlier=0.2, gps_outlier_m=15.0,
+        gps_invalid=np.where(some, 0.0, 0.1), encoder_sigma=np.where(some, 0.05, np.inf),
+        wheel_travel_sigma=0.003, slip_sigma=0.02, heading_sigma=np.where(some, np.inf, 0.01), seed=3,
+    )  # fmt: skip
+    sensors = Sensors(model, np.arange(n) * 7 + 1, dt)
+    x, y, heading = rng.uniform(-100, 100, n), rng.uniform(-100, 100, n), rng.uniform(-3, 3, n)
+    compiled = plain = sensors.initial_state(x, y)
+    for step in range(40):
+        ds, kappa = rng.uniform(0.0, 2.0, n), rng.uniform(-0.3, 0.3, n)
+        x, y, heading = x + ds * np.cos(heading), y + ds * np.sin(heading), heading + kappa * ds
+        t = (step + 1) * dt
+        compiled, got = sensors.read(compiled, t, x, y, heading, ds, kappa)
+        plain, want = sensors.read_plain(plain, t, x, y, heading, ds, kappa)
+        for name in ("gps_valid", "gps_x", "gps_y", "d_left", "d_right", "encoder_x", "encoder_y", "heading"):
+            np.testing.assert_allclose(getattr(got, name), getattr(want, name), rtol=1e-12, atol=1e-12,
+                                       err_msg=f"{name} at step {step}")  # fmt: skip
+        for name in ("travel", "counts", "next_fix", "history"):
+            np.testing.assert_allclose(getattr(compiled, name), getattr(plain, name), rtol=1e-12,
+                                       err_msg=name)  # fmt: skip
+    assert compiled.step == plain.step == 40
+    assert np.isnan(got.gps_x).any() and got.gps_valid.any() and np.isfinite(got.heading).any()
