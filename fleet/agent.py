@@ -17,6 +17,7 @@ code. :meth:`AgentBatch.step` reads as the thesis's loop, one named stage per ca
 from __future__ import annotations
 
 import copy
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from typing import NamedTuple
@@ -24,9 +25,10 @@ from typing import NamedTuple
 import numpy as np
 
 from fleet import rows, speed, steering, vehicle
+from fleet.jit import argument, inline, kernel
 from fleet.localizer import LOCALIZERS, OdometryFilter, ThesisFilter
 from fleet.metrics import Metrics
-from fleet.path import PackedPaths, Path, wrap_angle
+from fleet.path import _TWO_PI, PackedPaths, Path, locate_one, wrap_angle
 from fleet.sensors import SensorModel, Sensors, SensorState
 
 PLANNERS = ("time-optimal", "thesis")
@@ -608,6 +610,26 @@ class AgentBatch:
         ``planned`` is :meth:`speed_command` of these ``nav`` and ``v`` if the caller
         has it already (the coupled loop asks SUMO for it first).
         """
+        v_new, ds, moving_time = self.speed_command(nav, v) if planned is None else planned
+        n, p, c, packed = self.n, self.params, self.controller, self.packed
+        out = [np.empty(n) for _ in range(4)]
+        cap = np.inf if speed_cap is None else speed_cap
+        brake = p.amaxlon if cap_brake is None else cap_brake
+        flags = np.array([c.planner == "thesis", FEEDFORWARDS.index(c.feedforward), c.delay_compensation,
+                          c.lateral_limit, self.scheduled, speed_cap is not None], np.int64)  # fmt: skip
+        _control_batch(
+            *(argument(a, n) for a in (v_new, ds, moving_time, v, curvature, cap, brake)),
+            argument(nav.seg, n, np.int64), *(argument(a, n) for a in (nav.s, nav.e, nav.heading_error)),
+            p.mass, p.amaxlat, p.k_path, p.k_heading, p.min_steering_speed, p.design_speed, self.knee_speed,
+            self.end_station, packed.s0, packed.length, packed.path_of, packed.first, packed.last, packed.h0,
+            packed.curvature, packed.sharpness, float(c.dt), flags, *out,
+        )  # fmt: skip
+        return Command(*out)
+
+    def control_plain(self, nav: Tracking, v, curvature, speed_cap=None, cap_brake=None,
+                      planned=None) -> Command:  # fmt: skip
+        """:meth:`control` in numpy, one stage per call (``_control_batch`` compiles them
+        into one pass): the reference it is tested against."""
         command = self.speed_command(nav, v) if planned is None else planned
         if speed_cap is not None:
             command = self._cap_speed(v, command, speed_cap, cap_brake)
@@ -727,6 +749,80 @@ class AgentBatch:
             localizer=sensed.localizer,
         )
         return new_state, StepInfo(moved.accel, cmd.curvature, moved.curvature, lateral_accel)
+
+
+@inline
+def _np_min(a, b):
+    """``np.minimum`` of two scalars: NaN if either is (Python's ``min`` would drop it)."""
+    if a != a or b != b:
+        return math.nan
+    return a if a < b else b
+
+
+@inline
+def _np_max(a, b):
+    """``np.maximum`` of two scalars: NaN if either is."""
+    if a != a or b != b:
+        return math.nan
+    return a if a > b else b
+
+
+@kernel
+def _control_batch(
+    planned_v, planned_ds, planned_time, v, driven, cap, brake, seg, s, e, heading_error,
+    mass, amaxlat, k_path, k_heading, min_speed, design_speed, knee_speed, end_station,
+    s0, length, path_of, first, last, h0, k0, sharpness, dt, flags,
+    v_out, ds_out, time_out, curvature_out,
+):  # fmt: skip
+    """:meth:`AgentBatch.control_plain` after the plan, per agent: the cap (``_cap_speed``),
+    the nominal term's curvature (``feedforward_curvature``), the errors predicted half a
+    step ahead (``tracking_errors``) and the steering law (``steering_curvature``).
+    ``flags``: thesis planner, feedforward mode (index in :data:`FEEDFORWARDS`), delay
+    compensation, lateral limit, gain scheduling, capped."""
+    thesis, feedforward, delay, lateral, scheduled, capped = flags
+    for i in range(v.size):
+        vi, v_new, ds, moving = v[i], planned_v[i], planned_ds[i], planned_time[i]
+        if capped:
+            floor = _np_max(vi - brake[i] * dt, 0.0)
+            limited = _np_max(_np_min(v_new, cap[i]), floor)
+            if limited < v_new:
+                v_new, ds, moving = limited, 0.5 * (vi + limited) * dt, dt
+        v_steer = v_new if thesis else ds / moving
+        g, si = seg[i], s[i]
+        here = k0[g] + sharpness[g] * (si - s0[g])
+        rho = 0.0
+        if feedforward == 1:  # "point"
+            rho = here
+        elif feedforward == 0:  # "step-mean"
+            ahead = _np_min(si + ds, end_station[i])
+            g2 = locate_one(g, ahead, s0, length, path_of, first, last)
+            u2, u = ahead - s0[g2], si - s0[g]
+            heading_ahead = h0[g2] + u2 * (k0[g2] + 0.5 * sharpness[g2] * u2)
+            turn = heading_ahead - (h0[g] + u * (k0[g] + 0.5 * sharpness[g] * u))
+            turn = turn - _TWO_PI * np.rint(turn / _TWO_PI)
+            span = ahead - si
+            rho = turn / span if span > 1e-9 else here
+        ei, psi = e[i], heading_error[i]
+        if delay:
+            half = 0.5 * ds
+            rel = driven[i] - here
+            ei = ei + half * math.sin(psi) + 0.5 * half * half * rel * math.cos(psi)
+            psi = psi + half * rel
+        if lateral:
+            reach = 0.5 * mass[i] * amaxlat[i] / k_path[i]
+            ei = _np_min(_np_max(ei, -reach), reach)
+        kp, kh = k_path[i], k_heading[i]
+        if scheduled and design_speed[i] > 0:
+            v_gain = _np_max(v_steer, min_speed[i])
+            low = _np_min(1.0, v_gain / (knee_speed[i] if knee_speed[i] > 0 else np.inf))
+            kp, kh = kp * low * low, kh * (v_gain / design_speed[i]) * low
+        force = mass[i] * v_steer * v_steer * rho - kp * ei - kh * psi
+        v_eff = _np_max(v_steer, min_speed[i])
+        kappa = force / (mass[i] * v_eff * v_eff)
+        if lateral:
+            grip = amaxlat[i] / _np_max(_np_max(vi, v_new), min_speed[i]) ** 2
+            kappa = _np_min(_np_max(kappa, -grip), grip)
+        v_out[i], ds_out[i], time_out[i], curvature_out[i] = v_new, ds, moving, kappa
 
 
 def _path_indices(path_of_agent, n_agents: int, n_paths: int) -> np.ndarray:

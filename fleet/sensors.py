@@ -194,7 +194,8 @@ def _read_batch(
     k, t, x, y, heading, ds, curvature, travel0, counts0, next_fix0, history0, slip, base,
     track, count_length, travel_sigma, gps_rate, gps_sigma, dropout, outlier, outlier_m, invalid,
     encoder_sigma, encoder_fix, heading_sigma, heading_fix, channels,
-    travel, counts, history, next_fix, odometry, gps_valid, gps, encoder, sensed_heading,
+    travel, counts, history, next_fix, odometry, gps_valid, gps_x, gps_y, encoder_x, encoder_y,
+    sensed_heading,
 ):  # fmt: skip
     """:meth:`Sensors.read_plain` per agent (without the gyro): the same draws, by stream
     ``base``, step ``k`` and channel. ``channels``: wheel reading noise, GPS dropouts,
@@ -213,7 +214,7 @@ def _read_batch(
             d = ds[i] * (1.0 - half if w == 0 else 1.0 + half)
             travel[i, w] = travel0[i, w] + d * (1.0 + slip[i, w])
             counts[i, w] = math.floor((travel[i, w] + travel_sigma[i] * jitter[w]) / count_length[i])
-            odometry[i, w] = (counts[i, w] - counts0[i, w]) * count_length[i]
+            odometry[w, i] = (counts[i, w] - counts0[i, w]) * count_length[i]
         # GPS: a due fix, from the position `latency` steps ago.
         for j in range(latency):
             history[i, j, 0], history[i, j, 1] = history0[i, j + 1, 0], history0[i, j + 1, 1]
@@ -225,7 +226,7 @@ def _read_batch(
             next_fix[i] = next_fix0[i] + (missed + 1.0) / gps_rate[i]
         valid = due and not (drops and uniform_one(b, k, _GPS_DROP) < dropout[i])
         gps_valid[i] = valid
-        gps[i, 0] = gps[i, 1] = math.nan
+        gps_x[i] = gps_y[i] = math.nan
         if valid:
             nx, ny = normal_pair_one(b, k, _GPS_XY)
             fx, fy = history[i, 0, 0] + gps_sigma[i] * nx, history[i, 0, 1] + gps_sigma[i] * ny
@@ -235,11 +236,11 @@ def _read_batch(
                 fx, fy = fx + jump * math.cos(angle), fy + jump * math.sin(angle)
             if corrupt and uniform_one(b, k, _GPS_BAD) < invalid[i]:
                 fx = math.nan
-            gps[i, 0], gps[i, 1] = fx, fy
-        encoder[i, 0] = encoder[i, 1] = sensed_heading[i] = math.nan
+            gps_x[i], gps_y[i] = fx, fy
+        encoder_x[i] = encoder_y[i] = sensed_heading[i] = math.nan
         if any_encoder and encoder_fix[i]:
             nx, ny = normal_pair_one(b, k, _ENC_XY)
-            encoder[i, 0], encoder[i, 1] = x[i] + encoder_sigma[i] * nx, y[i] + encoder_sigma[i] * ny
+            encoder_x[i], encoder_y[i] = x[i] + encoder_sigma[i] * nx, y[i] + encoder_sigma[i] * ny
         if any_heading and heading_fix[i]:
             sensed_heading[i] = heading[i] + heading_sigma[i] * normal_pair_one(b, k, _HEADING)[0]
 
@@ -339,10 +340,9 @@ class Sensors:
         m, k, n = self.model, state.step + 1, self.ids.size
         travel, counts = np.empty((n, 2)), np.empty((n, 2))
         history = np.empty((n, self.latency_steps + 1, 2))
-        next_fix, odometry = np.empty(n), np.empty((n, 2))
-        gps = np.empty((n, 2))
+        next_fix, odometry = np.empty(n), np.empty((2, n))  # a wheel's row contiguous, for the filter
         gps_valid = np.empty(n, np.bool_)
-        encoder, sensed_heading = np.empty((n, 2)), np.empty(n)
+        gps_x, gps_y, encoder_x, encoder_y, sensed_heading = (np.empty(n) for _ in range(5))
         channels = np.array([self._any[name] for name in _CHANNELS_ON] + [self._encoder_fix.any(),
                             self._heading.any()])  # fmt: skip
         _read_batch(
@@ -351,14 +351,15 @@ class Sensors:
             m.track, m.count_length, m.wheel_travel_sigma, m.gps_rate_hz, m.gps_sigma, m.gps_dropout,
             m.gps_outlier, m.gps_outlier_m, m.gps_invalid, m.encoder_sigma, self._encoder_fix,
             m.heading_sigma, self._heading, channels,
-            travel, counts, history, next_fix, odometry, gps_valid, gps, encoder, sensed_heading,
+            travel, counts, history, next_fix, odometry, gps_valid, gps_x, gps_y, encoder_x, encoder_y,
+            sensed_heading,
         )  # fmt: skip
         state = replace(state, step=k, travel=travel, counts=counts, next_fix=next_fix, history=history)
         yaw_rate = None
         if self.has_gyro:
             state, yaw_rate = self._gyro_reading(state, t, ds * curvature / self.dt)
-        return state, Readings(gps_valid, gps[:, 0], gps[:, 1], odometry[:, 0], odometry[:, 1], encoder[:, 0],
-                               encoder[:, 1], sensed_heading, yaw_rate)  # fmt: skip
+        return state, Readings(gps_valid, gps_x, gps_y, odometry[0], odometry[1], encoder_x, encoder_y,
+                               sensed_heading, yaw_rate)  # fmt: skip
 
     def read_plain(self, state: SensorState, t: float, x, y, heading, ds, curvature):
         """:meth:`read` in numpy, one stage per call: the reference it is tested against."""

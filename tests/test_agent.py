@@ -105,3 +105,35 @@ def test_bad_parameters_are_named():
     params = AgentParams.broadcast(2, vmax=1, amaxlat=1, amaxlon=1, k_path=1, k_heading=1)
     with pytest.raises(ValueError, match="path_of_agent"):
         AgentBatch([appendix_c_path()], [0, 3], params, Controller())
+
+
+@pytest.mark.parametrize("controller", [Controller(dt=0.1), Controller.thesis(0.1),
+                                        Controller(dt=0.1, feedforward="point", delay_compensation=False)],
+                         ids=["default", "thesis", "point feedforward"])  # fmt: skip
+def test_the_compiled_control_law_is_the_plain_one(controller):
+    """What the agents run (:meth:`AgentBatch.control`, one compiled pass after the plan)
+    commands what :meth:`AgentBatch.control_plain` does, stage by stage in numpy: with
+    and without a cap, designed and scheduled gains, anywhere on a clothoid path."""
+    from fleet.path import chain
+
+    n = 4000
+    from dataclasses import replace
+
+    path = chain(0.0, 0.0, 0.3, [(20.0, 0.0), (15.0, 0.0, 0.08), (20.0, 0.08), (15.0, 0.08, -0.05),
+                                 (25.0, -0.05), (10.0, 0.0)])  # fmt: skip
+    rng = np.random.default_rng(2)
+    params = AgentParams.designed(n, 0.1, 3.0, vehicle_preset="passenger")
+    params = replace(params, design_speed=rng.choice([0.0, 12.0], n))  # some scheduled, some not
+    batch = AgentBatch([path], np.zeros(n, dtype=np.int64), params, controller)
+    state = batch.initial_state(lateral_offset=rng.uniform(-2.0, 2.0, n),
+                                heading_offset=rng.uniform(-0.4, 0.4, n),
+                                station=rng.uniform(0.0, path.length, n))  # fmt: skip
+    v, driven = rng.uniform(0.0, 20.0, n), rng.uniform(-0.1, 0.1, n)
+    caps = [None, rng.uniform(0.0, 15.0, n)]
+    for cap, brake in zip(caps, [None, rng.uniform(3.0, 9.0, n)]):
+        got = batch.control(state.nav, v, driven, cap, brake)
+        want = batch.control_plain(state.nav, v, driven, cap, brake)
+        for name in ("v", "ds", "moving_time", "curvature"):
+            np.testing.assert_allclose(getattr(got, name), getattr(want, name), rtol=1e-12, atol=1e-12,
+                                       err_msg=name)  # fmt: skip
+    assert (got.v < batch.control_plain(state.nav, v, driven).v).any()  # the cap bit somewhere
