@@ -675,9 +675,10 @@ class AgentBatch:
             np.maximum(state.v, cmd.v),
         )
 
-    def _localize(self, state: AgentState, moved: Motion, cmd: Command, truth: Tracking) -> Localized:
-        """Sensors read the new truth and the filter estimates it; without them the agent
-        knows the truth."""
+    def _localize(self, state: AgentState, moved: Motion, cmd: Command, truth: Tracking, active) -> Localized:
+        """Sensors read the new truth and the filter estimates it (for the ``active``
+        agents; the others' estimates are of no use until they depart afresh); without
+        them the agent knows the truth."""
         if self.localizer is None:
             return Localized(truth, moved.x, moved.y, np.zeros(self.n), None, None)
         t = state.t + self.controller.dt
@@ -688,7 +689,7 @@ class AgentBatch:
         # controller; the plant's unknown bias is not in it.
         servo_curvature = moved.curvature - self.params.curvature_bias
         model_curvature = servo_curvature if self.localizer.uses_servo_curvature else cmd.curvature
-        loc_state = self.localizer.step(state.localizer, readings, model_curvature, moved.ds)
+        loc_state = self.localizer.step(state.localizer, readings, model_curvature, moved.ds, active)
         est = loc_state.estimate
         nav = self.tracking(state.nav.seg, est.x, est.y, est.heading)
         error = np.hypot(est.x - moved.x, est.y - moved.y)
@@ -729,7 +730,7 @@ class AgentBatch:
         cmd = self.control(state.nav, state.v, state.curvature, speed_cap, cap_brake, planned)
         moved = self._move(state, cmd, active)
         truth = self.tracking(state.truth.seg, moved.x, moved.y, moved.heading)
-        sensed = self._localize(state, moved, cmd, truth)
+        sensed = self._localize(state, moved, cmd, truth, active)
         metrics, lateral_accel = self._measure(state, active, moved, truth, sensed)
         reached, arrival_time = self._arrive(state, active, moved, cmd, sensed)
         new_state = AgentState(

@@ -92,7 +92,10 @@ class ThesisFilter:
             np.zeros((n, 2)), np.full(n, 0.1), x.copy(), y.copy(), heading.copy(), zeros, zeros
         )
 
-    def step(self, state: ThesisFilterState, readings: Readings, curvature_cmd, ds) -> ThesisFilterState:
+    def step(self, state: ThesisFilterState, readings: Readings, curvature_cmd, ds,
+             active=None) -> ThesisFilterState:  # fmt: skip
+        """One step of every agent's filter. ``active`` is accepted as the default filter
+        takes it; in numpy the idle agents cost as much to skip as to run, so they run."""
         # The vehicle model, Appendix B step 16: turn, then move along the new heading.
         x_model, y_model, heading = point_mass_step(
             state.x_model, state.y_model, state.heading_model, curvature_cmd, ds
@@ -268,9 +271,11 @@ class OdometryFilter:
         zeros = np.zeros(n, dtype=np.int64)
         return OdometryFilterState(state, P, history, zeros, zeros, zeros)
 
-    def step(self, state: OdometryFilterState, readings: Readings, curvature_cmd, ds=None):
+    def step(self, state: OdometryFilterState, readings: Readings, curvature_cmd, ds=None, active=None):
         """Predict (:func:`_predict`), then the gated GPS, encoder-position and heading
-        updates, in one compiled pass over the batch (:func:`_odometry_step`)."""
+        updates, in one compiled pass over the batch (:func:`_odometry_step`). Agents not
+        ``active`` (default all are) keep their estimate and covariance: a car waiting to
+        depart, or arrived, spends nothing on its filter (it starts afresh when it departs)."""
         n = state.x.shape[0]
         gps_x, gps_y = readings.gps_x, readings.gps_y
         if self.latency_steps:
@@ -290,7 +295,8 @@ class OdometryFilter:
         _odometry_step(
             state.x, state.P, *inputs, argument(readings.gps_valid, n, np.bool_),
             self.constants, self.floor_table, self.dt, bool(self.latency_steps),
-            argument(in_a_row, n, np.int64), x, P, counts,
+            argument(in_a_row, n, np.int64), argument(True if active is None else active, n, np.bool_), x, P,
+            counts,
         )  # fmt: skip
         if self.latency_steps:
             history = np.concatenate([state.history[:, 1:], x[:, None, :2]], axis=1)
@@ -423,7 +429,7 @@ def _propagate(P, i, fx, fy, fh, g, var_d, var_turn, floors, bias_walk, P_out):
 @kernel
 def _odometry_step(
     x, P, d_left, d_right, kappa, yaw_rate, gps_x, gps_y, enc_x, enc_y, heading, gps_valid,
-    constants, floors, dt, latency, in_a_row, x_out, P_out, counts,
+    constants, floors, dt, latency, in_a_row, active, x_out, P_out, counts,
 ):  # fmt: skip
     """The default filter's step for each agent: :func:`_predict`, then the updates of
     :func:`_position_fix` and :func:`_heading_fix`. ``counts`` gets the invalid and
@@ -431,6 +437,11 @@ def _odometry_step(
     size = x.shape[1]
     work = np.empty((size, size))  # scratch, reused: nothing is allocated per agent
     for i in range(x.shape[0]):
+        if not active[i]:
+            x_out[i], P_out[i] = x[i], P[i]
+            counts[0, i] = counts[1, i] = 0
+            counts[2, i] = in_a_row[i]
+            continue
         c = constants[i]
         _predict(x, P, i, d_left[i], d_right[i], kappa[i], yaw_rate[i], c, floors, dt, x_out, P_out)
         zx, zy = gps_x[i], gps_y[i]
