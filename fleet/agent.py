@@ -458,29 +458,32 @@ class AgentBatch:
         whole_rate = 1.0 if self.controller.plant == "bicycle" else None
         return self._profiles(p.vmax, p.amaxlat, p.amaxlon, whole_rate).time_of_agent
 
-    def initial_state(self, lateral_offset=0.0, heading_offset=0.0, speed=None, station=0.0) -> AgentState:
+    def initial_state(self, lateral_offset=0.0, heading_offset=0.0, speed=None, station=0.0,
+                      agents=None) -> AgentState:  # fmt: skip
         """Agents at ``station`` [m] along their paths (default the start), optionally
-        displaced left by ``lateral_offset`` [m]."""
-        station = np.clip(np.broadcast_to(np.asarray(station, float), (self.n,)), 0.0, self.end_station)
-        first = self.packed.locate(self.packed.first[self.path_of_agent], station)
+        displaced left by ``lateral_offset`` [m]; with ``agents`` (indices), the state of
+        those agents only (as they start afresh when they depart)."""
+        rows = slice(None) if agents is None else np.asarray(agents, dtype=np.int64)
+        n = self.n if agents is None else rows.size
+        station = np.clip(np.broadcast_to(np.asarray(station, float), (n,)), 0.0, self.end_station[rows])
+        first = self.packed.locate(self.packed.first[self.path_of_agent[rows]], station)
         x0, y0, h0 = self.packed.pose(first, station)
         x = x0 - np.sin(h0) * lateral_offset
         y = y0 + np.cos(h0) * lateral_offset
         heading = h0 + heading_offset
-        n = self.n
         v = (
-            self.params.v_start.copy()
+            self.params.v_start[rows].copy()
             if speed is None
             else np.broadcast_to(np.asarray(speed, float), (n,)).copy()
         )
         truth = self.tracking(first, x, y, heading)
         sensor_state = loc_state = None
         if self.localizer is not None:
-            sensor_state = self.sensors.initial_state(x, y)
+            sensor_state = self.sensors.initial_state(x, y, agents)
             # The start pose is known, as the thesis's model starts on it (and the speed, for
             # the default filter, which has it as a state).
             if isinstance(self.localizer, OdometryFilter):
-                loc_state = self.localizer.initial_state(x, y, heading, v=v)
+                loc_state = self.localizer.initial_state(x, y, heading, v=v, agents=agents)
             else:
                 loc_state = self.localizer.initial_state(x, y, heading)
         return AgentState(

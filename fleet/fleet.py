@@ -279,10 +279,8 @@ class Fleet:
         idx = np.asarray(idx, dtype=np.int64)
         if not idx.size:
             return state
-        batch = self.batch.subset(idx)
         station = state.agents.truth.s[idx] if station is None else station
-        speed = self.params.v_start[idx] if speed is None else speed
-        fresh = batch.initial_state(station=station, speed=speed)
+        fresh = self.batch.initial_state(station=station, speed=speed, agents=idx)
         agents = rows.put(state.agents, fresh, idx, self.n, in_place=True, keep_scalars=True)
         stretch = state.stretch.copy()
         route = self.route_of_agent[idx]

@@ -251,11 +251,13 @@ class OdometryFilter:
         out.model, out.constants = model, self.constants[idx]
         return out
 
-    def initial_state(self, x, y, heading, v=None, position_sigma=None, heading_sigma=None):
+    def initial_state(self, x, y, heading, v=None, position_sigma=None, heading_sigma=None, agents=None):
         """Start at a known pose: ``position_sigma`` [m] and ``heading_sigma`` [rad] (default
         the thesis's ``P0 = 0.1*I`` and 0.1 rad), speed ``v`` (default rest), no slip
-        or bias yet, with their priors from the sensor model."""
-        n, size, c = np.size(x), self.size, self.constants
+        or bias yet, with their priors from the sensor model; with ``agents`` (indices),
+        for those agents only."""
+        rows = slice(None) if agents is None else agents
+        n, size, c = np.size(x), self.size, self.constants[rows]
         v = np.zeros(n) if v is None else v
         P = np.zeros((n, size, size))
         P[:, X, X] = P[:, Y, Y] = 0.1 if position_sigma is None else position_sigma**2
@@ -266,7 +268,8 @@ class OdometryFilter:
         state = np.zeros((n, size))
         state[:, X], state[:, Y], state[:, HEADING], state[:, SPEED] = x, y, heading, v
         if size > GYRO_BIAS:
-            P[:, GYRO_BIAS, GYRO_BIAS] = np.asarray(self.model.gyro_bias_sigma, float) ** 2
+            bias_sigma = np.broadcast_to(np.asarray(self.model.gyro_bias_sigma, float), self.constants.shape)
+            P[:, GYRO_BIAS, GYRO_BIAS] = bias_sigma[rows] ** 2
         history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps, axis=1)
         zeros = np.zeros(n, dtype=np.int64)
         return OdometryFilterState(state, P, history, zeros, zeros, zeros)

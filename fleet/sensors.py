@@ -315,21 +315,24 @@ class Sensors:
         out._gyro = self._gyro[idx]
         return out
 
-    def initial_state(self, x, y) -> SensorState:
-        m, n = self.model, self.ids.size
-        phase = self.streams.uniform(0, _PHASE) / m.gps_rate_hz
-        slip_l, slip_r = self.streams.normal_pair(0, _SLIP)
-        slip = m.slip_sigma[:, None] * np.stack([slip_l, slip_r], axis=1)
+    def initial_state(self, x, y, agents=None) -> SensorState:
+        """The sensors at rest at ``(x, y)``, with each agent's draws (its GPS clock's phase,
+        its wheels' slip, its gyro's bias); with ``agents`` (indices), of those only."""
+        rows = slice(None) if agents is None else agents
+        m, n = self.model, np.size(x)
+        phase = self.streams.uniform(0, _PHASE, agents) / m.gps_rate_hz[rows]
+        slip_l, slip_r = self.streams.normal_pair(0, _SLIP, agents)
+        slip = m.slip_sigma[rows, None] * np.stack([slip_l, slip_r], axis=1)
         history = np.repeat(np.stack([x, y], axis=1)[:, None, :], self.latency_steps + 1, axis=1)
         state = SensorState(0, np.zeros((n, 2)), np.zeros((n, 2)), phase, history, slip)
         if not self.has_gyro:
             return state
-        bias, _ = self.streams.normal_pair(0, _GYRO_BIAS)
-        rate = np.where(self._gyro, m.gyro_rate_hz, 1.0)
+        bias, _ = self.streams.normal_pair(0, _GYRO_BIAS, agents)
+        rate = np.where(self._gyro[rows], m.gyro_rate_hz[rows], 1.0)
         return replace(
             state,
-            gyro_bias=m.gyro_bias_sigma * bias,
-            next_gyro=self.streams.uniform(0, _GYRO_PHASE) / rate,
+            gyro_bias=m.gyro_bias_sigma[rows] * bias,
+            next_gyro=self.streams.uniform(0, _GYRO_PHASE, agents) / rate,
             yaw_history=np.zeros((n, self.gyro_latency_steps + 1)),
         )
 

@@ -238,3 +238,29 @@ def test_the_fcd_stream_writes_any_vehicle_id_and_sumos_two_decimals(tmp_path):
     assert [r.get("id") for r in rows] == list(ids) and steps[1].findall("vehicle") == []
     assert [r.get("x") for r in rows] == ["1.23", "-0.00", "2.00", "3.00"]
     assert [r.get("angle") for r in rows] == ["90.00", "0.00", "270.00", "180.00"]
+
+
+def test_some_agents_start_as_they_would_with_the_whole_batch(grid):
+    """``initial_state(agents=...)`` (what a departure starts from) is those agents' rows
+    of the whole batch's initial state: pose, sensors' draws and filter."""
+    from fleet import rows
+
+    _, routes = grid
+    n = 12
+    batch = noisy_fleet(routes, np.arange(n) % len(routes), np.zeros(n)).batch
+    station = np.linspace(0.0, 60.0, n)
+    idx = np.array([0, 5, 11])
+    whole = rows.take(batch.initial_state(station=station), idx, n)
+    part = batch.initial_state(station=station[idx], agents=idx)
+
+    def leaves(value, prefix="state"):
+        if isinstance(value, np.ndarray):
+            yield prefix, value
+        elif hasattr(value, "__dataclass_fields__"):
+            for name in value.__dataclass_fields__:
+                yield from leaves(getattr(value, name), f"{prefix}.{name}")
+
+    pairs = list(zip(leaves(whole), leaves(part)))
+    assert len(pairs) > 20 and any("gyro_bias" in name for (name, _), _ in pairs)
+    for (name, a), (_, b) in pairs:
+        np.testing.assert_array_equal(a, b, err_msg=name)
