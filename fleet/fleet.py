@@ -390,6 +390,7 @@ class Fleet:
         departure rarely costs a new batch."""
         k = int(np.count_nonzero(active))
         if k > ACTIVE_SET_SHARE * self.n or self.n - k < ACTIVE_SET_MIN_IDLE:
+            self._pool = self._pool_batch = None
             return None
         pool = self._pool
         if pool is not None and pool.size <= 2 * k + POOL_SLACK and active[pool].sum() == k:
@@ -401,14 +402,14 @@ class Fleet:
         self._pool, self._pool_batch = pool, self.batch.subset(pool)
         return pool
 
-    def plan(self, agents: AgentState):
+    def plan(self, agents: AgentState, idx):
         """The agents' own speed plan (:meth:`AgentBatch.speed_command`: end speed, distance,
-        moving time) as arrays over all agents: for the pool stepping on its own, if
-        there is one (NaN for the rest: :meth:`step` plans any of them that it steps),
-        else for every agent."""
-        if self._pool is None:
-            return self.batch.speed_command(agents.nav, agents.v)
+        moving time) as arrays over all agents, for agents ``idx`` at least: for the pool
+        stepping on its own if it holds them all (NaN for the rest: :meth:`step` plans any
+        of them that it steps), else for every agent."""
         pool = self._pool
+        if pool is None or not np.isin(idx, pool, assume_unique=True).all():
+            return self.batch.speed_command(agents.nav, agents.v)
         own = self._pool_batch.speed_command(rows.take(agents.nav, pool, self.n), agents.v[pool])
         out = tuple(np.full(self.n, np.nan) for _ in range(3))
         for whole, part in zip(out, own):

@@ -30,8 +30,15 @@ def put(full, rows, idx, n: int, in_place: bool = False, keep_scalars: bool = Fa
     (``full``'s with ``keep_scalars``). New arrays, or with ``in_place`` ``full``'s own,
     written into (``full`` is then spent); accumulators are always written in place."""
 
+    written: set[int] = set()
+
     def combine(old, new, axis, accumulator):
-        return _assign(old if in_place or accumulator else old.copy(), new, idx, axis)
+        # In place, an array two fields share (a state's ``nav`` is its ``truth`` before its
+        # first step) gets its own copy the second time: each takes its own rows.
+        if accumulator or (in_place and id(old) not in written):
+            written.add(id(old))
+            return _assign(old, new, idx, axis)
+        return _assign(old.copy(), new, idx, axis)
 
     return _walk(full, rows, n, combine, scalars_of_first=keep_scalars)
 

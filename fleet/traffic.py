@@ -610,7 +610,7 @@ def run_coupled(fleet, state, steps: int, recorder):
                 fleet.locate_stretch(state.stretch[idx], front, fleet.route_of_agent[idx]), front
             )
             # The agents' own plan, once: SUMO's wish now, and the agents' step below.
-            planned = fleet.plan(state.agents)
+            planned = fleet.plan(state.agents, idx)
             lap("plan and route distances")
             far = traffic.command(idx, planned[0][idx], distance[idx])
             _steer_lane_changes(fleet, state, traffic)

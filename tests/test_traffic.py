@@ -332,3 +332,31 @@ def test_the_baseline_is_cached_by_its_files_and_redone_when_one_changes(tmp_pat
     assert not edited["cached"] and edited["key"] != first["key"]
     assert first["key"] == cache_key({**spec, "routes": [str(game / "cross.rou.xml")]})  # contents, not paths
     assert edited["durations"] != first["durations"]
+
+
+def test_the_agents_on_the_road_stepping_alone_drive_as_the_whole_batch_does(tmp_path, monkeypatch):
+    """Issue 23 item 1 in traffic: the same coupled run (RTK, departures spread, some placed
+    where SUMO inserts them) with the agents on the road always stepping as a batch of
+    their own, and never: SUMO gets the same commands, so every agent's trip is the same."""
+    import fleet.fleet as module
+    from experiments import fleets
+
+    net = Path(__file__).resolve().parents[1] / "networks" / "data" / "grid.net.xml"
+    exp = fleets.traffic_experiment(network=str(net), agents=30, depart_every_s=3.0, route_count=12,
+                                    max_time_s=400.0)  # fmt: skip
+    point = {"Mp": 0.1, "ts": 2.0, "agents": 30, "localization": "rtk"}
+    results = {}
+    for pool, share in (("always", 1.0), ("never", 0.0)):
+        monkeypatch.setattr(module, "ACTIVE_SET_MIN_IDLE", 0)
+        monkeypatch.setattr(module, "ACTIVE_SET_SHARE", share)
+        built = fleets.build(exp, point, seed=1)
+        (tmp_path / pool).mkdir()
+        results[pool], _ = fleets.run_in_traffic(exp, point, built, 1, {}, tmp_path / pool)
+    always, never = results["always"], results["never"]
+    # Trips overlap: some arrive before the last departs, and every one ended in the window.
+    assert np.nanmin(always.columns["arrival_s"]) < np.nanmax(always.columns["depart_s"])
+    assert np.isfinite(always.columns["arrival_s"]).sum() >= 20
+    for name in ("depart_s", "arrival_s", "traversal_time_s", "max_cross_track_m", "max_estimate_error_m"):
+        np.testing.assert_allclose(always.columns[name], never.columns[name], rtol=1e-9, atol=1e-9, err_msg=name)
+    assert always.meta["vehicle_steps"] == never.meta["vehicle_steps"]
+    assert always.meta["separation_p99_m"] == never.meta["separation_p99_m"]
