@@ -357,6 +357,7 @@ def test_the_agents_on_the_road_stepping_alone_drive_as_the_whole_batch_does(tmp
     assert np.nanmin(always.columns["arrival_s"]) < np.nanmax(always.columns["depart_s"])
     assert np.isfinite(always.columns["arrival_s"]).sum() >= 20
     for name in ("depart_s", "arrival_s", "traversal_time_s", "max_cross_track_m", "max_estimate_error_m"):
-        np.testing.assert_allclose(always.columns[name], never.columns[name], rtol=1e-9, atol=1e-9, err_msg=name)
+        np.testing.assert_allclose(always.columns[name], never.columns[name], rtol=1e-9, atol=1e-9,
+                                   err_msg=name)  # fmt: skip
     assert always.meta["vehicle_steps"] == never.meta["vehicle_steps"]
     assert always.meta["separation_p99_m"] == never.meta["separation_p99_m"]
