@@ -25,7 +25,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fleet import rows, speed, steering, vehicle
-from fleet.jit import argument, inline, kernel
+from fleet.jit import argument, kernel, np_max, np_min
 from fleet.localizer import LOCALIZERS, OdometryFilter, ThesisFilter
 from fleet.metrics import Metrics
 from fleet.path import _TWO_PI, PackedPaths, Path, locate_one, wrap_angle
@@ -755,22 +755,6 @@ class AgentBatch:
         return new_state, StepInfo(moved.accel, cmd.curvature, moved.curvature, lateral_accel)
 
 
-@inline
-def _np_min(a, b):
-    """``np.minimum`` of two scalars: NaN if either is (Python's ``min`` would drop it)."""
-    if a != a or b != b:
-        return math.nan
-    return a if a < b else b
-
-
-@inline
-def _np_max(a, b):
-    """``np.maximum`` of two scalars: NaN if either is."""
-    if a != a or b != b:
-        return math.nan
-    return a if a > b else b
-
-
 @kernel
 def _control_batch(
     planned_v, planned_ds, planned_time, v, driven, cap, brake, seg, s, e, heading_error,
@@ -787,8 +771,8 @@ def _control_batch(
     for i in range(v.size):
         vi, v_new, ds, moving = v[i], planned_v[i], planned_ds[i], planned_time[i]
         if capped:
-            floor = _np_max(vi - brake[i] * dt, 0.0)
-            limited = _np_max(_np_min(v_new, cap[i]), floor)
+            floor = np_max(vi - brake[i] * dt, 0.0)
+            limited = np_max(np_min(v_new, cap[i]), floor)
             if limited < v_new:
                 v_new, ds, moving = limited, 0.5 * (vi + limited) * dt, dt
         v_steer = v_new if thesis else ds / moving
@@ -798,7 +782,7 @@ def _control_batch(
         if feedforward == 1:  # "point"
             rho = here
         elif feedforward == 0:  # "step-mean"
-            ahead = _np_min(si + ds, end_station[i])
+            ahead = np_min(si + ds, end_station[i])
             g2 = locate_one(g, ahead, s0, length, path_of, first, last)
             u2, u = ahead - s0[g2], si - s0[g]
             heading_ahead = h0[g2] + u2 * (k0[g2] + 0.5 * sharpness[g2] * u2)
@@ -814,18 +798,18 @@ def _control_batch(
             psi = psi + half * rel
         if lateral:
             reach = 0.5 * mass[i] * amaxlat[i] / k_path[i]
-            ei = _np_min(_np_max(ei, -reach), reach)
+            ei = np_min(np_max(ei, -reach), reach)
         kp, kh = k_path[i], k_heading[i]
         if scheduled and design_speed[i] > 0:
-            v_gain = _np_max(v_steer, min_speed[i])
-            low = _np_min(1.0, v_gain / (knee_speed[i] if knee_speed[i] > 0 else np.inf))
+            v_gain = np_max(v_steer, min_speed[i])
+            low = np_min(1.0, v_gain / (knee_speed[i] if knee_speed[i] > 0 else np.inf))
             kp, kh = kp * low * low, kh * (v_gain / design_speed[i]) * low
         force = mass[i] * v_steer * v_steer * rho - kp * ei - kh * psi
-        v_eff = _np_max(v_steer, min_speed[i])
+        v_eff = np_max(v_steer, min_speed[i])
         kappa = force / (mass[i] * v_eff * v_eff)
         if lateral:
-            grip = amaxlat[i] / _np_max(_np_max(vi, v_new), min_speed[i]) ** 2
-            kappa = _np_min(_np_max(kappa, -grip), grip)
+            grip = amaxlat[i] / np_max(np_max(vi, v_new), min_speed[i]) ** 2
+            kappa = np_min(np_max(kappa, -grip), grip)
         v_out[i], ds_out[i], time_out[i], curvature_out[i] = v_new, ds, moving, kappa
 
 

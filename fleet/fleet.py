@@ -21,6 +21,7 @@ import numpy as np
 
 from fleet import rows
 from fleet.agent import AgentBatch, AgentParams, AgentState, Controller, Trace, TraceRecorder
+from fleet.jit import argument, kernel, np_max, np_min
 from fleet.sensors import SensorModel
 
 #: Stretch index scale in the key ``stretch*_STRETCH_KEY + station`` of the lane maps [m].
@@ -234,7 +235,17 @@ class Fleet:
         """The SUMO lane position [m] of path station ``s`` on stretch ``k``: interpolated
         from the stretch's samples, continued past the last one at one metre per metre (a
         route distance runs on), or with ``on_lane`` held within the stretch's samples (a
-        position SUMO would report on that lane)."""
+        position SUMO would report on that lane). One compiled pass (:func:`_lane_positions`;
+        :meth:`lane_position_plain` is its reference)."""
+        k = np.asarray(k, dtype=np.int64)
+        out = np.empty(k.shape)
+        stations = argument(np.broadcast_to(s, k.shape).reshape(-1), k.size)
+        _lane_positions(argument(k.reshape(-1), k.size, np.int64), stations, self._map_key, self._map_pos,
+                        on_lane, out.reshape(-1))  # fmt: skip
+        return out
+
+    def lane_position_plain(self, k, s, on_lane: bool = False) -> np.ndarray:
+        """:meth:`lane_position` in numpy, the reference it is tested against."""
         key = k * _STRETCH_KEY + s
         hi = np.clip(np.searchsorted(self._map_key, key, side="right"), 1, self._map_key.size - 1)
         lo = hi - 1
@@ -293,13 +304,13 @@ class Fleet:
         return self.locate_stretch(k, s, self.route_of_agent)
 
     def locate_stretch(self, k, s, route):
-        """The stretch of station ``s`` on each agent's ``route``, searched forward from ``k``."""
-        last = self.stretch_last[route]
-        while True:
-            ahead = (k < last) & (s >= self.stretch_end[k])
-            if not ahead.any():
-                return k
-            k = k + ahead
+        """The stretch of station ``s`` on each agent's ``route``, searched forward from ``k``
+        (one compiled pass)."""
+        k = np.asarray(k, dtype=np.int64)
+        out = np.empty(k.size, np.int64)
+        _locate_stretches(argument(k, k.size, np.int64), argument(s, k.size), self.stretch_last[route],
+                          self.stretch_end, out)  # fmt: skip
+        return out
 
     # -- the step ------------------------------------------------------------------------
 
@@ -472,6 +483,36 @@ class Fleet:
             "collisions": collisions,
             "distance_m": m.distance,
         }
+
+
+@kernel
+def _locate_stretches(k, s, last, end, out):
+    for i in range(k.size):
+        g = k[i]
+        while g < last[i] and s[i] >= end[g]:
+            g += 1
+        out[i] = g
+
+
+@kernel
+def _lane_positions(k, s, keys, positions, on_lane, out):
+    """:meth:`Fleet.lane_position_plain` per agent: on stretch ``k[i]``, station ``s[i]``."""
+    top = keys.size - 1
+    for i in range(k.size):
+        key = k[i] * _STRETCH_KEY + s[i]
+        hi = min(max(np.searchsorted(keys, key, side="right"), 1), top)
+        lo = hi - 1
+        u = 0.0
+        if keys[lo] // _STRETCH_KEY == k[i] and keys[hi] // _STRETCH_KEY == k[i]:
+            u = np_min(np_max((key - keys[lo]) / (keys[hi] - keys[lo]), 0.0), 1.0)
+        pos = positions[lo] + u * (positions[hi] - positions[lo])
+        first = np.searchsorted(keys, k[i] * _STRETCH_KEY)
+        last = np.searchsorted(keys, (k[i] + 1) * _STRETCH_KEY) - 1
+        if key < keys[first]:  # before the stretch's first sample or past its last: with the station
+            pos = positions[first] + (key - keys[first])
+        if key > keys[last]:
+            pos = positions[last] + (key - keys[last])
+        out[i] = np_min(np_max(pos, positions[first]), positions[last]) if on_lane else pos
 
 
 def _rows_of(values, idx):

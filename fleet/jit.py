@@ -8,16 +8,35 @@ from batch kernels and, through thin wrappers, from Python, so a formula is writ
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
 
 kernel = numba.njit(cache=True, nogil=True, error_model="numpy")
 
-__all__ = ["argument", "inline", "kernel"]
+__all__ = ["argument", "inline", "kernel", "np_max", "np_min"]
 
 #: The same, inlined into its callers at compile time: for the small helpers of a
 #: per-agent loop, where a call costs more than the arithmetic.
 inline = numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+
+
+@inline
+def np_min(a, b):
+    """``np.minimum`` of two scalars, for kernels: NaN if either is (Python's ``min``
+    would drop it)."""
+    if a != a or b != b:
+        return math.nan
+    return a if a < b else b
+
+
+@inline
+def np_max(a, b):
+    """``np.maximum`` of two scalars, for kernels: NaN if either is."""
+    if a != a or b != b:
+        return math.nan
+    return a if a > b else b
 
 
 def argument(value, shape, dtype=np.float64) -> np.ndarray:

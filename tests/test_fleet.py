@@ -264,3 +264,28 @@ def test_some_agents_start_as_they_would_with_the_whole_batch(grid):
     assert len(pairs) > 20 and any("gyro_bias" in name for (name, _), _ in pairs)
     for (name, a), (_, b) in pairs:
         np.testing.assert_array_equal(a, b, err_msg=name)
+
+
+def test_the_compiled_lane_positions_and_stretches_are_the_plain_ones(grid):
+    """SUMO's lane positions of path stations (:meth:`Fleet.lane_position`, one compiled
+    pass) are :meth:`Fleet.lane_position_plain`'s on every stretch of the grid's routes,
+    before, within and past each stretch's samples, on the lane and running on; and each
+    station's stretch is the one a forward walk finds."""
+    _, routes = grid
+    fleet = Fleet(routes, np.arange(len(routes)), car_params(len(routes)), Controller(dt=0.1))
+    rng = np.random.default_rng(9)
+    k = rng.integers(0, fleet.stretch_start.size, 5000)
+    length = fleet.stretch_end[k] - fleet.stretch_start[k]
+    s = fleet.stretch_start[k] + rng.uniform(-0.3, 1.3, k.size) * length
+    for on_lane in (False, True):
+        compiled, plain = fleet.lane_position(k, s, on_lane), fleet.lane_position_plain(k, s, on_lane)
+        np.testing.assert_allclose(compiled, plain, rtol=1e-12, atol=1e-9)
+    route = rng.integers(0, len(routes), 5000)
+    start = fleet.stretch_first[route]
+    station = rng.uniform(0.0, 1.0, route.size) * np.array([r.path.length for r in routes])[route]
+    walked = start.copy()
+    last = fleet.stretch_last[route]
+    while ((walked < last) & (station >= fleet.stretch_end[walked])).any():
+        walked += (walked < last) & (station >= fleet.stretch_end[walked])
+    found = fleet.locate_stretch(start, station, route)
+    assert np.array_equal(found, walked) and (found > start).sum() > 1000
