@@ -9,9 +9,11 @@ cells, not a test of every pair.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from fleet.jit import inline, kernel
+from fleet.jit import argument, inline, kernel
 
 #: Cells per row in the cell key; rows and columns are offset to stay positive.
 _ROW = 1 << 31
@@ -23,24 +25,40 @@ def centres(front_x, front_y, heading, length):
 
 
 def overlapping_pairs(cx, cy, heading, length, width) -> tuple[np.ndarray, np.ndarray]:
-    """Index pairs ``(i, j)``, ``i < j``, of bodies whose rectangles overlap."""
-    cx, cy = np.ascontiguousarray(cx, float), np.ascontiguousarray(cy, float)
-    heading = np.ascontiguousarray(heading, float)
-    length = np.broadcast_to(np.asarray(length, float), cx.shape).copy()
-    width = np.broadcast_to(np.asarray(width, float), cx.shape).copy()
-    empty = np.zeros(0, np.int64)
-    if cx.size < 2:
+    """Index pairs ``(i, j)``, ``i < j``, of bodies whose rectangles overlap (one compiled
+    pass: :func:`_grid_pairs`)."""
+    n = np.size(cx)
+    if n < 2:
+        empty = np.zeros(0, np.int64)
         return empty, empty
-    if not (np.isfinite(cx).all() and np.isfinite(cy).all() and np.isfinite(heading).all()):
+    cx, cy, heading, length, width = (argument(a, n) for a in (cx, cy, heading, length, width))
+    i, j, count = _grid_pairs(cx, cy, heading, length, width)
+    if count < 0:
         raise ValueError("overlapping_pairs: poses must be finite; drop diverged vehicles first")
-    cell = float(np.max(np.hypot(length, width)))
-    col = np.floor((cx - cx.min()) / cell).astype(np.int64) + 1
-    row = np.floor((cy - cy.min()) / cell).astype(np.int64) + 1
-    key = col * _ROW + row
-    order = np.argsort(key)
+    return i[:count], j[:count]
+
+
+@kernel
+def _grid_pairs(cx, cy, heading, length, width):
+    """The cell grid (cells as wide as the longest diagonal), its keys sorted, and the
+    overlapping pairs among them (:func:`_pairs`), as indices into the arguments with
+    ``i < j``; ``count`` -1 if a pose is not finite."""
+    n = cx.size
+    cell, x0, y0 = 0.0, np.inf, np.inf
+    for p in range(n):
+        if not (math.isfinite(cx[p]) and math.isfinite(cy[p]) and math.isfinite(heading[p])):
+            return np.zeros(0, np.int64), np.zeros(0, np.int64), -1
+        cell = max(cell, math.hypot(length[p], width[p]))
+        x0, y0 = min(x0, cx[p]), min(y0, cy[p])
+    key = np.empty(n, np.int64)
+    for p in range(n):
+        key[p] = (int(math.floor((cx[p] - x0) / cell)) + 1) * _ROW + int(math.floor((cy[p] - y0) / cell)) + 1
+    order = np.argsort(key, kind="mergesort")
     i, j, count = _pairs(key[order], cx[order], cy[order], heading[order], length[order], width[order])
-    i, j = order[i[:count]], order[j[:count]]
-    return np.minimum(i, j), np.maximum(i, j)
+    for m in range(count):
+        a, b = order[i[m]], order[j[m]]
+        i[m], j[m] = min(a, b), max(a, b)
+    return i, j, count
 
 
 @inline

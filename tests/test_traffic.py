@@ -68,6 +68,9 @@ def test_body_overlaps_are_shapelys_rectangle_intersections():
     assert len(expected) > 20 and found == expected
     # the front bumper is where SUMO's FCD puts a vehicle: half a length ahead of the centre
     assert np.allclose(np.hypot(fx - cx, fy - cy), length / 2)
+    cx[17] = np.nan  # a diverged vehicle is no body: the caller must drop it
+    with pytest.raises(ValueError, match="poses must be finite"):
+        overlapping_pairs(cx, cy, heading, length, width)
 
 
 def test_agents_depart_on_their_paths_first_lane_and_as_their_demand_says(tmp_path):
