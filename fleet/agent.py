@@ -28,7 +28,7 @@ from fleet import rows, speed, steering, vehicle
 from fleet.jit import argument, kernel, np_max, np_min
 from fleet.localizer import LOCALIZERS, OdometryFilter, ThesisFilter
 from fleet.metrics import Metrics
-from fleet.path import _TWO_PI, PackedPaths, Path, locate_one, wrap_angle
+from fleet.path import PackedPaths, Path, curvature_one, heading_one, locate_one, wrap_angle, wrap_one
 from fleet.sensors import SensorModel, Sensors, SensorState
 
 PLANNERS = ("time-optimal", "thesis")
@@ -647,12 +647,10 @@ class AgentBatch:
 
     def _point_mass(self, state: AgentState, curvature, ds, active):
         x, y, heading = vehicle.point_mass_step(state.x, state.y, state.heading, curvature, ds)
-
-        def keep(new, old):
-            return np.where(active, new, old)
-
-        return keep(x, state.x), keep(y, state.y), keep(heading, state.heading), state.steer, \
-            keep(curvature, state.curvature)  # fmt: skip
+        moved = (x, y, heading, curvature)
+        kept = (state.x, state.y, state.heading, state.curvature)
+        x, y, heading, curvature = (np.where(active, new, old) for new, old in zip(moved, kept))
+        return x, y, heading, state.steer, curvature
 
     def _bicycle(self, state: AgentState, curvature, ds, active):
         p = self.params
@@ -777,17 +775,15 @@ def _control_batch(
                 v_new, ds, moving = limited, 0.5 * (vi + limited) * dt, dt
         v_steer = v_new if thesis else ds / moving
         g, si = seg[i], s[i]
-        here = k0[g] + sharpness[g] * (si - s0[g])
+        here = curvature_one(g, si, s0, k0, sharpness)
         rho = 0.0
         if feedforward == 1:  # "point"
             rho = here
         elif feedforward == 0:  # "step-mean"
             ahead = np_min(si + ds, end_station[i])
             g2 = locate_one(g, ahead, s0, length, path_of, first, last)
-            u2, u = ahead - s0[g2], si - s0[g]
-            heading_ahead = h0[g2] + u2 * (k0[g2] + 0.5 * sharpness[g2] * u2)
-            turn = heading_ahead - (h0[g] + u * (k0[g] + 0.5 * sharpness[g] * u))
-            turn = turn - _TWO_PI * np.rint(turn / _TWO_PI)
+            heading_ahead = heading_one(g2, ahead, s0, h0, k0, sharpness)
+            turn = wrap_one(heading_ahead - heading_one(g, si, s0, h0, k0, sharpness))
             span = ahead - si
             rho = turn / span if span > 1e-9 else here
         ei, psi = e[i], heading_error[i]

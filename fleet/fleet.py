@@ -399,15 +399,15 @@ class Fleet:
         outside it becomes active or when it is mostly idle: then it takes the active
         agents and those ``due`` to depart (within :data:`POOL_LOOKAHEAD_S`), so that a
         departure rarely costs a new batch."""
+        def pays(size: int) -> bool:
+            return size <= ACTIVE_SET_SHARE * self.n and self.n - size >= ACTIVE_SET_MIN_IDLE
+
         k = int(np.count_nonzero(active))
-        if k > ACTIVE_SET_SHARE * self.n or self.n - k < ACTIVE_SET_MIN_IDLE:
-            self._pool = self._pool_batch = None
-            return None
         pool = self._pool
-        if pool is not None and pool.size <= 2 * k + POOL_SLACK and active[pool].sum() == k:
+        if pays(k) and pool is not None and pool.size <= 2 * k + POOL_SLACK and active[pool].sum() == k:
             return pool
         pool = np.flatnonzero(active | due)
-        if pool.size > ACTIVE_SET_SHARE * self.n or self.n - pool.size < ACTIVE_SET_MIN_IDLE:
+        if not (pays(k) and pays(pool.size)):
             self._pool = self._pool_batch = None
             return None
         self._pool, self._pool_batch = pool, self.batch.subset(pool)

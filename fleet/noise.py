@@ -25,16 +25,10 @@ _TO_UNIT = 1.0 / 2.0**53
 CHANNELS = 64
 
 
-def _mix(z):
-    """The SplitMix64 finalizer: a bijection of uint64 with full avalanche."""
-    z = (z ^ (z >> np.uint64(30))) * _M1
-    z = (z ^ (z >> np.uint64(27))) * _M2
-    return z ^ (z >> np.uint64(31))
-
-
 @inline
-def mix_one(z):
-    """:func:`_mix` of one ``uint64``, for compiled callers."""
+def mix(z):
+    """The SplitMix64 finalizer: a bijection of uint64 with full avalanche. Compiled: for a
+    kernel's one value, and from Python for a whole array of them."""
     z = (z ^ (z >> np.uint64(30))) * _M1
     z = (z ^ (z >> np.uint64(27))) * _M2
     return z ^ (z >> np.uint64(31))
@@ -43,7 +37,7 @@ def mix_one(z):
 @inline
 def uniform_one(base, step, channel):
     """:meth:`Streams.uniform` of one agent (its ``base``), for compiled callers."""
-    bits = mix_one(base + np.uint64(step * CHANNELS + channel) * _GOLDEN)
+    bits = mix(base + np.uint64(step * CHANNELS + channel) * _GOLDEN)
     return (float(bits >> np.uint64(11)) + 0.5) * _TO_UNIT
 
 
@@ -60,15 +54,15 @@ class Streams:
 
     def __init__(self, seed: int, ids):
         with np.errstate(over="ignore"):
-            key = _mix(np.uint64(seed % 2**64) * _GOLDEN + _GOLDEN)
-            self.base = _mix(key ^ (np.asarray(ids, dtype=np.uint64) * _AGENT))
+            key = mix(np.uint64(seed % 2**64) * _GOLDEN + _GOLDEN)
+            self.base = mix(key ^ (np.asarray(ids, dtype=np.uint64) * _AGENT))
 
     def _bits(self, step: int, channel: int, where=None):
         if not 0 <= channel < CHANNELS:
             raise ValueError(f"noise channel {channel} must lie in [0, {CHANNELS})")
         base = self.base if where is None else self.base[where]
         with np.errstate(over="ignore"):
-            return _mix(base + np.uint64(step * CHANNELS + channel) * _GOLDEN)
+            return mix(base + np.uint64(step * CHANNELS + channel) * _GOLDEN)
 
     def uniform(self, step: int, channel: int, where=None):
         """Uniform draws in (0, 1), one per agent (or per index in ``where``)."""

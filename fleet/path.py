@@ -246,6 +246,25 @@ def _project_spans(first, last, x, y, frames, s_out, e_out, seg_out):
 
 
 @inline
+def wrap_one(angle):
+    """:func:`wrap_angle` of one angle, for kernels."""
+    return angle - _TWO_PI * np.rint(angle / _TWO_PI)
+
+
+@inline
+def heading_one(g, s, s0, h0, k0, sharpness):
+    """:meth:`PackedPaths.heading` at station ``s`` of global segment ``g``, for kernels."""
+    u = s - s0[g]
+    return h0[g] + u * (k0[g] + 0.5 * sharpness[g] * u)
+
+
+@inline
+def curvature_one(g, s, s0, k0, sharpness):
+    """:meth:`PackedPaths.curvature_at` at station ``s`` of global segment ``g``, for kernels."""
+    return k0[g] + sharpness[g] * (s - s0[g])
+
+
+@inline
 def locate_one(g, s, s0, length, path_of, first, last):
     """The segment holding station ``s`` on the path of global segment ``g``, walked to from
     ``g``: at a joint, the segment that starts there; before the start or past the end,

@@ -304,6 +304,9 @@ class Sensors:
         self._heading = np.isfinite(m.heading_sigma)
         self._gyro = m.gyro_rate_hz > 0
         self.has_gyro = bool(self._gyro.any())
+        # What _read_batch draws for (the batch's channels, kept by a subset like _any).
+        self._channels = np.array([self._any[name] for name in _CHANNELS_ON]
+                                  + [self._encoder_fix.any(), self._heading.any()])  # fmt: skip
 
     def subset(self, idx) -> Sensors:
         """The sensors of agents ``idx`` only, drawing the same noise (their streams are
@@ -346,14 +349,12 @@ class Sensors:
         next_fix, odometry = np.empty(n), np.empty((2, n))  # a wheel's row contiguous, for the filter
         gps_valid = np.empty(n, np.bool_)
         gps_x, gps_y, encoder_x, encoder_y, sensed_heading = (np.empty(n) for _ in range(5))
-        channels = np.array([self._any[name] for name in _CHANNELS_ON] + [self._encoder_fix.any(),
-                            self._heading.any()])  # fmt: skip
         _read_batch(
             k, float(t), *(argument(a, n) for a in (x, y, heading, ds, curvature)),
             state.travel, state.counts, state.next_fix, state.history, state.slip, self.streams.base,
             m.track, m.count_length, m.wheel_travel_sigma, m.gps_rate_hz, m.gps_sigma, m.gps_dropout,
             m.gps_outlier, m.gps_outlier_m, m.gps_invalid, m.encoder_sigma, self._encoder_fix,
-            m.heading_sigma, self._heading, channels,
+            m.heading_sigma, self._heading, self._channels,
             travel, counts, history, next_fix, odometry, gps_valid, gps_x, gps_y, encoder_x, encoder_y,
             sensed_heading,
         )  # fmt: skip

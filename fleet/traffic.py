@@ -667,19 +667,25 @@ def _start_departures(fleet, state, traffic, departed):
     their vehicles (front bumper on the path's first lane) at SUMO's speed. A vehicle
     whose rear SUMO puts before the lane's start has its agent start at the start (the
     distance feedback closes the gap)."""
-    state = fleet.place(state, departed[~traffic.placed[departed]])
-    idx = departed[traffic.placed[departed]]
-    if not idx.size:
+    if not departed.size:
         return state
-    front, speed = traffic.insertions(idx)
-    first = fleet.stretch_first[fleet.route_of_agent[idx]]
-    # SUMO inserted them at the end of its step; the agents' step that follows ends there.
-    station = fleet.station_at(first, front) - traffic.front_offset[idx] - speed * fleet.controller.dt
-    return fleet.place(state, idx, np.maximum(station, 0.0), speed)
+    station = state.agents.truth.s[departed]
+    speed = fleet.params.v_start[departed].copy()
+    placed = traffic.placed[departed]
+    if placed.any():
+        idx = departed[placed]
+        front, speed[placed] = traffic.insertions(idx)
+        first = fleet.stretch_first[fleet.route_of_agent[idx]]
+        # SUMO inserted them at the end of its step; the agents' step that follows ends there.
+        at = fleet.station_at(first, front) - traffic.front_offset[idx] - speed[placed] * fleet.controller.dt
+        station[placed] = np.maximum(at, 0.0)
+    return fleet.place(state, departed, station, speed)
 
 
 def _unplanned(planned, idx):
     """``planned`` with rows ``idx`` NaN: the fleet's step plans them afresh."""
+    if not len(idx):
+        return planned
     out = tuple(p.copy() for p in planned)
     for p in out:
         p[idx] = np.nan
