@@ -54,10 +54,10 @@ _ROW_VALUES = 'x="%.2f" y="%.2f" angle="%.2f" speed="%.2f"'
 
 
 class FcdStream:
-    """FCD written step by step (``.gz`` compressed at zlib's default level, as SUMO's own
-    output is), as SUMO writes ``--fcd-output``: each vehicle's front-bumper position,
-    navigational angle and speed. A step is one format operation over all its rows, each
-    vehicle's quoted id made once: the writer costs less per row than SUMO's own."""
+    """FCD written step by step (``.gz`` compressed at zlib's default level 6, not Python's
+    9), as SUMO writes ``--fcd-output``: each vehicle's front-bumper position, navigational
+    angle and speed. A step is one format operation over all its rows, each vehicle's quoted
+    id made once (measured on cologne8: less per row than SUMO's own writer)."""
 
     def __init__(self, path):
         import gzip
