@@ -18,8 +18,9 @@ from pathlib import Path
 import numpy as np
 
 from experiments.tables import best_rate, emit, load_script, single_core
-from experiments.thesis import APPENDIX_C, NOISE_CASES, appendix_c_path
 from fleet.agent import AgentBatch, Controller
+from fleet.path import appendix_c_path
+from fleet.thesis_cases import APPENDIX_C, NOISE_CASES
 
 single_core()
 thesis_loop = load_script(Path(__file__).resolve().parent / "thesis_loop.py")

@@ -37,9 +37,9 @@ from pathlib import Path
 import numpy as np
 
 from experiments.tables import emit, single_core
-from experiments.thesis import NOISE_CASES
 from fleet.agent import AgentParams, Controller
 from fleet.fleet import Fleet, RouteGeometry
+from fleet.thesis_cases import NOISE_CASES
 from fleet.vehicle import preset
 from networks.data.make_networks import town
 from networks.routes import build_route, random_routes

@@ -10,7 +10,7 @@ step, with the same SUMO options (ballistic update, continuous lane changes, col
 checks).
 
 * ``sumo``: SUMO alone (``simulationStep``), the vehicles of the agents' vType.
-* ``pathfleet+sumo``: the co-simulation (:mod:`fleet.traffic`) with every vehicle an
+* ``pathfleet+sumo``: the co-simulation (:mod:`fleet.traffic.coupled`) with every vehicle an
   agent on the full stack: its fitted route, time-optimal profile, steering, bicycle
   plant, GPS at 1 m and 4 Hz, wheel encoders and the default EKF, SUMO capping its speed,
   body overlaps counted every step.
@@ -27,7 +27,7 @@ fitted with an empty fit cache), ``build_s`` (the fleet built again, its fits fr
 cache), ``wall_s`` (the loop), the whole run's cost against SUMO alone's wall time, cold
 and with fits cached, and the loop's wall time per stage (``stage:<name>``). With
 ``--fcd`` both write their FCD (SUMO alone its ``--fcd-output``, the co-simulation
-:class:`fleet.fcd.FcdStream`), every figure includes it, and ``fcd_s`` is what writing
+:class:`fleet.traffic.fcd.FcdStream`), every figure includes it, and ``fcd_s`` is what writing
 it cost each: SUMO alone against a run of it without, the co-simulation its FCD stage.
 """
 
@@ -45,7 +45,7 @@ import numpy as np
 
 from experiments import fleets
 from experiments.tables import emit, single_core
-from fleet.traffic import run_alone
+from fleet.traffic.alone import run_alone
 from networks.data.make_networks import town
 
 single_core()
@@ -64,14 +64,13 @@ def rows_for(vehicles: int, routes: int, repeats: int) -> list[dict]:
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(repeats):  # alternating, the best of each: this machine is shared
             built = fleets.build(exp, point, seed=1)
-            fleet = built.fleet
-            fleet.traffic, _ = fleets.traffic_for(exp, point, built, 1, {}, Path(tmp))
+            coupled_fleet = fleets.traffic_for(exp, point, built, 1, {}, Path(tmp))
             start = time.perf_counter()
-            alone = run_alone(fleet.traffic.run, None, int(SIM_TIME_S / DT))
+            alone = run_alone(coupled_fleet.traffic.run, None, int(SIM_TIME_S / DT))
             alone_s = min(alone_s, time.perf_counter() - start)
             state = fleets.start_state(built)
             start = time.perf_counter()
-            result = fleet.run(SIM_TIME_S, state=state)
+            result = coupled_fleet.run(SIM_TIME_S, state=state)
             coupled_s = min(coupled_s, time.perf_counter() - start)
     crowd = built.crowd
     sumo = {
@@ -118,20 +117,19 @@ def scenario_rows(sumocfg: Path, max_time_s: float, fcd: bool = False) -> list[d
         start = time.perf_counter()
         built = fleets.build(exp, point, seed=1)
         build_s = time.perf_counter() - start
-        fleet = built.fleet
-        fleet.traffic, _ = fleets.traffic_for(exp, point, built, 1, {}, Path(tmp))
+        coupled_fleet = fleets.traffic_for(exp, point, built, 1, {}, Path(tmp))
         start = time.perf_counter()
-        alone = run_alone(fleet.traffic.run, None, steps)
+        alone = run_alone(coupled_fleet.traffic.run, None, steps)
         alone_s = time.perf_counter() - start
         fcd_alone_s = 0.0
         if fcd:  # both write FCD: SUMO alone its own, timed against the run without
             start = time.perf_counter()
-            run_alone(fleet.traffic.run, Path(tmp) / "alone.fcd.xml", steps)
+            run_alone(coupled_fleet.traffic.run, Path(tmp) / "alone.fcd.xml", steps)
             alone_s, fcd_alone_s = time.perf_counter() - start, time.perf_counter() - start - alone_s
-            fleet.traffic.fcd_file = Path(tmp) / "coupled.fcd.xml"
+            coupled_fleet.fcd_file = Path(tmp) / "coupled.fcd.xml"
         state = fleets.start_state(built)
         start = time.perf_counter()
-        result = fleet.run(max_time_s, state=state)
+        result = coupled_fleet.run(max_time_s, state=state)
         coupled_s = time.perf_counter() - start
     vehicles = len(built.crowd.demands)
     sumo = {"system": "sumo", "vehicles": vehicles, "agents": 0, "vehicle_steps": alone["vehicle_steps"],
@@ -146,7 +144,7 @@ def scenario_rows(sumocfg: Path, max_time_s: float, fcd: bool = False) -> list[d
         row["cost_per_vehicle_step_x_sumo"] = sumo["vehicle_steps_per_s"] / row["vehicle_steps_per_s"]
         row["run_cold_x_sumo"] = (row["fit_s"] + row["wall_s"]) / alone_s
         row["run_cached_x_sumo"] = (row["build_s"] + row["wall_s"]) / alone_s
-    coupled.update({f"stage:{k}": v for k, v in fleet.traffic.stages.seconds.items()})
+    coupled.update({f"stage:{k}": v for k, v in coupled_fleet.traffic.stages.seconds.items()})
     if fcd:
         coupled["fcd_s"] = coupled.get("stage:FCD output", 0.0)
     return [sumo, coupled]

@@ -53,7 +53,7 @@ def load(directory) -> pd.DataFrame:
 def load_overlaps(directory) -> pd.DataFrame:
     """Every overlap episode of an experiment's traffic runs (``runs/*.overlaps.parquet``),
     one row each with its ``run_id``; empty when the runs had none or had no traffic."""
-    from fleet.traffic import OVERLAP_FIELDS
+    from fleet.traffic.contacts import OVERLAP_FIELDS
 
     files = sorted((Path(directory) / "runs").glob(f"*{OVERLAPS_SUFFIX}"))
     frames = [pd.read_parquet(f) for f in files]

@@ -3,12 +3,12 @@
 A traffic engineer checks a coupled run against SUMO alone on the same scenario. For an
 experiment with SUMO's traffic and a demand of its own (a ``.sumocfg``, or a network and
 route files), pathfleet runs SUMO alone once on those files as shipped, with the options
-of its coupled runs (:class:`fleet.traffic.SumoRun`: step length, window, ballistic
+of its coupled runs (:class:`fleet.traffic.sumo.SumoRun`: step length, window, ballistic
 update, ``--lanechange.duration``, collision checks) and the experiment's seed, in a
 child process (a native crash there loses nothing). It measures what the coupled runs
 report, in the same way: each vehicle's travel time (tripinfo's ``duration``: arrival
 less actual departure), teleports, SUMO's collisions as episodes, and body-overlap
-episodes between vehicles (:func:`fleet.bodies.overlapping_pairs` on SUMO's poses) per
+episodes between vehicles (:func:`fleet.traffic.bodies.overlapping_pairs` on SUMO's poses) per
 1,000 vehicle-km.
 
 The result is cached under ``$PATHFLEET_CACHE`` (default ``~/.cache/pathfleet``,
@@ -152,8 +152,9 @@ def summary(baseline: dict) -> dict:
 
 
 def measure(spec: dict) -> dict:
-    """SUMO alone on ``spec`` (:func:`fleet.traffic.run_alone`, measuring), in this process."""
-    from fleet.traffic import SumoRun, run_alone
+    """SUMO alone on ``spec`` (:func:`fleet.traffic.alone.run_alone`, measuring), in this process."""
+    from fleet.traffic.alone import run_alone
+    from fleet.traffic.sumo import SumoRun
 
     run = SumoRun(Path(spec["net"]), ",".join(spec["routes"]), [Path(f) for f in spec["additional"]],
                   begin=spec["begin"], end=spec["end"], dt=spec["dt"], seed=spec["seed"])  # fmt: skip

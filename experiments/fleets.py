@@ -1,5 +1,5 @@
 """The fleet of one run point: its routes fitted, its agents' settings, sensors and gains,
-and with traffic its SUMO scenario (``fleet.traffic``).
+and with traffic its SUMO scenario (:mod:`fleet.traffic`).
 
 Routes come three ways: ``count`` random routes, a SUMO route file (``file``), or a SUMO
 scenario (``scenario``, a ``.sumocfg``: its network, route files, additional files and
@@ -462,12 +462,12 @@ def build(exp: dict, point: dict, seed: int) -> PointFleet:
 def run_in_traffic(
     exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None, journal=None
 ):
-    """A coupled run of a built fleet (:func:`traffic_for`, then the run); ``work`` holds
-    the route file written for SUMO. Each agent starts where SUMO inserts its vehicle
-    (``departPos`` ``base``: the rear bumper at the route's start, :func:`start_state`)."""
-    fleet = built.fleet
-    fleet.traffic, work = traffic_for(exp, point, built, seed, outputs, work, journal)
-    return fleet.run(exp["max_time_s"], state=start_state(built)), work
+    """A coupled run of a built fleet (:func:`traffic_for`, then the run): its result and
+    the :class:`~fleet.traffic.coupled.CoupledFleet` that ran it. ``work`` holds the route
+    file written for SUMO. Each agent starts where SUMO inserts its vehicle (``departPos``
+    ``base``: the rear bumper at the route's start, :func:`start_state`)."""
+    coupled = traffic_for(exp, point, built, seed, outputs, work, journal)
+    return coupled.run(exp["max_time_s"], state=start_state(built)), coupled
 
 
 def start_state(built: PointFleet):
@@ -489,10 +489,12 @@ def _placed_by_sumo(attributes: dict) -> bool:
 def traffic_for(
     exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None, journal=None
 ):
-    """The SUMO side of a coupled run: the route file written for SUMO (every vehicle with
-    its route; agents on the lane their path starts on, with their speed factor) and the
-    :class:`SumoTraffic`."""
-    from fleet.traffic import SumoRun, SumoTraffic
+    """A built fleet coupled to SUMO (:class:`~fleet.traffic.coupled.CoupledFleet`): the
+    route file written for SUMO into ``work`` (every vehicle with its route; agents on the
+    lane their path starts on, with their speed factor) and the SUMO side."""
+    from fleet.traffic.coupled import CoupledFleet
+    from fleet.traffic.lanes import RouteLanes
+    from fleet.traffic.sumo import SumoRun, SumoTraffic
     from fleet.vehicle import front_reach
     from networks.scenario import vtype_ids, write_route_file
 
@@ -502,7 +504,8 @@ def traffic_for(
         vtypes[AGENT_VTYPE] = agent_vtype(
             car, point_limit(point, car, "vmax"), point_limit(point, car, "amaxlon")
         )
-    lanes = {vid: built.fleet.start_lane(int(r)) for vid, r in zip(crowd.ids, crowd.route_of)}
+    route_lanes = RouteLanes(built.fleet.routes, built.fleet.stretch_first)
+    lanes = {vid: route_lanes.start_lane(int(r)) for vid, r in zip(crowd.ids, crowd.route_of)}
     factors = {} if routes.demands is None else dict(zip(crowd.ids, crowd.speed_factor.tolist()))
     work = Path(tempfile.mkdtemp(prefix="pathfleet-sumo-")) if work is None else Path(work)
     defined = vtype_ids(routes.additional_files)
@@ -520,7 +523,5 @@ def traffic_for(
     front = front_reach(crowd.length, built.fleet.params.wheelbase)
     own = {d.id: d.attributes for d in crowd.demands}
     placed = [_placed_by_sumo(own.get(vid, {})) for vid in crowd.ids]
-    traffic = SumoTraffic(
-        run, crowd.ids, front, crowd.length, crowd.width, outputs.get("fcd"), journal, placed
-    )
-    return traffic, work
+    traffic = SumoTraffic(run, crowd.ids, front, crowd.length, crowd.width, journal, placed)
+    return CoupledFleet(built.fleet, traffic, route_lanes, outputs.get("fcd"))

@@ -76,12 +76,12 @@ def highway_lap(road, route, path, speed, dt):
     return lap_time, float(e.max()), float(np.sqrt(np.mean(e**2)))
 
 
-def pathfleet_lap(path, speed, dt, overshoot=0.1, settling=2.0):
+def pathfleet_lap(path, speed, dt, Mp=0.1, ts=2.0):
     """The default follower, gains designed from (Mp, ts) at the lap speed (§3.3)."""
     params = AgentParams.designed(
         1,
-        overshoot,
-        settling,
+        Mp,
+        ts,
         vehicle_preset=HIGHWAY_CAR,
         scheduled=False,
         vmax=speed,

@@ -25,7 +25,7 @@ from multiprocessing.connection import wait
 from pathlib import Path
 
 from experiments.interrupts import Interrupts
-from fleet.traffic import Journal
+from fleet.traffic.sumo import Journal
 
 #: Kill a run whose journal has not moved for this long [s] (fitting, or SUMO's steps).
 WATCHDOG_S = 900.0

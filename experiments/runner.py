@@ -37,13 +37,13 @@ RUNS = "runs"
 #: A run's rows are ``runs/<id>.parquet``; in traffic its overlap episodes, ``runs/<id>.overlaps.parquet``.
 OVERLAPS_SUFFIX = ".overlaps.parquet"
 #: Bumped whenever a change to the code changes the rows a run gives.
-RESULTS_VERSION = 8
+RESULTS_VERSION = 9
 
 
 @dataclass
 class RunOutput:
     """What one run gives: a row per agent, and in traffic a row per overlap episode
-    (:data:`fleet.traffic.OVERLAP_FIELDS`, with the run's id), or ``None`` alone."""
+    (:data:`fleet.traffic.contacts.OVERLAP_FIELDS`, with the run's id), or ``None`` alone."""
 
     rows: object  # pandas.DataFrame
     overlaps: object = None
@@ -106,11 +106,11 @@ def _version(pkg):
 def run_point(exp: dict, point: dict, journal=None):
     """One fleet run: ``(run id, RunOutput)``, one row per agent with the settings as
     columns (``agents``: the run's own count of agents), and in traffic its overlap
-    episodes. ``journal`` (a :class:`fleet.traffic.Journal`) hears where the run is."""
+    episodes. ``journal`` (a :class:`fleet.traffic.sumo.Journal`) hears where the run is."""
     import pandas as pd
 
     from experiments import fleets
-    from fleet.traffic import Journal
+    from fleet.traffic.sumo import Journal
 
     journal = Journal() if journal is None else journal
     rid = run_id(point, exp["identity"])
@@ -166,7 +166,7 @@ def overlap_frame(records: list, rid: str):
     """A run's overlap episodes as a frame, typed even when there are none."""
     import pandas as pd
 
-    from fleet.traffic import OVERLAP_FIELDS
+    from fleet.traffic.contacts import OVERLAP_FIELDS
 
     frame = pd.DataFrame(records, columns=list(OVERLAP_FIELDS))
     kinds = {"time_s": float, "depth_m": float, "duration_s": float, "relative_speed_mps": float,

@@ -12,7 +12,7 @@ localization, and once SUMO alone. Compared per case:
 * ``teleports``: SUMO's teleports of stuck vehicles, in each run;
 * ``overlaps_per_1000``: new body overlaps between two vehicles per 1,000 vehicles,
   counted from each run's FCD with the same check (oriented rectangles,
-  :func:`fleet.bodies.overlapping_pairs`): the coupled FCD has agents at their true poses.
+  :func:`fleet.traffic.bodies.overlapping_pairs`): the coupled FCD has agents at their true poses.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from experiments.tables import format_table
-from fleet.bodies import centres, overlapping_pairs, pair_names
+from fleet.traffic.bodies import centres, overlapping_pairs, pair_names
 
 ROOT = Path(__file__).resolve().parents[1]
 NETS = ROOT / "networks" / "data"
@@ -96,15 +96,15 @@ def experiment(case: str) -> dict:
 def run_case(case: str, work: Path, point: dict | None = None) -> dict:
     """A case coupled and SUMO alone, compared."""
     from experiments import fleets
-    from fleet.traffic import run_alone
+    from fleet.traffic.alone import run_alone
 
     exp = experiment(case)
     point = point or {**MATCHED_POINT, "agents": exp["fleet"]["agents"]}
     built = fleets.build(exp, point, seed=1)
     crowd, routes, car = built.crowd, built.routes, built.car
     outputs = {"fcd": work / "coupled.fcd.xml", "tripinfo": work / "coupled.tripinfo.xml"}
-    result, _ = fleets.run_in_traffic(exp, point, built, 1, outputs, work)
-    run = built.fleet.traffic.run
+    result, coupled = fleets.run_in_traffic(exp, point, built, 1, outputs, work)
+    run = coupled.traffic.run
     alone_run = type(run)(**{**run.__dict__, "tripinfo_file": work / "alone.tripinfo.xml", "fcd_file": None})
     alone = run_alone(alone_run, work / "alone.fcd.xml", int(exp["max_time_s"] / exp["dt"]) + 10)
     bodies = _bodies(crowd, routes, car)

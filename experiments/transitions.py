@@ -39,7 +39,7 @@ CASES = (
     ("g1", "truth", 0.5),
     ("g1", "rtk", 0.5),
 )
-DESIGN = {"overshoot": 0.05, "settling_time": 3.0}
+DESIGN = {"Mp": 0.05, "ts": 3.0}
 COLUMNS = [
     ("network", "network", ""),
     ("geometry", "geometry", ""),
@@ -77,7 +77,7 @@ def drive(routes, grade: str, margin: float, seed: int = 2001) -> dict:
     car = preset("passenger")
     n = len(routes)
     params = AgentParams.designed(
-        n, DESIGN["overshoot"], DESIGN["settling_time"], vehicle_preset=car, steer_rate_margin=margin
+        n, DESIGN["Mp"], DESIGN["ts"], vehicle_preset=car, steer_rate_margin=margin
     )
     sensors = localization(grade, car, seed)
     fleet = Fleet(

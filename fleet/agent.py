@@ -204,24 +204,24 @@ class AgentParams:
     def designed(
         cls,
         n: int,
-        overshoot: float,
-        settling_time: float,
+        Mp: float,
+        ts: float,
         *,
         vehicle_preset: vehicle.VehiclePreset | str = "rc10t3",
         design_speed: float | None = None,
         scheduled: bool = True,
         **values,
     ) -> AgentParams:
-        """:meth:`broadcast` with gains designed from an overshoot and a 1 % settling time
-        [s] (§3.3, :func:`fleet.steering.design_gains`) at ``design_speed`` [m/s] (default
-        ``vmax``, itself by default the preset's), then ``scheduled`` with speed (see
-        ``design_speed`` in the class's attributes)."""
+        """:meth:`broadcast` with gains designed from an allowed fractional overshoot ``Mp``
+        and a 1 % settling time ``ts`` [s] (§3.3, :func:`fleet.steering.design_gains`) at
+        ``design_speed`` [m/s] (default ``vmax``, itself by default the preset's), then
+        ``scheduled`` with speed (see ``design_speed`` in the class's attributes)."""
         car = _preset(vehicle_preset)
         if design_speed is None and np.ndim(values.get("vmax", car.vmax)):
             raise ValueError("agents with their own vmax need one design_speed for their gains")
         speed = float(values.get("vmax", car.vmax) if design_speed is None else design_speed)
         mass = values.get("mass") or car.mass
-        k_path, k_heading = steering.design_gains(overshoot, settling_time, mass, speed)
+        k_path, k_heading = steering.design_gains(Mp, ts, mass, speed)
         return cls.broadcast(
             n,
             k_path=k_path,

@@ -2,15 +2,14 @@
 metrics and results.
 
 A :class:`Fleet` wraps one :class:`~fleet.agent.AgentBatch` (the thesis follower for
-every agent). It has no traffic model of its own:
+every agent). It has no traffic model of its own and knows nothing of SUMO:
 
-* **Independent agents** (no ``traffic``): each agent departs at its time and drives its
-  route alone, ignoring the others and the signals. N independent samples of the
-  follower, as a controller study (and the throughput benchmark) wants; there is no
-  traffic here.
-* **SUMO's traffic** (``traffic``, a :class:`fleet.traffic.SumoTraffic`): SUMO inserts
-  each agent's vehicle, and its car following, right of way and signals cap the agent's
-  speed every step; SUMO's own vehicles are the background (see :mod:`fleet.traffic`).
+* **Independent agents** (:meth:`Fleet.run`): each agent departs at its time and drives
+  its route alone, ignoring the others and the signals. N independent samples of the
+  follower, as a controller study (and the throughput benchmark) wants.
+* **SUMO's traffic** is composed from above (:func:`fleet.traffic.coupled.run_coupled`):
+  SUMO inserts each agent's vehicle, and its car following, right of way and signals
+  cap the agent's speed through :meth:`Fleet.step`'s arguments.
 """
 
 from __future__ import annotations
@@ -21,11 +20,9 @@ import numpy as np
 
 from fleet import rows
 from fleet.agent import AgentBatch, AgentParams, AgentState, Controller, Trace, TraceRecorder
-from fleet.jit import argument, kernel, np_max, np_min
+from fleet.jit import argument, kernel
 from fleet.sensors import SensorModel
 
-#: Stretch index scale in the key ``stretch*_STRETCH_KEY + station`` of the lane maps [m].
-_STRETCH_KEY = 1e7
 #: The agents on the road (and those due to depart) step as a batch of their own when they
 #: are at most this share of the fleet and at least this many others are idle: beyond that,
 #: gathering their rows costs more than the idle ones' work, which the compiled passes
@@ -87,22 +84,30 @@ class RouteGeometry:
 class FleetState:
     """The fleet between steps, arrays over agents. A step returns a new one and may write
     its agents' rows into the arrays of the one it stepped from (:meth:`Fleet._step_agents`):
-    keep the newest only, or a deep copy."""
+    keep the newest only, or a deep copy.
+
+    There is one arrival time, the agents' own (``agents.arrival_time``, on the batch's
+    clock ``agents.t``); the fleet's clock (SUMO's, when coupled) runs ``clock_offset``
+    ahead of it (0 alone), so an arrival on the fleet's clock is :meth:`arrival_s`."""
 
     agents: AgentState
     departed: np.ndarray
-    depart_time: np.ndarray  # [s], the fleet's clock (SUMO's, when coupled)
-    arrival_time: np.ndarray  # [s], the same clock; NaN until arrived
+    depart_time: np.ndarray  # [s], the fleet's clock
     stretch: np.ndarray  # current global stretch per agent
     diverged: np.ndarray  # taken off the road: its state stopped being finite
     lost: np.ndarray  # SUMO removed its vehicle first
     steps: int = 0
+    clock_offset: float = 0.0  # [s], the fleet's clock less the agents'
+
+    def arrival_s(self) -> np.ndarray:
+        """Each agent's arrival on the fleet's clock [s]; NaN until arrived."""
+        return self.agents.arrival_time + self.clock_offset
 
 
 @dataclass
 class FleetResult:
     """Per-agent results (arrays over agents), fleet totals and, in traffic, the overlap
-    episodes (:data:`fleet.traffic.OVERLAP_FIELDS`)."""
+    episodes (:data:`fleet.traffic.contacts.OVERLAP_FIELDS`)."""
 
     columns: dict
     collision_events: int
@@ -128,8 +133,6 @@ class Fleet:
         depart: departure time per agent [s] (independent agents; SUMO decides when coupled).
         sensors, localizer: as in :class:`~fleet.agent.AgentBatch`.
         agent_ids: noise stream ids (default ``0..N-1``).
-        traffic: a :class:`fleet.traffic.SumoTraffic` for SUMO's traffic, or ``None`` for
-            independent agents.
     """
 
     def __init__(
@@ -142,10 +145,8 @@ class Fleet:
         sensors: SensorModel | None = None,
         localizer: str | None = None,
         agent_ids=None,
-        traffic=None,
     ):
         self.routes = routes
-        self.traffic = traffic
         self.route_of_agent = np.asarray(route_of_agent, dtype=np.int64)
         n = self.route_of_agent.size
         self.batch = AgentBatch(
@@ -163,113 +164,22 @@ class Fleet:
         self._pack_stretches(routes)
 
     def _pack_stretches(self, routes: list[RouteGeometry]) -> None:
-        """Stretches of all routes in flat arrays with per-route offsets (as PackedPaths)."""
-        lanes = sorted({lane for r in routes for lane in (*r.lane, *r.from_lane) if lane})
-        self.lane_ids = {lane: i for i, lane in enumerate(lanes)}
-        first, starts, lane_idx, second = [], [], [], []
+        """Stretches of all routes in flat arrays with per-route offsets (as PackedPaths):
+        each route's first and last stretch, and where each stretch starts and ends [m]."""
+        first, starts = [], []
         for r in routes:
             first.append(len(starts))
-            from_lanes = r.from_lane or [""] * len(r.lane)
-            second.extend(self.lane_ids[lane] if lane else -1 for lane in from_lanes)
             starts.extend(r.stretch_start)
-            lane_idx.extend(self.lane_ids[lane] for lane in r.lane)
         self.stretch_first = np.asarray(first, dtype=np.int64)
         self.stretch_last = np.append(self.stretch_first[1:], len(starts)) - 1
         self.stretch_start = np.asarray(starts, float)
         ends = np.append(self.stretch_start[1:], 0.0)
         ends[self.stretch_last] = [r.path.length for r in routes]
         self.stretch_end = ends
-        self.stretch_lane = np.asarray(lane_idx, dtype=np.int64)
-        self.stretch_second_lane = np.asarray(second, dtype=np.int64)  # lane also occupied, or -1
-        self.lane_names = lanes
-        # Each lane's index on its edge (SUMO's laneIndex), from its id ``<edge>_<index>``.
-        self.lane_number = np.array([int(lane.rsplit("_", 1)[1]) for lane in lanes], dtype=np.int64)
-        self._pack_lane_maps(routes)
-
-    def _pack_lane_maps(self, routes: list[RouteGeometry]) -> None:
-        """Every stretch's samples of (path station, lane position), keyed by stretch, so
-        that :meth:`lane_position` interpolates for all agents at once."""
-        keys, values = [], []
-        k = 0
-        for r in routes:
-            maps = r.lane_maps or [()] * len(r.lane)
-            for j, pair in enumerate(maps):
-                if pair:
-                    stations, positions = pair
-                else:  # no samples: the lane position runs with the station
-                    start = r.stretch_start[j]
-                    stations, positions = np.array([start]), np.array([r.lane_offset[j]])
-                keys.append(k * _STRETCH_KEY + np.asarray(stations, float))
-                values.append(np.asarray(positions, float))
-                k += 1
-        self._map_key = np.concatenate(keys) if keys else np.zeros(0)
-        self._map_pos = np.concatenate(values) if values else np.zeros(0)
-        # SUMO's distance along each route where each stretch starts: the lane advance of
-        # the stretches before it, summed per route.
-        first = np.searchsorted(self._map_key, np.arange(k) * _STRETCH_KEY)
-        last = np.searchsorted(self._map_key, (np.arange(k) + 1) * _STRETCH_KEY) - 1
-        self.stretch_lane_start = self._map_pos[first] if k else np.zeros(0)
-        advance = self._map_pos[last] - self._map_pos[first] if k else np.zeros(0)
-        cum = np.concatenate([[0.0], np.cumsum(advance)])
-        self.stretch_distance = (
-            cum[:-1]
-            - cum[self.stretch_first][np.searchsorted(self.stretch_first, np.arange(k), side="right") - 1]
-        )
-
-    def route_distance(self, k, s) -> np.ndarray:
-        """SUMO's distance along the route [m] to path station ``s`` on stretch ``k``."""
-        return self.stretch_distance[k] + self.lane_position(k, s) - self.stretch_lane_start[k]
-
-    def station_at(self, k, lane_pos) -> np.ndarray:
-        """The path station [m] of SUMO lane position ``lane_pos`` [m] on stretch ``k``: the
-        inverse of :meth:`lane_position` over the stretch's samples, one metre per metre past
-        them."""
-        first = np.searchsorted(self._map_key, k * _STRETCH_KEY)
-        last = np.searchsorted(self._map_key, (k + 1) * _STRETCH_KEY) - 1
-        s0, s1 = self._map_key[first] - k * _STRETCH_KEY, self._map_key[last] - k * _STRETCH_KEY
-        p0, p1 = self._map_pos[first], self._map_pos[last]
-        inside = s0 + (lane_pos - p0) * (s1 - s0) / np.maximum(p1 - p0, 1e-9)
-        return np.where(lane_pos <= p1, inside, s1 + (lane_pos - p1))
-
-    def lane_position(self, k, s, on_lane: bool = False) -> np.ndarray:
-        """The SUMO lane position [m] of path station ``s`` on stretch ``k``: interpolated
-        from the stretch's samples, continued past the last one at one metre per metre (a
-        route distance runs on), or with ``on_lane`` held within the stretch's samples (a
-        position SUMO would report on that lane). One compiled pass (:func:`_lane_positions`;
-        :meth:`lane_position_plain` is its reference)."""
-        k = np.asarray(k, dtype=np.int64)
-        out = np.empty(k.shape)
-        stations = argument(np.broadcast_to(s, k.shape).reshape(-1), k.size)
-        _lane_positions(argument(k.reshape(-1), k.size, np.int64), stations, self._map_key, self._map_pos,
-                        on_lane, out.reshape(-1))  # fmt: skip
-        return out
-
-    def lane_position_plain(self, k, s, on_lane: bool = False) -> np.ndarray:
-        """:meth:`lane_position` in numpy, the reference it is tested against."""
-        key = k * _STRETCH_KEY + s
-        hi = np.clip(np.searchsorted(self._map_key, key, side="right"), 1, self._map_key.size - 1)
-        lo = hi - 1
-        same = (self._map_key[lo] // _STRETCH_KEY == k) & (self._map_key[hi] // _STRETCH_KEY == k)
-        span = np.where(same, self._map_key[hi] - self._map_key[lo], 1.0)
-        u = np.where(same, np.clip((key - self._map_key[lo]) / span, 0.0, 1.0), 0.0)
-        pos = self._map_pos[lo] + u * (self._map_pos[hi] - self._map_pos[lo])
-        # Before the first sample of the stretch or past its last: run with the station.
-        first = np.searchsorted(self._map_key, k * _STRETCH_KEY)
-        start_key = self._map_key[first]
-        before = key < start_key
-        pos = np.where(before, self._map_pos[first] + (key - start_key), pos)
-        last = np.searchsorted(self._map_key, (k + 1) * _STRETCH_KEY) - 1
-        after = key > self._map_key[last]
-        pos = np.where(after, self._map_pos[last] + (key - self._map_key[last]), pos)
-        return np.clip(pos, self._map_pos[first], self._map_pos[last]) if on_lane else pos
 
     @property
     def n(self) -> int:
         return self.route_of_agent.size
-
-    def start_lane(self, route: int) -> int:
-        """The index of the SUMO lane a route's path starts on, within its edge."""
-        return int(self.lane_number[self.stretch_lane[self.stretch_first[route]]])
 
     def initial_state(self, station=0.0, on_road: bool = False) -> FleetState:
         """Agents at ``station`` [m] of their routes; with ``on_road`` they are already
@@ -279,7 +189,7 @@ class Fleet:
         n = self.n
         depart = np.zeros(n) if on_road else self.depart.copy()
         no = np.zeros(n, bool)
-        return FleetState(agents, np.full(n, bool(on_road)), depart, np.full(n, np.nan), stretch, no, no)
+        return FleetState(agents, np.full(n, bool(on_road)), depart, stretch, no, no)
 
     def place(self, state: FleetState, idx, station=None, speed=None) -> FleetState:
         """Agents ``idx`` start afresh, as they depart: at ``station`` [m] of their routes
@@ -344,17 +254,15 @@ class Fleet:
         agents = state.agents
         departed = state.departed | entering
         active = departed & ~agents.arrived & ~diverged & ~state.lost
-        arrived_before, t_before = agents.arrived.copy(), agents.t
+        offset = clock - agents.t
         due = ~departed & ~diverged & (state.depart_time <= clock + POOL_LOOKAHEAD_S)
         new_agents = self._step_agents(agents, active, due, speed_cap, cap_brake, planned)  # agents is spent
-        arrived_now = new_agents.arrived & ~arrived_before
-        arrival = np.where(arrived_now, clock + (new_agents.arrival_time - t_before), state.arrival_time)
         return replace(
             state,
             agents=new_agents,
             departed=departed,
             depart_time=np.where(entering, clock, state.depart_time),
-            arrival_time=arrival,
+            clock_offset=offset,
             stretch=self._locate_stretch(state.stretch, new_agents.nav.s),
             diverged=diverged,
             steps=state.steps + 1,
@@ -428,35 +336,32 @@ class Fleet:
         return out
 
     def run(self, max_time: float, trace_agents=None, state: FleetState | None = None) -> FleetResult:
-        """Step until every agent has arrived or ``max_time`` [s]; per-agent results."""
+        """Independent agents: step until every agent has arrived or ``max_time`` [s];
+        per-agent results."""
         state = self.initial_state() if state is None else state
         recorder = TraceRecorder(trace_agents)
-        steps = int(np.ceil(max_time / self.controller.dt - 1e-9))
-        if self.traffic is None:
-            for _ in range(steps):
-                if (state.agents.arrived | _diverged(state)).all():
-                    break
-                state = self.step(state)
-                recorder.add(state.agents, self.on_road(state), state.stretch)
-            return FleetResult(self.results(state), 0, state.steps, recorder.trace())
-        from fleet.traffic import run_coupled
+        for _ in range(self.steps_for(max_time)):
+            if (state.agents.arrived | _diverged(state)).all():
+                break
+            state = self.step(state)
+            recorder.add(state.agents, self.on_road(state), state.stretch)
+        return FleetResult(self.results(state), 0, state.steps, recorder.trace())
 
-        state, meta = run_coupled(self, state, steps, recorder)
-        collisions = int(self.traffic.collision_events)
-        return FleetResult(self.results(state), collisions, state.steps, recorder.trace(), meta,
-                           list(self.traffic.overlap_records))  # fmt: skip
+    def steps_for(self, max_time: float) -> int:
+        """Control periods in ``max_time`` [s]."""
+        return int(np.ceil(max_time / self.controller.dt - 1e-9))
 
-    def results(self, state: FleetState) -> dict:
-        """Per-agent metrics: departure, arrival, time, bound, ratio, errors, limits, why it ended."""
+    def results(self, state: FleetState, collisions=None, censored: bool = False) -> dict:
+        """Per-agent metrics: departure, arrival, time, bound, ratio, errors, limits, why it
+        ended. ``collisions``: each agent's overlap episodes (in traffic); with ``censored``
+        an agent still driving at the end was cut off by the run's window (in traffic, as
+        every city window does), not timed out (alone, ``max_time_s`` is its own limit)."""
         a, m = state.agents, state.agents.metrics
-        traversal = state.arrival_time - state.depart_time
+        arrival = state.arrival_s()
+        traversal = arrival - state.depart_time
         bound = self.batch.time_optimal()
-        collisions = (
-            self.traffic.agent_collisions.copy() if self.traffic is not None else np.zeros(self.n, np.int64)
-        )
-        # In traffic the window closes on vehicles still driving, as every city window does:
-        # censored. Alone, max_time_s is the agent's own time limit.
-        ended = "window_end" if self.traffic is not None else "timeout"
+        collisions = np.zeros(self.n, np.int64) if collisions is None else np.asarray(collisions, np.int64)
+        ended = "window_end" if censored else "timeout"
         reason = np.where(a.arrived, "arrived", np.where(state.departed, ended, "never departed"))
         reason = np.where(collisions > 0, np.where(a.arrived, "arrived after collision", "collision"), reason)
         reason = np.where(state.lost & ~a.arrived, "lost", reason)
@@ -465,7 +370,7 @@ class Fleet:
             "agent": np.arange(self.n),
             "route": self.route_of_agent,
             "depart_s": np.where(state.departed, state.depart_time, np.nan),
-            "arrival_s": state.arrival_time,
+            "arrival_s": arrival,
             "completed": a.arrived & ~_diverged(state),
             "reason": reason,
             "traversal_time_s": traversal,
@@ -492,27 +397,6 @@ def _locate_stretches(k, s, last, end, out):
         while g < last[i] and s[i] >= end[g]:
             g += 1
         out[i] = g
-
-
-@kernel
-def _lane_positions(k, s, keys, positions, on_lane, out):
-    """:meth:`Fleet.lane_position_plain` per agent: on stretch ``k[i]``, station ``s[i]``."""
-    top = keys.size - 1
-    for i in range(k.size):
-        key = k[i] * _STRETCH_KEY + s[i]
-        hi = min(max(np.searchsorted(keys, key, side="right"), 1), top)
-        lo = hi - 1
-        u = 0.0
-        if keys[lo] // _STRETCH_KEY == k[i] and keys[hi] // _STRETCH_KEY == k[i]:
-            u = np_min(np_max((key - keys[lo]) / (keys[hi] - keys[lo]), 0.0), 1.0)
-        pos = positions[lo] + u * (positions[hi] - positions[lo])
-        first = np.searchsorted(keys, k[i] * _STRETCH_KEY)
-        last = np.searchsorted(keys, (k[i] + 1) * _STRETCH_KEY) - 1
-        if key < keys[first]:  # before the stretch's first sample or past its last: with the station
-            pos = positions[first] + (key - keys[first])
-        if key > keys[last]:
-            pos = positions[last] + (key - keys[last])
-        out[i] = np_min(np_max(pos, positions[first]), positions[last]) if on_lane else pos
 
 
 def _rows_of(values, idx):

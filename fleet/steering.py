@@ -65,12 +65,12 @@ def scheduled_gains(k_path, k_heading, v, design_speed, knee_speed):
     return k_path * low * low, k_heading * speed_ratio * low
 
 
-def damping_ratio(overshoot):
+def damping_ratio(Mp):
     """Damping ratio ``zeta`` for a fractional overshoot ``Mp`` (eq. 26)."""
-    overshoot = np.asarray(overshoot, float)
-    if np.any((overshoot <= 0) | (overshoot >= 1)):
-        raise ValueError(f"overshoot Mp={overshoot!r} must lie in (0, 1), e.g. 0.1 for 10 %")
-    log_inv = np.log(1.0 / overshoot)
+    Mp = np.asarray(Mp, float)
+    if np.any((Mp <= 0) | (Mp >= 1)):
+        raise ValueError(f"overshoot Mp={Mp!r} must lie in (0, 1), e.g. 0.1 for 10 %")
+    log_inv = np.log(1.0 / Mp)
     return log_inv / np.sqrt(np.pi**2 + log_inv**2)
 
 
@@ -113,13 +113,13 @@ def normalized_settling_time(zeta: float, band: float = 0.01) -> float:
     return float(hi)
 
 
-def design_gains(overshoot, settling_time, mass, speed, method="exact"):
+def design_gains(Mp, ts, mass, speed, method="exact"):
     """Gains ``(Kpath, Kheading)`` [N/m, N/rad] from an overshoot and a 1 % settling time.
 
     Args:
-        overshoot: allowed fractional overshoot ``Mp`` (0.5: starting 1 m off the
-            path, the vehicle overshoots by 0.5 m).
-        settling_time: 1 % settling time ``ts`` [s].
+        Mp: allowed fractional overshoot (0.5: starting 1 m off the path, the vehicle
+            overshoots by 0.5 m).
+        ts: 1 % settling time [s].
         mass: vehicle mass ``m`` [kg].
         speed: design speed ``v`` [m/s].
         method: ``"exact"`` (default) or ``"thesis"``.
@@ -135,17 +135,17 @@ def design_gains(overshoot, settling_time, mass, speed, method="exact"):
     ``wn`` from the exact 1 % settling time of that loop rather than the envelope
     estimate. Both the overshoot and the settling time then come out as asked.
     """
-    if settling_time <= 0 or mass <= 0 or speed <= 0:
+    if ts <= 0 or mass <= 0 or speed <= 0:
         raise ValueError(
-            f"settling_time={settling_time!r} s, mass={mass!r} kg and speed={speed!r} m/s "
+            f"ts={ts!r} s, mass={mass!r} kg and speed={speed!r} m/s "
             "must all be positive"
         )
-    zeta = float(damping_ratio(overshoot))
+    zeta = float(damping_ratio(Mp))
     if method == "thesis":
-        wn = 4.6 / (zeta * settling_time)  # eq. (27)
+        wn = 4.6 / (zeta * ts)  # eq. (27)
         return mass * wn * wn, 4.0 * zeta * wn * mass * speed / np.pi  # eqs. (29), (31)
     if method == "exact":
-        wn = normalized_settling_time(round(zeta, 12)) / settling_time
+        wn = normalized_settling_time(round(zeta, 12)) / ts
         return mass * wn * wn, 2.0 * zeta * wn * mass * speed
     raise ValueError(f"gain design method {method!r} is unknown; use 'exact' or 'thesis'")
 

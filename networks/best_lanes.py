@@ -21,7 +21,7 @@ SEEN_EDGES, SEEN_LENGTH = 4, 3000.0
 #: its lane, plus a headway at SUMO's default car's top speed, its brake gap from there and
 #: its minGap (``maxBrakeDist``; top speed 55.56 m/s, decel 4.5 m/s^2, tau 1 s, minGap 2.5 m:
 #: 456.6 m). The brake gap is the ballistic update's, ``v (tau + v / 2b)``, which pathfleet's
-#: SUMO runs use (:class:`fleet.traffic.SumoRun`) at any step; Euler's is shorter (429 m at
+#: SUMO runs use (:class:`fleet.traffic.sumo.SumoRun`) at any step; Euler's is shorter (429 m at
 #: 1 s). With 400 m the window ended an edge short where SUMO's reached a lane drop: SUMO took
 #: Ingolstadt's ``:gneJ136_0_1`` for the lane it needed 450 m on, the path the other link.
 _TOP_SPEED, _DECEL, _TAU, _MIN_GAP = 55.56, 4.5, 1.0, 2.5

@@ -28,7 +28,7 @@ from pathlib import Path as FsPath
 
 import numpy as np
 
-from networks.sumo import NetworkError, RoadNetwork
+from networks.sumo import READ_ERRORS, NetworkError, RoadNetwork
 
 #: Elements of a SUMO route file that pathfleet reads.
 DEMAND_ELEMENTS = ("vType", "vTypeDistribution", "route", "vehicle", "trip", "flow")
@@ -153,7 +153,7 @@ class _Reader:
                     self._vehicle(elem.name, get)
         except NetworkError:
             raise
-        except Exception as exc:
+        except READ_ERRORS as exc:
             raise NetworkError(f"{file}: not a readable SUMO route file ({exc})") from None
 
     def _vtype(self, get) -> None:

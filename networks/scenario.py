@@ -17,7 +17,7 @@ from pathlib import Path as FsPath
 from typing import NamedTuple
 from xml.sax.saxutils import quoteattr
 
-from fleet.traffic import first_line
+from fleet.traffic.sumo import first_line
 from networks.route_files import Demand
 from networks.sumo import NetworkError
 
@@ -75,7 +75,7 @@ _LOAD_ONLY = """
 import sys, libsumo
 try:
     libsumo.start(sys.argv[1:])
-except Exception as exc:
+except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
     print(str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__, file=sys.stderr)
     sys.exit(1)
 libsumo.close()
@@ -234,7 +234,7 @@ def insertion_routes(net_file, route_files, additional_files, begin: float, end:
                      seed: int, timeout_s: float = 3600.0) -> dict[str, Inserted]:  # fmt: skip
     """The vType and route SUMO gives each vehicle of a demand when it inserts it, running
     the demand alone over ``[begin, end]`` with the coupled runs' options
-    (:class:`fleet.traffic.SumoRun`) and ``seed``, in a child process.
+    (:class:`fleet.traffic.sumo.SumoRun`) and ``seed``, in a child process.
 
     SUMO routes a trip at insertion with the travel times of the traffic then on the
     road (its rerouting device), so its routes are not ``findRoute``'s free-flow ones: on
@@ -249,7 +249,7 @@ def insertion_routes(net_file, route_files, additional_files, begin: float, end:
     import sys
     import tempfile
 
-    from fleet.traffic import SumoRun
+    from fleet.traffic.sumo import SumoRun
 
     run = SumoRun(FsPath(net_file), ",".join(str(f) for f in route_files),
                   [FsPath(f) for f in additional_files], begin=begin, end=end, dt=dt, seed=seed)  # fmt: skip

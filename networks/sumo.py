@@ -16,12 +16,20 @@ from __future__ import annotations
 import heapq
 import math
 import xml.sax
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path as FsPath
+from xml.etree import ElementTree
 
 import numpy as np
 
 from networks import best_lanes
+
+#: What sumolib's readers (and the conversions of what they read) raise on broken content:
+#: XML errors, missing or malformed attributes, a value of the wrong kind, an unreadable or
+#: cut-off (gzip) file.
+READ_ERRORS = (xml.sax.SAXException, ElementTree.ParseError, ValueError, KeyError, TypeError, AttributeError,
+               IndexError, RuntimeError, OSError, EOFError, zlib.error)  # fmt: skip
 
 
 class NetworkError(ValueError):
@@ -67,7 +75,7 @@ def load(path, with_internal: bool = True):
             f"{file}: not a SUMO network: an element lacks the attribute {exc}; "
             "give a .net.xml written by netconvert or netgenerate"
         ) from None
-    except Exception as exc:  # sumolib raises plain exceptions for broken content
+    except READ_ERRORS as exc:
         raise NetworkError(f"{file}: not a readable SUMO network ({exc})") from None
     if not net.getEdges(withInternal=False):
         raise NetworkError(f"{file}: the network has no edges; is it a SUMO .net.xml?")

@@ -1,9 +1,9 @@
-"""The batched agent: batching invariance, the §5 runs, guards (thesis Appendix B)."""
+"""The batched agent: batching invariance, guards (thesis Appendix B); the §5 runs are
+``test_thesis.py``'s."""
 
 import numpy as np
 import pytest
 
-from experiments.thesis import APPENDIX_C, TABLE_3, run
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
 from fleet.path import appendix_c_path, chain
 
@@ -49,25 +49,6 @@ def test_identical_agents_share_one_profile():
     straight = 5 / a + (5 - v_arc) / a + (10 - ramp_up - ramp_down) / 5
     expected = 2 * straight + np.pi / v_arc
     assert np.allclose(shared.profiles.time_of_agent, expected, rtol=0, atol=1e-12)
-
-
-@pytest.mark.parametrize("settings", [APPENDIX_C, TABLE_3], ids=["appc", "table3"])
-def test_default_runs_reach_the_bound_within_the_limits(settings):
-    result = run(settings, "default")
-    assert result.completed
-    assert 1.0 <= result.time_ratio < 1.02
-    assert result.peak_lateral_accel_mps2 <= 1.02 * settings.amaxlat
-    assert result.peak_speed_mps <= settings.vmax * (1 + 1e-9)
-    assert result.max_cross_track_m < 0.02
-
-
-@pytest.mark.parametrize("settings", [APPENDIX_C, TABLE_3], ids=["appc", "table3"])
-def test_thesis_runs_follow_closely_but_break_the_lateral_limit(settings):
-    result = run(settings, "thesis")
-    assert result.completed
-    assert result.max_cross_track_m < 0.05  # "the vehicle follows closely" (Fig. 17)
-    assert result.peak_lateral_accel_mps2 > 1.2 * settings.amaxlat
-    assert result.limits_exceeded
 
 
 def test_without_delay_compensation_table3_gains_go_unstable_on_the_bicycle():

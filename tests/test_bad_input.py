@@ -343,6 +343,7 @@ DRIVES = [
     ("vehicle-typo", 'vehicle = "rc10"', "vehicle = 'rc10': must be 'rc10t3', 'passenger', 'bus', 'truck'"),
     ("backend-unknown", 'servo_backend = "arduino"', "servo_backend = 'arduino': must be"),
     ("not-toml", "vmax = ", "not valid TOML"),
+    ("old-and-new-name", "overshoot = 0.1\nMp = 0.2", "overshoot and Mp are the same setting; keep Mp only"),
 ]
 
 
@@ -380,6 +381,21 @@ def test_the_shipped_drive_example_is_valid():
 
     config = load_config(ROOT / "experiments" / "drive_example.toml")
     assert abs(config.path.length - (20.0 + pi)) < 1e-9 and config.vehicle.name == "rc10t3"
+
+
+def test_a_drive_configs_old_gain_keys_still_read_with_a_deprecation_line(tmp_path):
+    """``overshoot`` and ``settling_s`` are ``Mp`` and ``ts`` now (one name per concept,
+    as in the experiments); a config that still says them gives the same gains."""
+    from fleet.hardware.config import load_config
+
+    old, new = tmp_path / "old.toml", tmp_path / "new.toml"
+    old.write_text("overshoot = 0.2\nsettling_s = 1.5\n")
+    new.write_text("Mp = 0.2\nts = 1.5\n")
+    with pytest.warns(FutureWarning) as caught:
+        read = load_config(old)
+    lines = sorted(str(w.message).split(": ", 1)[1] for w in caught)
+    assert lines == ["overshoot is deprecated; write Mp = 0.2", "settling_s is deprecated; write ts = 1.5"]
+    assert (read.Mp, read.ts) == (0.2, 1.5) == (load_config(new).Mp, load_config(new).ts)
 
 
 SCENARIO_NET = ROOT / "networks" / "data" / "grid.net.xml"

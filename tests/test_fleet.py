@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
-from fleet.fcd import sumo_angle, write_fcd
 from fleet.fleet import Fleet, RouteGeometry
+from fleet.traffic.fcd import sumo_angle, write_fcd
+from fleet.traffic.lanes import RouteLanes
 from fleet.vehicle import preset
 from networks.routes import build_route, random_routes
 from networks.sumo import RoadNetwork
@@ -81,7 +82,7 @@ def test_fcd_export_replays_in_sumo_terms(grid, tmp_path):
     fleet = Fleet(routes[:3], [0, 1, 2], car_params(3), Controller(dt=0.1), depart=[0.0, 2.0, 4.0])
     result = fleet.run(60.0, trace_agents=[0, 1, 2])
     file = tmp_path / "fcd.xml"
-    rows = write_fcd(file, result.trace, fleet)
+    rows = write_fcd(file, result.trace, RouteLanes(fleet.routes, fleet.stretch_first))
     root = ET.parse(file).getroot()
     vehicles = root.findall("./timestep/vehicle")
     assert root.tag == "fcd-export" and len(vehicles) == rows > 0
@@ -225,7 +226,7 @@ def test_every_per_agent_array_of_a_batch_is_taken_by_its_subset(grid):
 
 
 def test_the_fcd_stream_writes_any_vehicle_id_and_sumos_two_decimals(tmp_path):
-    from fleet.fcd import FcdStream
+    from fleet.traffic.fcd import FcdStream
 
     out = FcdStream(tmp_path / "f.xml")
     ids = np.array(['bus "7"', "50%", "a&b", "veh0"], dtype=object)
@@ -267,18 +268,19 @@ def test_some_agents_start_as_they_would_with_the_whole_batch(grid):
 
 
 def test_the_compiled_lane_positions_and_stretches_are_the_plain_ones(grid):
-    """SUMO's lane positions of path stations (:meth:`Fleet.lane_position`, one compiled
-    pass) are :meth:`Fleet.lane_position_plain`'s on every stretch of the grid's routes,
+    """SUMO's lane positions of path stations (:meth:`RouteLanes.lane_position`, one compiled
+    pass) are :meth:`RouteLanes.lane_position_plain`'s on every stretch of the grid's routes,
     before, within and past each stretch's samples, on the lane and running on; and each
     station's stretch is the one a forward walk finds."""
     _, routes = grid
     fleet = Fleet(routes, np.arange(len(routes)), car_params(len(routes)), Controller(dt=0.1))
+    lanes = RouteLanes(fleet.routes, fleet.stretch_first)
     rng = np.random.default_rng(9)
     k = rng.integers(0, fleet.stretch_start.size, 5000)
     length = fleet.stretch_end[k] - fleet.stretch_start[k]
     s = fleet.stretch_start[k] + rng.uniform(-0.3, 1.3, k.size) * length
     for on_lane in (False, True):
-        compiled, plain = fleet.lane_position(k, s, on_lane), fleet.lane_position_plain(k, s, on_lane)
+        compiled, plain = lanes.lane_position(k, s, on_lane), lanes.lane_position_plain(k, s, on_lane)
         np.testing.assert_allclose(compiled, plain, rtol=1e-12, atol=1e-9)
     route = rng.integers(0, len(routes), 5000)
     start = fleet.stretch_first[route]

@@ -10,7 +10,7 @@ ROOT = Path(__file__).resolve().parents[1]
 #: What each package may import of the project's others.
 ALLOWED = {"fleet": set(), "networks": {"fleet"}, "experiments": {"fleet", "networks"}}
 #: Where SUMO's own Python packages may be imported.
-SUMO_HOMES = {"sumolib": ("networks/",), "libsumo": ("networks/", "fleet/traffic.py", "benchmarks/")}
+SUMO_HOMES = {"sumolib": ("networks/",), "libsumo": ("networks/", "fleet/traffic/", "benchmarks/")}
 
 
 def imports(file: Path) -> set[str]:

@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 from filterpy.kalman import KalmanFilter
 
-from experiments.thesis import APPENDIX_C, NOISE_CASES, run
 from fleet.agent import AgentBatch, AgentParams, Controller, simulate
 from fleet.localizer import GATE_1D, GATE_2D, REACQUIRE, OdometryFilter, ThesisFilter
 from fleet.path import appendix_c_path, chain, wrap_angle
 from fleet.sensors import IMU_PRESET, SensorModel, Sensors
+from fleet.thesis_cases import APPENDIX_C, NOISE_CASES
 
 
 def circle_truth(n, steps, dt=0.1):
@@ -317,18 +317,6 @@ def follower(sensors, localizer, path=None, max_time=60.0, **overrides):
         [path or appendix_c_path()], [0], params, controller, sensors=sensors, localizer=localizer
     )
     return batch, simulate(batch, batch.initial_state(), max_time, trace_agents=[0])
-
-
-def test_fig21_encoder_noise_is_erratic_with_the_thesis_filter():
-    fig20 = run(APPENDIX_C, "default", sensors=NOISE_CASES["fig20"], localizer="thesis")
-    fig21 = run(APPENDIX_C, "default", sensors=NOISE_CASES["fig21"], localizer="thesis")
-    assert fig21.max_cross_track_m >= 2 * fig20.max_cross_track_m
-
-
-def test_default_filter_estimates_fig20_better_than_the_thesis_filter():
-    thesis = run(APPENDIX_C, "default", sensors=NOISE_CASES["fig20"], localizer="thesis")
-    default = run(APPENDIX_C, "default", sensors=NOISE_CASES["fig20"], localizer="default")
-    assert default.rms_estimate_error_m < 0.5 * thesis.rms_estimate_error_m
 
 
 def long_route():

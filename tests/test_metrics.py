@@ -53,9 +53,9 @@ def test_every_metric_of_a_real_step_moves():
     """Each per-agent metric, driven above zero by a run of the follower itself (not by
     synthetic numbers). The bound counter would stay at zero if the step did not hand
     the agents' error bound to the metrics (it once did not)."""
-    from experiments.thesis import APPENDIX_C, NOISE_CASES
     from fleet.agent import AgentBatch, Controller, simulate
     from fleet.path import appendix_c_path
+    from fleet.thesis_cases import APPENDIX_C, NOISE_CASES
 
     path = appendix_c_path()
     # The thesis's loop overshoots vmax and takes the curve above amaxlat (§5).

@@ -17,7 +17,6 @@ SCRIPT = textwrap.dedent(
     from pathlib import Path
     import numpy as np
     from experiments import fleets
-    from fleet.traffic import front_lanes
 
     work = Path(sys.argv[1])
     bindir = Path(sys.executable).parent
@@ -35,8 +34,8 @@ SCRIPT = textwrap.dedent(
     point = {"Mp": 0.1, "ts": 2.0, "agents": 2, "localization": "truth"}
     built = fleets.build(exp, point, seed=1)
     fleet = built.fleet
-    traffic, _ = fleets.traffic_for(exp, point, built, 1, {}, work)
-    fleet.traffic = traffic
+    coupled = fleets.traffic_for(exp, point, built, 1, {}, work)
+    traffic = coupled.traffic
     state = fleets.start_state(built)
     ls = None
     with traffic:
@@ -56,18 +55,18 @@ SCRIPT = textwrap.dedent(
         changing = abs(ls.vehicle.getLateralLanePosition("v")) > 0
         # Both agents far ahead of their vehicles, v's front at its lane's end: resync them.
         far = fleet.initial_state(station=np.array([88.0, 10.0]))
-        lanes, pos = front_lanes(fleet, far, np.array([v]), traffic.front_offset[[v]])
-        traffic.resync(fleet, far, np.array([v]))  # the first moveTo of the reproduction
+        lanes, pos = coupled.front_lanes(far, np.array([v]))
+        coupled.resync(far, np.array([v]))  # the first moveTo of the reproduction
         traffic.advance()
         traffic.advance()
-        traffic.resync(fleet, far, np.array([v]))  # the second
+        coupled.resync(far, np.array([v]))  # the second
         traffic.advance()
         traffic.set_lateral_speed(np.array([v]), np.array([3.0]))
         for _ in range(3):  # the sideways steps that crashed SUMO
             traffic.advance()
         moved_v = traffic.resyncs
         past_end = traffic.resync_refusal(w, "AB_1", ls.lane.getLength("AB_1") + 0.5)
-        traffic.resync(fleet, far, np.array([w]))  # not changing lanes, room to move into
+        coupled.resync(far, np.array([w]))  # not changing lanes, room to move into
         traffic.advance()
         print(json.dumps({"changing": changing, "moved_v": moved_v, "moved_w": traffic.resyncs - moved_v,
                           "refused": dict(traffic.resyncs_refused), "past_end": past_end, "lane": lanes[0], "pos": float(pos[0]),

@@ -152,7 +152,7 @@ def test_in_a_real_city_every_agents_path_stays_on_its_own_lanes_and_turnarounds
 def test_sumo_collisions_and_overlaps_count_episodes_not_steps():
     from types import SimpleNamespace
 
-    from fleet.traffic import SumoCollisions
+    from fleet.traffic.contacts import SumoCollisions
 
     hit = [SimpleNamespace(collider="a", victim="b")]
     counted = SumoCollisions()
@@ -170,7 +170,7 @@ def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch
     second build runs no SUMO, and an edited demand routes again."""
 
     import experiments.fleets as fleets
-    from fleet.traffic import SumoRun
+    from fleet.traffic.sumo import SumoRun
     from networks.scenario import read_sumocfg, sumo_router
 
     monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
@@ -212,7 +212,7 @@ def test_a_vehicle_of_a_vtype_distribution_is_the_member_sumo_drew_for_it():
 
     import sumo
 
-    from fleet.traffic import SumoRun
+    from fleet.traffic.sumo import SumoRun
     from networks.scenario import read_sumocfg
 
     sumocfg = Path(sumo.SUMO_HOME) / "tools" / "game" / "fkk_in.sumocfg"

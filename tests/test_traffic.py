@@ -15,7 +15,7 @@ from pathfleet_cli import pathfleet
 
 from experiments.runner import row_files
 from experiments.traffic_validation import run_case
-from fleet.bodies import centres, overlap_depths, overlapping_pairs
+from fleet.traffic.bodies import centres, overlap_depths, overlapping_pairs
 
 
 @functools.cache
@@ -107,7 +107,7 @@ def test_an_agent_starts_where_and_as_fast_as_sumo_inserts_its_vehicle(tmp_path)
     exp["routes"] = {"file": [str(tmp_path / "r.rou.xml")], "on_error": "skip", "seed": 1}
     point = {"Mp": 0.1, "ts": 2.0, "agents": 6, "localization": "truth"}
     built = fleets.build(exp, point, seed=1)
-    result, _ = fleets.run_in_traffic(exp, point, built, 1, {}, tmp_path)
+    result, coupled = fleets.run_in_traffic(exp, point, built, 1, {}, tmp_path)
     assert result.meta["separation_p99_m"] <= 1.0 and result.meta["resyncs"] == 0, result.meta
     first = {}
     for row in ET.parse(tmp_path / "vehicles.rou.xml").getroot().iter("vehicle"):
@@ -115,9 +115,9 @@ def test_an_agent_starts_where_and_as_fast_as_sumo_inserts_its_vehicle(tmp_path)
     assert [departure for departure, _ in first.values()] == where
     assert {speed for _, speed in first.values()} == {"max"}
     # The same trips as SUMO alone on the same route file drives them (tripinfo durations).
-    from fleet.traffic import run_alone
+    from fleet.traffic.alone import run_alone
 
-    run = built.fleet.traffic.run
+    run = coupled.traffic.run
     alone_run = type(run)(**{**run.__dict__, "tripinfo_file": tmp_path / "alone.xml"})
     run_alone(alone_run, None, 800)
     alone = {t.get("id"): float(t.get("duration")) for t in ET.parse(tmp_path / "alone.xml").getroot()}
@@ -271,7 +271,7 @@ def test_the_baseline_is_sumo_alone_as_its_own_binary_runs_the_scenario(cross_ru
     from experiments.baseline import baseline_spec
     from experiments.config import load_experiment
     from experiments.runner import exp_as_dict, identity
-    from fleet.traffic import SumoRun
+    from fleet.traffic.sumo import SumoRun
 
     out, _ = cross_run
     exp = load_experiment(out.parent / "cross.toml")

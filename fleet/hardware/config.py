@@ -5,8 +5,8 @@ vehicle = "rc10t3"
 vmax = 3.0            # m/s; the planner's limits (eq. 1-3)
 amaxlat = 3.0
 amaxlon = 2.0
-overshoot = 0.1       # gains from an overshoot and a settling time (§3.3)
-settling_s = 1.0
+Mp = 0.1              # gains from an overshoot and a 1 % settling time [s] (§3.3)
+ts = 1.0
 datum = [42.3601, -71.0942, 10.0]   # lat, lon, alt of the local origin
 gps_port = "/dev/ttyUSB0"
 encoder_port = "/dev/ttyUSB1"
@@ -28,6 +28,7 @@ stops mid-drive.
 from __future__ import annotations
 
 import tomllib
+import warnings
 from dataclasses import dataclass
 from pathlib import Path as FsPath
 from typing import Annotated, Literal
@@ -54,8 +55,8 @@ class DriveConfig:
     vmax: float
     amaxlat: float
     amaxlon: float
-    overshoot: float
-    settling_s: float
+    Mp: float
+    ts: float
     dt: float
     gps_sigma: float
     gps_rate_hz: float
@@ -127,8 +128,8 @@ class DriveFile(Strict):
     vmax: Number(gt=0, le=100) = 3.0
     amaxlat: Number(gt=0, le=100) = 3.0
     amaxlon: Number(gt=0, le=100) = 2.0
-    overshoot: Number(gt=0, lt=1) = 0.1
-    settling_s: Number(gt=0, le=60) = 1.0
+    Mp: Number(gt=0, lt=1) = 0.1  # allowed fractional overshoot (§3.3), as in the experiments
+    ts: Number(gt=0, le=60) = 1.0  # 1 % settling time [s]
     dt: Number(gt=0, le=1) = 0.05
     gps_sigma: Number(gt=0, le=100) = 0.02
     gps_rate_hz: Number(gt=0, le=100) = 10.0
@@ -153,6 +154,8 @@ class DriveFile(Strict):
 
 
 KNOWN = known_keys({"": DriveFile, "path": PathTable, "steering": SteeringTable, "esc": EscTable})
+#: Keys of earlier drive configs, still read (with a deprecation warning), and their names now.
+DEPRECATED_KEYS = {"overshoot": "Mp", "settling_s": "ts"}
 
 
 def example_config() -> DriveConfig:
@@ -171,7 +174,22 @@ def load_config(file) -> DriveConfig:
         raise InputError(f"{file}: not valid TOML ({exc})") from None
     except UnicodeDecodeError:
         raise InputError(f"{file}: not a text file; a drive config is TOML") from None
-    return _config(validate(DriveFile, raw, file, KNOWN), file)
+    return _config(validate(DriveFile, _renamed(raw, file), file, KNOWN), file)
+
+
+def _renamed(raw: dict, file) -> dict:
+    """``raw`` with the :data:`DEPRECATED_KEYS` under their names now, each with a
+    :class:`FutureWarning` line; both names at once is an error."""
+    out = dict(raw)
+    for old, new in DEPRECATED_KEYS.items():
+        if old not in out:
+            continue
+        if new in out:
+            raise InputError(f"{file}: {old} and {new} are the same setting; keep {new} only")
+        warnings.warn(f"{file}: {old} is deprecated; write {new} = {say(out[old])}", FutureWarning,
+                      stacklevel=3)  # fmt: skip
+        out[new] = out.pop(old)
+    return out
 
 
 def _config(parsed: DriveFile, file) -> DriveConfig:

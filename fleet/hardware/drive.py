@@ -50,8 +50,8 @@ class Drive:
         car = config.vehicle
         params = AgentParams.designed(
             1,
-            config.overshoot,
-            config.settling_s,
+            config.Mp,
+            config.ts,
             vehicle_preset=car,
             design_speed=config.vmax,
             vmax=min(config.vmax, config.max_speed),

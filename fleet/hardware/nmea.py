@@ -21,6 +21,10 @@ from dataclasses import dataclass, field
 import pymap3d
 import pynmea2
 
+#: What a bad sentence raises, in pynmea2 (its ``ParseError`` kinds are ``ValueError``) or
+#: in reading its fields (pynmea2 parses a field when it is read).
+SENTENCE_ERRORS = (ValueError, TypeError, AttributeError, IndexError, ArithmeticError)
+
 #: GGA fix qualities that give a fix: GPS, DGPS, RTK fixed, RTK float.
 TRUSTED_QUALITIES = (1, 2, 4, 5)
 
@@ -88,7 +92,7 @@ class NmeaReader:
         for raw in lines:
             try:
                 fix = self._line(raw.strip(b"\r "))
-            except Exception:  # a parser's surprise is a bad sentence, never a stopped truck
+            except SENTENCE_ERRORS:  # a field's surprise is a bad sentence, never a stopped truck
                 fix = self._drop("unparsable")
             if fix is not None:
                 fixes.append(fix)
@@ -113,7 +117,7 @@ class NmeaReader:
             msg = pynmea2.parse(text, check=True)
         except pynmea2.ChecksumError:
             return self._drop("checksum")
-        except Exception:  # pynmea2 raises several kinds; any is a bad sentence
+        except SENTENCE_ERRORS:  # pynmea2's ParseError and SentenceTypeError, or a field's
             return self._drop("unparsable")
         kind = getattr(msg, "sentence_type", "")
         if kind == "GST":

@@ -19,23 +19,23 @@ def sumo_angle(heading, decimals: int = 2):
     return np.mod(np.round(np.mod(90.0 - np.degrees(heading), 360.0), decimals), 360.0)
 
 
-def write_fcd(path, trace, fleet, vehicle_type: str = "passenger") -> int:
+def write_fcd(path, trace, lanes, vehicle_type: str = "passenger") -> int:
     """Write a fleet trace (from :meth:`Fleet.run` with ``trace_agents``) as FCD XML: each
     agent's rear axle (not SUMO's front bumper, which :class:`FcdStream` writes), its lane
-    and its position on that lane.
+    and its position on that lane (``lanes``: the fleet's routes' :class:`fleet.traffic.lanes.RouteLanes`).
 
     Agents are written only while on the road. Returns the number of vehicle rows.
     """
     agents = np.asarray(trace.agents)
     k = trace.stretch
-    pos = fleet.lane_position(k, trace.s, on_lane=True)
+    pos = lanes.lane_position(k, trace.s, on_lane=True)
     rows = 0
     with open(path, "w", encoding="utf-8") as fh:
         fh.write('<?xml version="1.0" encoding="UTF-8"?>\n<fcd-export>\n')
         for i, t in enumerate(trace.t):
             fh.write(f'    <timestep time="{t:.2f}">\n')
             for j in np.flatnonzero(trace.on_road[i]).tolist():
-                lane = fleet.lane_names[int(fleet.stretch_lane[k[i, j]])]
+                lane = lanes.lane_names[int(lanes.stretch_lane[k[i, j]])]
                 fh.write(
                     f'        <vehicle id="{int(agents[j])}" x="{trace.x[i, j]:.2f}" '
                     f'y="{trace.y[i, j]:.2f}" '

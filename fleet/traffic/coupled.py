@@ -1,0 +1,272 @@
+"""SUMO as the traffic: each agent's SUMO vehicle in lockstep with the agent, in-process.
+
+SUMO (through libsumo, no socket) runs the traffic: insertion, car following, right of
+way, signals, lane changes and every background vehicle. pathfleet runs what SUMO does
+not have: each agent's fitted path, thesis follower, speed profile, sensors and estimate.
+SUMO drives each agent's vehicle along the agent's route, and the agent drives its
+path with SUMO's speed as its cap, the two kept level by a distance feedback. One step of
+:meth:`CoupledFleet.run` is this recipe:
+
+1. **Commands** (:meth:`SumoTraffic.command`): each agent's vehicle asks for the speed the
+   agent's own plan wants this step, corrected by how far the vehicle is behind or ahead
+   of the agent (``setSpeed``, with every SUMO safety check on: leaders, right of way,
+   signals). A lane change under way goes at the agent's pace
+   (:func:`~fleet.traffic.lane_changes.steer_lane_changes`). A vehicle more than
+   :data:`~fleet.traffic.sumo.RESYNC_DISTANCE` off its agent is put back at the agent
+   (``moveTo``, where the guard allows).
+2. **SUMO's step** (:meth:`SumoTraffic.advance`): SUMO inserts vehicles and moves all of
+   them by its car following, right of way and signals: an agent's vehicle at the lower
+   of its wish and what SUMO allows. Everything comes back in bulk through subscriptions.
+3. **Insertions and arrivals**: agents whose vehicles SUMO inserted start where SUMO put
+   them; those SUMO arrived end.
+4. **Caps**: the speed SUMO gave each vehicle, less the distance feedback, and a stop
+   before a lane change that SUMO has not begun
+   (:func:`~fleet.traffic.lane_changes.hold_for_lane_changes`).
+5. **The agents' step** (:meth:`fleet.fleet.Fleet.step`) under those caps: pathfleet's
+   follower steers the path, senses and estimates; SUMO decides how fast.
+6. **Contacts**: body overlaps between any two vehicles (agents at their true poses,
+   background vehicles where SUMO has them) as episodes (:mod:`fleet.traffic.contacts`),
+   and the FCD output, if any, of the same vehicles.
+
+SUMO moves each vehicle itself, so its junction, link and leader bookkeeping stay its
+own; it keeps vehicles on the lane's centre line, so pathfleet's own poses (a few
+centimetres off it) are the agents' true poses, for the overlap check and in the FCD
+output. SUMO's own lane changes are off for agents (only the agent's requests are made).
+SUMO's own collision check stays on (``--collision.action warn``) and its count is
+reported beside ours.
+
+The fleet below knows nothing of SUMO: this module composes it with
+:class:`~fleet.traffic.sumo.SumoTraffic` and :class:`~fleet.traffic.lanes.RouteLanes`,
+and nothing calls back up.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+
+import numpy as np
+
+from fleet.agent import TraceRecorder
+from fleet.fleet import Fleet, FleetResult, FleetState
+from fleet.traffic.contacts import OverlapEpisodes, Separation
+from fleet.traffic.fcd import FcdStream
+from fleet.traffic.lane_changes import hold_for_lane_changes, steer_lane_changes
+from fleet.traffic.lanes import RouteLanes
+from fleet.traffic.sumo import RESYNC_DISTANCE, SYNC_TIME, StepEvents, SumoTraffic
+
+
+class CoupledFleet:
+    """A fleet whose agents drive in SUMO's traffic.
+
+    Args:
+        fleet: the agents (:class:`~fleet.fleet.Fleet`).
+        traffic: their SUMO side, agent ``i``'s vehicle being ``traffic.agent_ids[i]``.
+        lanes: the fleet's routes as SUMO lanes (made here if not given).
+        fcd_file: where to write every vehicle's floating car data (``.gz``: compressed),
+            or ``None``.
+    """
+
+    def __init__(self, fleet: Fleet, traffic: SumoTraffic, lanes: RouteLanes | None = None, fcd_file=None):
+        self.fleet, self.traffic, self.fcd_file = fleet, traffic, fcd_file
+        self.lanes = RouteLanes(fleet.routes, fleet.stretch_first) if lanes is None else lanes
+        self.episodes = OverlapEpisodes(traffic.index, traffic.run.dt)
+        self.separation = Separation()
+        self.fcd: FcdStream | None = None
+
+    def run(self, max_time: float, state: FleetState | None = None, trace_agents=None) -> FleetResult:
+        """The coupled loop (the module's recipe) for ``max_time`` [s], or until no agent
+        is on the road and SUMO has no vehicle left to run; per-agent results, the run's
+        totals and its overlap episodes. The stages' wall times are
+        ``traffic.stages`` (:class:`~fleet.traffic.sumo.StageClock`)."""
+        fleet, traffic = self.fleet, self.traffic
+        state = fleet.initial_state() if state is None else state
+        recorder = TraceRecorder(trace_agents)
+        lap = traffic.stages.lap
+        with traffic:
+            self.fcd = None if self.fcd_file is None else FcdStream(self.fcd_file)
+            try:
+                traffic.stages.start()
+                for _ in range(fleet.steps_for(max_time)):
+                    lap("trace recording")
+                    state, done = self._step(state, lap)
+                    if done:
+                        break
+                    recorder.add(state.agents, fleet.on_road(state), state.stretch)
+            finally:
+                if self.fcd is not None:
+                    self.fcd.close()
+        columns = fleet.results(state, self.episodes.agent_events, censored=True)
+        return FleetResult(columns, self.episodes.events, state.steps, recorder.trace(), self.totals(),
+                           list(self.episodes.records))  # fmt: skip
+
+    def _step(self, state: FleetState, lap) -> tuple[FleetState, bool]:
+        """One coupled step; ``done`` when no agent is on the road and SUMO has no
+        vehicle left."""
+        fleet, traffic = self.fleet, self.traffic
+        idx = np.flatnonzero(fleet.on_road(state))
+        distance = self._route_distances(state, idx)
+        planned = fleet.plan(state.agents, idx)  # once: SUMO's wish now, the agents' step below
+        lap("plan and route distances")
+        far = traffic.command(idx, planned[0][idx], distance[idx])
+        steer_lane_changes(fleet, traffic, state)
+        self.resync(state, far)
+        lap("commands to SUMO")
+        events = traffic.advance()
+        lap("SUMO's step and subscriptions")
+        state = _sumo_arrivals(state, events)
+        if not fleet.on_road(state).any() and traffic.finished():
+            return state, True
+        state = self._start_departures(state, events.departed)
+        planned = _unplanned(planned, events.departed)  # they plan from their start, in the step
+        self._start_odometers(state, events.departed)
+        traffic.odometer_zero[events.departed[traffic.placed[events.departed]]] = np.nan  # after the step
+        lap("insertions and arrivals")
+        cap = _caps(traffic, events.cap, distance)
+        hold_for_lane_changes(fleet, self.lanes, traffic, state, cap)
+        lap("caps and lane-change holds")
+        entering = np.zeros(fleet.n, bool)
+        entering[events.departed] = True
+        clock = events.time - fleet.controller.dt  # the step SUMO just made started here
+        state = fleet.step(state, entering, cap, clock, traffic.emergency_decel, planned)
+        lap("agents' step")
+        traffic.remove(np.flatnonzero(state.agents.arrived & ~traffic.gone))  # its end came first
+        # A vehicle moved back to its agent: zero its distance now that both have stepped.
+        self._start_odometers(state, np.flatnonzero(np.isnan(traffic.odometer_zero) & fleet.on_road(state)))
+        lap("insertions and arrivals")
+        self._observe(state)
+        state = replace(state, lost=state.lost | traffic.lost)
+        lap("overlap check")
+        return state, False
+
+    def totals(self) -> dict:
+        """The run's totals: SUMO's teleports and collisions, the separation, the resyncs."""
+        traffic = self.traffic
+        return {
+            "teleports": traffic.teleports,
+            "sumo_collisions": traffic.sumo_collisions.episodes,
+            "sumo_collision_pairs": len(traffic.sumo_collisions.pairs),
+            "sumo_collision_steps": traffic.sumo_collisions.steps,
+            **self.separation.quantiles(),
+            "resyncs": traffic.resyncs,
+            "resyncs_refused": int(sum(traffic.resyncs_refused.values())),
+            "resyncs_refused_by_reason": json.dumps(dict(traffic.resyncs_refused.most_common())),
+            "vehicle_steps": traffic.vehicle_steps,
+        }
+
+    # -- the stages -------------------------------------------------------------------------
+
+    def front_lanes(self, state: FleetState, idx):
+        """Agents ``idx``'s front bumpers as SUMO has them: the lane of each one's path
+        there, and the position on that lane [m]."""
+        s = state.agents.truth.s[idx] + self.traffic.front_offset[idx]
+        k = self.fleet.locate_stretch(state.stretch[idx], s, self.fleet.route_of_agent[idx])
+        return self.lanes.lane_of(k), self.lanes.lane_position(k, s)
+
+    def _front_distances(self, state: FleetState, idx) -> np.ndarray:
+        """Agents ``idx``'s front bumpers' distances along their routes, as SUMO measures [m]."""
+        front = state.agents.truth.s[idx] + self.traffic.front_offset[idx]
+        k = self.fleet.locate_stretch(state.stretch[idx], front, self.fleet.route_of_agent[idx])
+        return self.lanes.route_distance(k, front)
+
+    def _route_distances(self, state: FleetState, idx) -> np.ndarray:
+        """Each agent's front along its route before the step [m], NaN off the road."""
+        distance = np.full(self.fleet.n, np.nan)
+        distance[idx] = self._front_distances(state, idx)
+        return distance
+
+    def resync(self, state: FleetState, far) -> None:
+        """Agents ``far``'s vehicles put back at their agents' front bumpers, where the guard
+        allows (:meth:`SumoTraffic.resync`)."""
+        if len(far):
+            self.traffic.resync(far, *self.front_lanes(state, far))
+
+    def _start_departures(self, state: FleetState, departed) -> FleetState:
+        """Agents whose vehicles SUMO inserted now start (:meth:`Fleet.place`): where they
+        stand, or, inserted by their demand's ``departPos`` / ``departSpeed``, where SUMO put
+        their vehicles (front bumper on the path's first lane) at SUMO's speed. A vehicle
+        whose rear SUMO puts before the lane's start has its agent start at the start (the
+        distance feedback closes the gap)."""
+        if not departed.size:
+            return state
+        fleet, traffic = self.fleet, self.traffic
+        station = state.agents.truth.s[departed]
+        speed = fleet.params.v_start[departed].copy()
+        placed = traffic.placed[departed]
+        if placed.any():
+            idx = departed[placed]
+            front, speed[placed] = traffic.insertions(idx)
+            first = fleet.stretch_first[fleet.route_of_agent[idx]]
+            # SUMO inserted them at the end of its step; the agents' step that follows ends there.
+            at = self.lanes.station_at(first, front) - traffic.front_offset[idx]
+            at -= speed[placed] * fleet.controller.dt
+            station[placed] = np.maximum(at, 0.0)
+        return fleet.place(state, departed, station, speed)
+
+    def _start_odometers(self, state: FleetState, departed) -> None:
+        """Agents inserted (or moved back) now: their route distance where SUMO's distance
+        for their vehicle is 0."""
+        if departed.size:
+            zero = self._front_distances(state, departed) - self.traffic.distance[departed]
+            self.traffic.odometer_zero[departed] = zero
+
+    def _observe(self, state: FleetState) -> None:
+        """This step's bodies, agents' and background vehicles' (front bumpers, as SUMO
+        places vehicles): the FCD output's rows, each agent's separation from its vehicle,
+        and the overlap episodes."""
+        traffic, a = self.traffic, state.agents
+        idx = np.flatnonzero(self.fleet.on_road(state))
+        bx, by, bh, bl, bw, bv, background = traffic.background_fronts()
+        names = np.concatenate([traffic.id_array[idx], background])
+        f = traffic.front_offset[idx]
+        heading = a.heading[idx]
+        fx = np.concatenate([a.x[idx] + f * np.cos(heading), bx])
+        fy = np.concatenate([a.y[idx] + f * np.sin(heading), by])
+        h, length = np.concatenate([heading, bh]), np.concatenate([traffic.length[idx], bl])
+        width, v = np.concatenate([traffic.width[idx], bw]), np.concatenate([a.v[idx], bv])
+        now_s = traffic.time()
+        if self.fcd is not None:
+            traffic.stages.lap("overlap check")
+            self.fcd.step(now_s, names, fx, fy, h, v)
+            traffic.stages.lap("FCD output")
+        here = ~traffic.gone[idx]
+        sx, sy = traffic.position[idx, 0], traffic.position[idx, 1]
+        self.separation.add(np.hypot(fx[: idx.size] - sx, fy[: idx.size] - sy)[here])
+        self.episodes.add(now_s, names, fx, fy, h, length, width, v, traffic.lane_id)
+
+
+def _unplanned(planned, idx):
+    """``planned`` with rows ``idx`` NaN: the fleet's step plans them afresh."""
+    if not len(idx):
+        return planned
+    out = tuple(p.copy() for p in planned)
+    for p in out:
+        p[idx] = np.nan
+    return out
+
+
+def _caps(traffic: SumoTraffic, speed, distance):
+    """Each agent's cap: its vehicle's speed, less the distance feedback when the agent
+    is ahead of its vehicle, more when behind (the vehicle has room ahead of it).
+    ``distance`` is each agent's route distance before the step (NaN off the road): the
+    agents have not stepped yet, so they are compared with where SUMO's vehicles were."""
+    cap = speed.copy()
+    idx = np.flatnonzero(np.isfinite(distance) & np.isfinite(traffic.odometer_zero) & ~traffic.gone)
+    if idx.size:
+        ahead = distance[idx] - traffic.odometer_zero[idx] - traffic.distance_before[idx]
+        lead = np.clip(ahead, -RESYNC_DISTANCE, RESYNC_DISTANCE)
+        cap[idx] = np.maximum(speed[idx] - lead / SYNC_TIME, 0.0)
+    return cap
+
+
+def _sumo_arrivals(state: FleetState, events: StepEvents) -> FleetState:
+    """Agents SUMO arrived (their front passed the route's end) end there, at SUMO's time
+    (on the agents' clock: :class:`~fleet.fleet.FleetState`'s ``clock_offset``)."""
+    if not events.arrived.size:
+        return state
+    a = state.agents
+    arrived, arrival = a.arrived.copy(), a.arrival_time.copy()
+    fresh = events.arrived[~arrived[events.arrived]]
+    arrived[fresh], arrival[fresh] = True, events.time - state.clock_offset
+    agents = replace(a, arrived=arrived, arrival_time=arrival, v=np.where(arrived, 0.0, a.v))
+    return replace(state, agents=agents)
