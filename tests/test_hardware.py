@@ -205,9 +205,14 @@ def test_sigterm_stops_the_drive_in_neutral():
         stderr=subprocess.PIPE,
         text=True,
     )
-    time.sleep(3.0)
+    lines = []
+    while not any("driving at" in line for line in lines):  # the loop has begun: stop it now
+        line = proc.stderr.readline()
+        assert line, "the drive ended before it began its loop"
+        lines.append(line)
     proc.send_signal(signal.SIGTERM)
     out, err = proc.communicate(timeout=20)
+    err = "".join(lines) + err
     summary = json.loads(out)
     assert summary["faults"].get("signal") == 1 and set(summary["faults"]) <= {"signal", "overrun"}, summary
     assert not summary["completed"]

@@ -49,3 +49,27 @@ def test_no_sys_path_manipulation_outside_tests():
         for node in ast.walk(ast.parse(file.read_text())):
             if isinstance(node, ast.Attribute) and node.attr == "path":
                 assert not (isinstance(node.value, ast.Name) and node.value.id == "sys"), file
+
+
+def test_the_fleet_below_the_coupling_never_imports_it():
+    """``fleet/traffic`` is composed above :class:`fleet.fleet.Fleet` (issue 24): no other
+    module of ``fleet`` imports it, lazily or not."""
+    for file in sources("fleet"):
+        if "traffic" in file.relative_to(ROOT / "fleet").parts:
+            continue
+        tree = ast.walk(ast.parse(file.read_text(), str(file)))
+        names = {a.name for n in tree if isinstance(n, ast.Import) for a in n.names}
+        names |= {n.module for n in ast.walk(ast.parse(file.read_text())) if isinstance(n, ast.ImportFrom)
+                  and n.module}  # fmt: skip
+        assert not any(name.startswith("fleet.traffic") for name in names), file.relative_to(ROOT)
+
+
+#: The tests of ``fleet``'s per-vehicle modules: they import nothing from ``experiments``.
+FLEET_TESTS = ("test_agent", "test_fleet", "test_localizer", "test_metrics", "test_path", "test_speed",
+               "test_steering", "test_vehicle", "test_nmea")  # fmt: skip
+
+
+@pytest.mark.parametrize("name", FLEET_TESTS)
+def test_the_fleets_tests_import_no_experiment(name):
+    file = ROOT / "tests" / f"{name}.py"
+    assert "experiments" not in imports(file), f"{file.name} imports experiments"

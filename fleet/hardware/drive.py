@@ -242,6 +242,7 @@ class Drive:
         except ValueError:  # not the main thread: signals are the caller's business
             old = {}
         self.neutral()
+        log.warning("driving at %g Hz; SIGINT or SIGTERM stops it in neutral", 1.0 / self.config.dt)
         next_tick = time.monotonic()
         try:
             while self.t < max_time:
