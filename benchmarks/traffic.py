@@ -43,7 +43,7 @@ from unittest import mock
 
 import numpy as np
 
-from experiments import fleets
+from experiments import point_fleet
 from experiments.tables import emit, single_core
 from fleet.traffic.alone import run_alone
 from networks.data.make_networks import town
@@ -57,18 +57,20 @@ DT = 0.1
 
 def rows_for(vehicles: int, routes: int, repeats: int) -> list[dict]:
     """SUMO alone and the co-simulation on the same route file, the best of ``repeats``."""
-    exp = fleets.traffic_experiment(network=town(), agents=vehicles, depart_every_s=INSERT_OVER_S / vehicles,
-                                    route_count=routes, dt=DT, max_time_s=SIM_TIME_S)  # fmt: skip
+    exp = point_fleet.traffic_experiment(
+        network=town(), agents=vehicles, depart_every_s=INSERT_OVER_S / vehicles, route_count=routes, dt=DT,
+        max_time_s=SIM_TIME_S,
+    )  # fmt: skip
     point = {"Mp": 0.05, "ts": 3.0, "agents": vehicles, "localization": "gps1m4hz"}
     alone_s = coupled_s = np.inf
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(repeats):  # alternating, the best of each: this machine is shared
-            built = fleets.build(exp, point, seed=1)
-            coupled_fleet = fleets.traffic_for(exp, point, built, 1, {}, Path(tmp))
+            built = point_fleet.build(exp, point, seed=1)
+            coupled_fleet = point_fleet.traffic_for(exp, point, built, 1, None, Path(tmp))
             start = time.perf_counter()
             alone = run_alone(coupled_fleet.traffic.run, None, int(SIM_TIME_S / DT))
             alone_s = min(alone_s, time.perf_counter() - start)
-            state = fleets.start_state(built)
+            state = point_fleet.start_state(built)
             start = time.perf_counter()
             result = coupled_fleet.run(SIM_TIME_S, state=state)
             coupled_s = min(coupled_s, time.perf_counter() - start)
@@ -100,24 +102,24 @@ def rows_for(vehicles: int, routes: int, repeats: int) -> list[dict]:
 def scenario_rows(sumocfg: Path, max_time_s: float, fcd: bool = False) -> list[dict]:
     """SUMO alone and the co-simulation on a scenario of the user's, every vehicle an agent;
     with ``fcd`` each writes its FCD too, and SUMO alone also runs without it."""
-    exp = fleets.traffic_experiment(scenario=str(sumocfg.resolve()), dt=DT, max_time_s=max_time_s)
+    exp = point_fleet.traffic_experiment(scenario=str(sumocfg.resolve()), dt=DT, max_time_s=max_time_s)
     point = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0, "localization": "gps1m4hz"}
     steps = int(max_time_s / DT)
     with (
         tempfile.TemporaryDirectory() as tmp,
         mock.patch.dict(os.environ, {"PATHFLEET_CACHE": f"{tmp}/cache"}),
     ):
-        fleets.build(exp, point, seed=1)  # runs SUMO's routes at insertion once: only the fit is timed below
-        fleets.route_set.cache_clear()
+        point_fleet.build(exp, point, seed=1)  # SUMO's routes at insertion, once: only the fit is timed below
+        point_fleet.route_set.cache_clear()
         (Path(tmp) / "cache" / "fits.sqlite").unlink(missing_ok=True)
         start = time.perf_counter()
-        built = fleets.build(exp, point, seed=1)
+        built = point_fleet.build(exp, point, seed=1)
         fit_s = time.perf_counter() - start
-        fleets.route_set.cache_clear()
+        point_fleet.route_set.cache_clear()
         start = time.perf_counter()
-        built = fleets.build(exp, point, seed=1)
+        built = point_fleet.build(exp, point, seed=1)
         build_s = time.perf_counter() - start
-        coupled_fleet = fleets.traffic_for(exp, point, built, 1, {}, Path(tmp))
+        coupled_fleet = point_fleet.traffic_for(exp, point, built, 1, None, Path(tmp))
         start = time.perf_counter()
         alone = run_alone(coupled_fleet.traffic.run, None, steps)
         alone_s = time.perf_counter() - start
@@ -127,7 +129,7 @@ def scenario_rows(sumocfg: Path, max_time_s: float, fcd: bool = False) -> list[d
             run_alone(coupled_fleet.traffic.run, Path(tmp) / "alone.fcd.xml", steps)
             alone_s, fcd_alone_s = time.perf_counter() - start, time.perf_counter() - start - alone_s
             coupled_fleet.fcd_file = Path(tmp) / "coupled.fcd.xml"
-        state = fleets.start_state(built)
+        state = point_fleet.start_state(built)
         start = time.perf_counter()
         result = coupled_fleet.run(max_time_s, state=state)
         coupled_s = time.perf_counter() - start

@@ -83,22 +83,21 @@ def read_cached(file: Path) -> dict | None:
         return None
 
 
-def baseline_spec(exp: dict) -> dict | None:
-    """What SUMO alone runs for a resolved experiment (``exp_as_dict``'s form): its
-    network, route and additional files, window, step and seed; ``None`` without
-    traffic or without a demand of its own (random routes are pathfleet's, not a
-    scenario's)."""
-    if not exp["fleet"]["interactions"]:
+def baseline_spec(spec) -> dict | None:
+    """What SUMO alone runs for an experiment's :class:`~experiments.run_spec.RunSpec`: its
+    network, route and additional files, window, step and seed, as the cache records them;
+    ``None`` without traffic or without a demand of its own (random routes are
+    pathfleet's, not a scenario's)."""
+    if not spec.interactions:
         return None
-    window = float(exp["max_time_s"])
-    if exp.get("scenario"):
-        from networks.scenario import read_sumocfg
-
-        cfg = read_sumocfg(exp["scenario"])
+    window = spec.max_time_s
+    source = spec.routes
+    if source.scenario is not None:
+        cfg = source.scenario
         net, routes, additional, begin = cfg.net_file, cfg.route_files, cfg.additional_files, cfg.begin
         end = min(cfg.end, cfg.begin + window + 1.0)  # as the coupled run's window
-    elif "file" in exp["routes"]:
-        net, routes, additional, begin, end = exp["network"], exp["routes"]["file"], [], 0.0, window + 1.0
+    elif source.files:
+        net, routes, additional, begin, end = source.network, source.files, [], 0.0, window + 1.0
     else:
         return None
     return {
@@ -107,8 +106,8 @@ def baseline_spec(exp: dict) -> dict | None:
         "additional": [str(f) for f in additional],
         "begin": float(begin),
         "end": float(end),
-        "dt": float(exp["dt"]),
-        "seed": int(exp["seed"]) % 2**31,
+        "dt": float(spec.dt),
+        "seed": int(spec.seed) % 2**31,
     }
 
 

@@ -201,6 +201,7 @@ class Experiment:
     geometry: str = "g2"
     report: dict = field(default_factory=dict)
     scenario: Path | None = None
+    sumo_config: object = None  # the scenario's networks.scenario.SumoConfig, read once
     output: dict = field(default_factory=dict)
 
     def points(self) -> list[dict]:
@@ -364,6 +365,7 @@ def load_experiment(path, check_files: bool = True) -> Experiment:
         raw=raw,
         report=parsed.report.model_dump(),
         scenario=scenario.file if scenario else None,
+        sumo_config=scenario,
         output=parsed.output.model_dump(),
         **{name: getattr(parsed, name) for name in as_given},
     )

@@ -13,6 +13,7 @@ edit of the code.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import pickle
@@ -54,7 +55,7 @@ def cache_file() -> Path:
 
 class FitCache:
     """The cached fits of one network, read as ``net`` reads it, for one geometry and
-    junction tolerance. Values are what :func:`experiments.fleets._fit` keeps per route:
+    junction tolerance. Values are what :func:`experiments.point_fleet._fit` keeps per route:
     ``("fitted", RouteGeometry)`` or ``("failed", reason)``."""
 
     def __init__(self, net, geometry: str, junction_tol):
@@ -72,8 +73,8 @@ class FitCache:
         self.file = cache_file()
 
     def key(self, route_key) -> str:
-        edges, preset_name = route_key
-        blob = json.dumps([self.scope, list(edges), preset_name])
+        edges, car = route_key  # the preset, every number of it
+        blob = json.dumps([self.scope, list(edges), dataclasses.astuple(car)])
         return hashlib.sha256(blob.encode()).hexdigest()
 
     def _connect(self):

@@ -78,7 +78,7 @@ def read_journal(numbers, calls) -> dict:
     }
 
 
-def _child(exp: dict, point: dict, conn, numbers, calls, fault) -> None:
+def _child(spec, point: dict, conn, numbers, calls, fault) -> None:
     """A run in its own process: its rows, or its failure, through ``conn``. ``fault`` is
     a file the sweep opened for it (so that it outlives the sweep's scratch folder)."""
     from experiments.runner import failure_reason, run_id, run_point
@@ -88,9 +88,9 @@ def _child(exp: dict, point: dict, conn, numbers, calls, fault) -> None:
     faulthandler.enable(file=fault)  # a native crash's Python stack, for the error record
     journal = SharedJournal(numbers, calls)
     try:
-        outcome = run_point(exp, point, journal)
+        outcome = run_point(spec, point, journal)
     except Exception as exc:  # the run's failure is its result; the sweep records it
-        outcome = (run_id(point, exp["identity"]), (failure_reason(exc), traceback.format_exc()))
+        outcome = (run_id(point, spec.identity), (failure_reason(exc), traceback.format_exc()))
     conn.send(outcome)
     conn.close()
 
@@ -153,8 +153,8 @@ class Job:
 class Isolated:
     """Runs points, each in a child process, at most ``workers`` at once."""
 
-    def __init__(self, exp: dict, workers: int, watchdog_s: float = WATCHDOG_S):
-        self.exp, self.workers, self.watchdog_s = exp, workers, watchdog_s
+    def __init__(self, spec, workers: int, watchdog_s: float = WATCHDOG_S):
+        self.spec, self.workers, self.watchdog_s = spec, workers, watchdog_s
         self.context = mp.get_context("fork")
         self.scratch = Path(tempfile.mkdtemp(prefix="pathfleet-runs-"))
 
@@ -164,7 +164,7 @@ class Isolated:
         numbers, calls = ctx.RawArray("d", 6), ctx.RawArray("c", CALLS_BYTES)
         fault_file = self.scratch / f"{rid}.fault.txt"
         with open(fault_file, "w") as fault:  # the child inherits it open
-            args = (self.exp, point, send, numbers, calls, fault)
+            args = (self.spec, point, send, numbers, calls, fault)
             process = ctx.Process(target=_child, args=args, daemon=True)
             process.start()
         send.close()  # the child holds the sending end: its death ends the pipe

@@ -26,12 +26,13 @@ import tempfile
 import time
 import traceback
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import metadata
 from pathlib import Path
 
 from experiments.config import ConfigError, Experiment, usable_workers
 from experiments.interrupts import Interrupted, interrupts_raise
+from experiments.run_spec import AloneFigures, CoupledOutputs, RunSpec, run_spec
 
 RUNS = "runs"
 #: A run's rows are ``runs/<id>.parquet``; in traffic its overlap episodes, ``runs/<id>.overlaps.parquet``.
@@ -60,10 +61,8 @@ def identity(exp: Experiment) -> dict:
         routes["file_sha256"] = [file_digest(f) for f in routes["file"]]
         routes["file"] = [Path(f).name for f in routes["file"]]
     scenario = None
-    if exp.scenario:
-        from networks.scenario import read_sumocfg
-
-        cfg = read_sumocfg(exp.scenario)
+    if exp.sumo_config:
+        cfg = exp.sumo_config
         files = [cfg.file, *cfg.route_files, *cfg.additional_files]
         scenario = {"file": cfg.file.name, "sha256": [file_digest(f) for f in files]}
     return {
@@ -83,9 +82,15 @@ def identity(exp: Experiment) -> dict:
     }
 
 
-def run_id(point: dict, ident: dict | None = None) -> str:
-    """A stable id for a run point of an experiment: 12 hex digits of the hash of both."""
-    blob = json.dumps({"experiment": ident or {}, "point": point}, sort_keys=True, default=float)
+def identity_text(ident: dict) -> str:
+    """An experiment's identity (:func:`identity`) as the JSON text that run ids hash."""
+    return json.dumps(ident, sort_keys=True, default=float)
+
+
+def run_id(point: dict, identity: str = "") -> str:
+    """A stable id for a run point of an experiment (``identity``: its
+    :func:`identity_text`): 12 hex digits of the hash of both."""
+    blob = json.dumps({"experiment": identity, "point": point}, sort_keys=True, default=float)
     return hashlib.sha256(blob.encode()).hexdigest()[:12]
 
 
@@ -103,26 +108,26 @@ def _version(pkg):
 # ----------------------------------------------------------------------------- one run
 
 
-def run_point(exp: dict, point: dict, journal=None):
+def run_point(spec: RunSpec, point: dict, journal=None):
     """One fleet run: ``(run id, RunOutput)``, one row per agent with the settings as
     columns (``agents``: the run's own count of agents), and in traffic its overlap
     episodes. ``journal`` (a :class:`fleet.traffic.sumo.Journal`) hears where the run is."""
     import pandas as pd
 
-    from experiments import fleets
+    from experiments import point_fleet
     from fleet.traffic.sumo import Journal
 
     journal = Journal() if journal is None else journal
-    rid = run_id(point, exp["identity"])
-    seed = run_seed(exp["seed"], rid)
+    rid = run_id(point, spec.identity)
+    seed = run_seed(spec.seed, rid)
     journal.phase("fitting routes")
-    built = fleets.build(exp, point, seed)
+    built = point_fleet.build(spec, point, seed)
     start = time.perf_counter()
     journal.phase("running")
-    if exp["fleet"]["interactions"]:
-        result = _run_coupled(exp, point, built, seed, rid, journal)
+    if spec.interactions:
+        result = _run_coupled(spec, point, built, seed, rid, journal)
     else:
-        result = built.fleet.run(exp["max_time_s"])
+        result = built.fleet.run(spec.max_time_s)
     df = pd.DataFrame(result.columns)
     df["vehicle_id"] = built.crowd.ids
     for key, value in sorted(point.items()):
@@ -140,26 +145,26 @@ def run_point(exp: dict, point: dict, journal=None):
     for key, value in result.meta.items():
         df[key] = value
     overlaps = None
-    if exp["fleet"]["interactions"]:
-        df["agent_share"] = float(point.get("agent_share", exp["fleet"].get("agent_share", 1.0)))
+    if spec.interactions:
+        df["agent_share"] = spec.route_source(point).agent_share
         overlaps = overlap_frame(result.overlaps, rid)
         df["overlaps_per_1000_km"] = overlaps_per_1000_km(overlaps, df["distance_m"].sum())
-    if exp.get("sumo_alone"):
-        _against_sumo_alone(df, exp["sumo_alone"])
+    if spec.sumo_alone is not None:
+        _against_sumo_alone(df, spec.sumo_alone)
     return rid, RunOutput(df, overlaps)
 
 
-def _against_sumo_alone(df, alone: dict) -> None:
+def _against_sumo_alone(df, alone: AloneFigures) -> None:
     """Each agent's travel time against its own vehicle's in SUMO alone (NaN where either
     did not arrive), and SUMO alone's safety figures beside the run's."""
     import numpy as np
 
-    df["sumo_alone_time_s"] = df["vehicle_id"].map(alone["durations"]).astype(float)
+    df["sumo_alone_time_s"] = df["vehicle_id"].map(dict(alone.durations)).astype(float)
     df["time_ratio_vs_sumo"] = (df["traversal_time_s"] / df["sumo_alone_time_s"]).where(
         df["completed"], np.nan
     )
     for key in ("overlaps_per_1000_km", "sumo_collisions", "teleports", "arrived"):
-        df[f"sumo_alone_{key}"] = alone[key]
+        df[f"sumo_alone_{key}"] = getattr(alone, key)
 
 
 def overlap_frame(records: list, rid: str):
@@ -195,31 +200,25 @@ def run_warning(df) -> str:
     return ""
 
 
-def _run_coupled(exp, point, built, seed, rid, journal):
-    """A run in SUMO's traffic; its outputs (FCD, tripinfo) go beside the run's parquet."""
+def _run_coupled(spec: RunSpec, point, built, seed, rid, journal):
+    """A run in SUMO's traffic; its outputs (FCD, tripinfo) go beside the run's parquet,
+    complete files only, as the parquet."""
     import shutil
 
-    from experiments import fleets
+    from experiments import point_fleet
 
-    runs = Path(exp["out"]) / RUNS
-    outputs = {}
-    if exp.get("output", {}).get("fcd"):
-        outputs["fcd"] = runs / f".{rid}.fcd.xml.gz"
-    if exp.get("output", {}).get("tripinfo"):
-        outputs["tripinfo"] = runs / f".{rid}.tripinfo.xml"
-    if outputs:
-        runs.mkdir(parents=True, exist_ok=True)
+    outputs = CoupledOutputs.of_run(spec, Path(spec.out) / RUNS, rid)
+    if outputs.files():
+        (Path(spec.out) / RUNS).mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="pathfleet-sumo-"))
     try:
-        result, _ = fleets.run_in_traffic(exp, point, built, seed, outputs, work, journal)
+        result, _ = point_fleet.run_in_traffic(spec, point, built, seed, outputs, work, journal)
     except BaseException:
-        for tmp in outputs.values():  # no partial output stays behind
-            tmp.unlink(missing_ok=True)
+        outputs.discard()  # no partial output stays behind
         raise
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    for tmp in outputs.values():  # complete files only, as the parquet
-        os.replace(tmp, runs / tmp.name[1:])
+    outputs.publish()
     return result
 
 
@@ -229,12 +228,12 @@ def failure_reason(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text}"[:200]
 
 
-def _guarded(exp: dict, point: dict):
+def _guarded(spec: RunSpec, point: dict):
     """Run a point; on failure return ``(id, (reason, traceback))`` instead of raising."""
     try:
-        return run_point(exp, point)
-    except Exception as exc:  # one failed run must not lose the others
-        return run_id(point, exp["identity"]), (failure_reason(exc), traceback.format_exc())
+        return run_point(spec, point)
+    except Exception as exc:  # a run's failure, of any kind, is its record: the others must land
+        return run_id(point, spec.identity), (failure_reason(exc), traceback.format_exc())
 
 
 # ----------------------------------------------------------------------------- the folder
@@ -301,8 +300,8 @@ def manifest(exp: Experiment, points: list[dict], ident: dict, skipped, sumo_dri
         "points": sorted(json.dumps(p, sort_keys=True, default=float) for p in points),
         "seed": exp.seed,
         "runs": [
-            {"run_id": run_id(p, ident), "seed": run_seed(exp.seed, run_id(p, ident)), "point": p}
-            for p in points
+            {"run_id": rid, "seed": run_seed(exp.seed, rid), "point": p}
+            for p, rid in ((p, run_id(p, identity_text(ident))) for p in points)
         ],
         "skipped": [{"vehicle": vid, "reason": why} for vid, why in skipped],
         "sumo_driven": [{"vehicle": vid, "reason": why} for vid, why in sumo_driven],
@@ -367,25 +366,6 @@ def claim_folder(
 # ----------------------------------------------------------------------------- the sweep
 
 
-def exp_as_dict(exp: Experiment, ident: dict, out) -> dict:
-    raw_fleet = exp.raw.get("fleet", {}) if isinstance(exp.raw.get("fleet"), dict) else {}
-    return {
-        "network": str(exp.network),
-        "routes": exp.routes,
-        "fleet": exp.fleet,
-        "seed": exp.seed,
-        "dt": exp.dt,
-        "max_time_s": exp.max_time_s,
-        "error_bound_m": exp.error_bound_m,
-        "geometry": exp.geometry,
-        "scenario": str(exp.scenario) if exp.scenario else None,
-        "output": exp.output,
-        "identity": ident,
-        "out": str(out),
-        "agents_given": "agents" in raw_fleet or "agents" in exp.agent or "agents" in exp.grid,
-    }
-
-
 def run_experiment(
     exp: Experiment,
     out,
@@ -418,26 +398,29 @@ def skip_summary(skipped) -> str:
 class Sweep:
     """An experiment's results folder, claimed for it: run points into it, resumably."""
 
-    def __init__(self, exp: Experiment, out: Path, ident: dict, skipped: list, say):
+    def __init__(
+        self, exp: Experiment, out: Path, ident: dict, skipped: list, say, spec: RunSpec | None = None
+    ):
         self.exp, self.out, self.ident, self.skipped, self.say = exp, out, ident, skipped, say
-        self.exp_dict = exp_as_dict(exp, ident, out)
+        self.spec = run_spec(exp, identity_text(ident), out) if spec is None else spec
 
     @classmethod
     def open(cls, exp: Experiment, out, points: list[dict], force_new: bool = False, say=print, extra=None):
         """Fit the routes, claim ``out`` for the experiment (``extra``: more identity, such as
         a tune's bound) and report the trips skipped and the vehicles left to SUMO."""
         out, ident = Path(out), {**identity(exp), **(extra or {})}
+        spec = run_spec(exp, identity_text(ident), out)
         skipped, sumo_driven = [], []
         if exp.kind == "fleet":
-            from experiments.fleets import route_set, routes_key
+            from experiments.point_fleet import route_set
 
             widest = max(points, key=lambda p: p.get("agent_share", exp.fleet["agent_share"]), default=None)
-            key = routes_key(exp_as_dict(exp, ident, out), widest)  # the most would-be agents
-            routes = route_set(key, exp.fleet["vehicle"], exp.geometry, bool(exp.fleet["interactions"]))
+            source = spec.route_source(widest)  # the most would-be agents
+            routes = route_set(source, spec.vehicle, spec.geometry, spec.interactions)
             skipped, sumo_driven = routes.skipped, routes.sumo_driven
         claim_folder(out, exp, points, ident, skipped, force_new, sumo_driven)
         _clean_partial(out)
-        sweep = cls(exp, out, ident, skipped, say)
+        sweep = cls(exp, out, ident, skipped, say, spec)
         sweep.measure_sumo_alone()
         if skipped:
             say(f"{exp.name}: {len(skipped)} vehicles skipped ({skip_summary(skipped)}); see manifest.json")
@@ -451,15 +434,15 @@ class Sweep:
         its per-vehicle times go to every run, its totals to the manifest."""
         from experiments.baseline import baseline_spec, summary, sumo_alone
 
-        spec = baseline_spec(self.exp_dict) if self.exp.kind == "fleet" else None
-        if spec is None:
+        baseline = baseline_spec(self.spec) if self.exp.kind == "fleet" else None
+        if baseline is None:
             return
         try:
-            alone = sumo_alone(spec, say=lambda text: self.say(f"{self.exp.name}: {text}"))
+            alone = sumo_alone(baseline, say=lambda text: self.say(f"{self.exp.name}: {text}"))
         except (RuntimeError, subprocess.TimeoutExpired) as exc:  # the runs go on without it
             self.say(f"{self.exp.name}: warning: no SUMO-alone baseline: {failure_reason(exc)}")
             return
-        self.exp_dict["sumo_alone"] = alone
+        self.spec = replace(self.spec, sumo_alone=AloneFigures.of(alone))
         path = self.out / "manifest.json"
         record = json.loads(path.read_text())
         record["sumo_alone"] = summary(alone)
@@ -468,7 +451,7 @@ class Sweep:
         os.replace(tmp, path)
 
     def run_id(self, point: dict) -> str:
-        return run_id(point, self.ident)
+        return run_id(point, self.spec.identity)
 
     def _ids(self, suffix: str) -> set[str]:
         runs = self.out / RUNS
@@ -564,28 +547,28 @@ def _execute(
 ) -> None:
     """Local runs each in a process of their own (:mod:`experiments.isolation`), or Dask's."""
     if scheduler or dask_local:
-        _execute_dask(sweep.exp_dict, todo, settle, interrupts, scheduler, dask_local)
+        _execute_dask(sweep.spec, todo, settle, interrupts, scheduler, dask_local)
         return
     from experiments.isolation import WATCHDOG_S, Isolated
 
-    pool = Isolated(sweep.exp_dict, workers, WATCHDOG_S if watchdog_s is None else watchdog_s)
+    pool = Isolated(sweep.spec, workers, WATCHDOG_S if watchdog_s is None else watchdog_s)
     pool.run(todo, sweep.run_id, settle, interrupts, started, lambda jobs: _show_running(bar, jobs))
 
 
-def _execute_dask(exp_dict, todo, settle, interrupts, scheduler, dask_local) -> None:
+def _execute_dask(spec: RunSpec, todo, settle, interrupts, scheduler, dask_local) -> None:
     from distributed import Client, LocalCluster
     from distributed import as_completed as dask_completed
 
     cluster = LocalCluster(n_workers=dask_local, threads_per_worker=1, processes=True) if dask_local else None
     client = Client(cluster if cluster else scheduler)
     try:
-        futures = {client.submit(_guarded, exp_dict, p, pure=False): p for p in todo}
+        futures = {client.submit(_guarded, spec, p, pure=False): p for p in todo}
         for fut in dask_completed(futures):
             point = futures[fut]
             try:
                 rid, outcome = fut.result()
             except Exception as exc:  # the worker died (a native crash): that run fails alone
-                rid = run_id(point, exp_dict["identity"])
+                rid = run_id(point, spec.identity)
                 outcome = (failure_reason(exc), traceback.format_exc())
             settle(rid, outcome, point)
             interrupts.raise_if_caught()  # one a finalizer swallowed: stop now

@@ -80,13 +80,12 @@ def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
     """One experiment run (resumed) and compared with SUMO alone, a row per run."""
     from experiments.config import load_experiment
     from experiments.runner import row_files, run_experiment
-    from networks.scenario import read_sumocfg
 
     exp = load_experiment(exp_file)
     folder = out / exp.name
     counts = run_experiment(exp, folder, workers=workers, progress=False, say=lambda *_: None)
     manifest = json.loads((folder / "manifest.json").read_text())
-    cfg = read_sumocfg(exp.scenario)
+    cfg = exp.sumo_config
     end = min(cfg.end, cfg.begin + exp.max_time_s)
     alone = sumo_alone(exp.scenario, cfg.begin, end, exp.dt, exp.seed)
     skipped = [s["reason"] for s in manifest.get("skipped", [])]

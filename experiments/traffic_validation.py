@@ -77,10 +77,10 @@ COLUMNS = [
 MATCHED_POINT = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0, "localization": "truth"}
 
 
-def experiment(case: str) -> dict:
-    """The resolved experiment of a case, as the runner hands it to a run."""
+def experiment(case: str):
+    """The :class:`~experiments.run_spec.RunSpec` of a case, as a sweep hands one to a run."""
     from experiments.config import RESCO_PREFIX, SUMO_PREFIX, scenario_path
-    from experiments.fleets import traffic_experiment
+    from experiments.point_fleet import traffic_experiment
 
     spec = CASES[case]
     game = f"{SUMO_PREFIX}tools/game/{spec.get('scenario')}.sumocfg"
@@ -95,20 +95,21 @@ def experiment(case: str) -> dict:
 
 def run_case(case: str, work: Path, point: dict | None = None) -> dict:
     """A case coupled and SUMO alone, compared."""
-    from experiments import fleets
+    from experiments import point_fleet
+    from experiments.run_spec import CoupledOutputs
     from fleet.traffic.alone import run_alone
 
     exp = experiment(case)
-    point = point or {**MATCHED_POINT, "agents": exp["fleet"]["agents"]}
-    built = fleets.build(exp, point, seed=1)
+    point = point or {**MATCHED_POINT, "agents": exp.agents}
+    built = point_fleet.build(exp, point, seed=1)
     crowd, routes, car = built.crowd, built.routes, built.car
-    outputs = {"fcd": work / "coupled.fcd.xml", "tripinfo": work / "coupled.tripinfo.xml"}
-    result, coupled = fleets.run_in_traffic(exp, point, built, 1, outputs, work)
+    outputs = CoupledOutputs(fcd=work / "coupled.fcd.xml", tripinfo=work / "coupled.tripinfo.xml")
+    result, coupled = point_fleet.run_in_traffic(exp, point, built, 1, outputs, work)
     run = coupled.traffic.run
     alone_run = type(run)(**{**run.__dict__, "tripinfo_file": work / "alone.tripinfo.xml", "fcd_file": None})
-    alone = run_alone(alone_run, work / "alone.fcd.xml", int(exp["max_time_s"] / exp["dt"]) + 10)
+    alone = run_alone(alone_run, work / "alone.fcd.xml", int(exp.max_time_s / exp.dt) + 10)
     bodies = _bodies(crowd, routes, car)
-    coupled_trips, alone_trips = _trips(outputs["tripinfo"]), _trips(work / "alone.tripinfo.xml")
+    coupled_trips, alone_trips = _trips(outputs.tripinfo), _trips(work / "alone.tripinfo.xml")
     both = sorted(set(coupled_trips) & set(alone_trips))
     ratio = np.array([coupled_trips[v] / alone_trips[v] for v in both]) if both else np.array([np.nan])
     return {
@@ -123,7 +124,7 @@ def run_case(case: str, work: Path, point: dict | None = None) -> dict:
         "teleports_sumo": alone["teleports"],
         "teleports_coupled": result.meta["teleports"],
         "overlaps_per_1000_sumo": overlaps_per_1000(work / "alone.fcd.xml", bodies),
-        "overlaps_per_1000_coupled": overlaps_per_1000(outputs["fcd"], bodies),
+        "overlaps_per_1000_coupled": overlaps_per_1000(outputs.fcd, bodies),
         "overlap_events_during_run": result.collision_events,
         "lost": int(np.sum(np.asarray(result.columns["reason"]) == "lost")),
         "sumo_collisions_sumo": alone["sumo_collisions"],

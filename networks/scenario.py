@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from contextlib import contextmanager
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path as FsPath
 from typing import NamedTuple
 from xml.sax.saxutils import quoteattr
@@ -22,15 +22,16 @@ from networks.route_files import Demand
 from networks.sumo import NetworkError
 
 
-@dataclass
+@dataclass(frozen=True)
 class SumoConfig:
     """What a ``.sumocfg`` names: its network, route and additional files (absolute), and
-    its begin and end times [s] (``end`` is ``inf`` when the file sets none)."""
+    its begin and end times [s] (``end`` is ``inf`` when the file sets none). Read once
+    (:func:`read_sumocfg`), when the experiment is loaded, and passed on as it is."""
 
     file: FsPath
     net_file: FsPath
-    route_files: list[FsPath]
-    additional_files: list[FsPath] = field(default_factory=list)
+    route_files: tuple[FsPath, ...]
+    additional_files: tuple[FsPath, ...] = ()
     begin: float = 0.0
     end: float = float("inf")
 
@@ -62,8 +63,8 @@ def read_sumocfg(path) -> SumoConfig:
     return SumoConfig(
         file=file,
         net_file=nets[0],
-        route_files=files("route-files"),
-        additional_files=[f for f in files("additional-files") if not _outputs_only(f)],
+        route_files=tuple(files("route-files")),
+        additional_files=tuple(f for f in files("additional-files") if not _outputs_only(f)),
         begin=_time(file, "begin", options.get("begin", "0")),
         end=_time(file, "end", options.get("end", "inf")),
     )

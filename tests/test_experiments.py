@@ -16,6 +16,7 @@ from experiments.analysis import frontier, load, pareto, summarize
 from experiments.config import load_experiment
 from experiments.interrupts import Interrupted, interrupts_raise
 from experiments.runner import run_experiment
+from fleet.vehicle import preset
 
 SMALL = Path(__file__).resolve().parent / "data" / "small.toml"
 SPIDER = Path(__file__).resolve().parents[1] / "networks" / "data" / "spider.net.xml"
@@ -233,18 +234,18 @@ def test_force_new_moves_the_old_runs_aside_and_runs_the_edited_experiment(refer
 def test_fits_are_kept_on_disk_a_second_run_fits_nothing_and_an_edited_network_refits(tmp_path, monkeypatch):
     import shutil
 
-    from experiments import fleets
+    from experiments import point_fleet
 
     monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
     net = tmp_path / "spider.net.xml"
     shutil.copy(SPIDER, net)
-    key = fleets.routes_key(fleets.traffic_experiment(network=str(net), route_count=12))
+    key = point_fleet.traffic_experiment(network=str(net), route_count=12).routes
 
     def fit():
-        fleets.route_set.cache_clear()  # this process's own cache: the disk's is under test
-        before = dict(fleets.FIT_COUNTS)
-        routes = fleets.route_set(key, "passenger", "g2", False)
-        return routes, {k: fleets.FIT_COUNTS[k] - before.get(k, 0) for k in ("fitted", "cached")}
+        point_fleet.route_set.cache_clear()  # this process's own cache: the disk's is under test
+        before = dict(point_fleet.FIT_COUNTS)
+        routes = point_fleet.route_set(key, preset("passenger"), "g2", False)
+        return routes, {k: point_fleet.FIT_COUNTS[k] - before.get(k, 0) for k in ("fitted", "cached")}
 
     cold, counted = fit()
     assert counted == {"fitted": 12, "cached": 0}
@@ -262,29 +263,29 @@ def test_fits_are_kept_on_disk_a_second_run_fits_nothing_and_an_edited_network_r
 def test_the_fit_cache_keeps_only_this_fitters_fits(tmp_path, monkeypatch):
     import sqlite3
 
-    from experiments import fit_cache, fleets
+    from experiments import fit_cache, point_fleet
 
     monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
-    key = fleets.routes_key(fleets.traffic_experiment(network=str(SPIDER), route_count=4))
+    key = point_fleet.traffic_experiment(network=str(SPIDER), route_count=4).routes
     for fitter in ("an older fitter", fit_cache.fitter_digest()):
         monkeypatch.setattr(fit_cache, "fitter_digest", lambda fitter=fitter: fitter)
-        fleets.route_set.cache_clear()
-        fleets.route_set(key, "passenger", "g2", False)
+        point_fleet.route_set.cache_clear()
+        point_fleet.route_set(key, preset("passenger"), "g2", False)
     with sqlite3.connect(fit_cache.cache_file()) as db:
         kept = db.execute("SELECT fitter, COUNT(*) FROM fits GROUP BY fitter").fetchall()
     assert kept == [(fitter, 4)]  # the older fitter's 4 fits went as this one's were written
 
 
 def test_without_room_for_the_fit_cache_routes_are_fitted_all_the_same(tmp_path, monkeypatch):
-    from experiments import fleets
+    from experiments import point_fleet
 
     (tmp_path / "a file").write_text("not a folder")
     monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "a file"))  # no cache can go there
-    fleets.route_set.cache_clear()
-    before = fleets.FIT_COUNTS["fitted"]
-    key = fleets.routes_key(fleets.traffic_experiment(network=str(SPIDER), route_count=3))
-    routes = fleets.route_set(key, "passenger", "g2", False)
-    assert len(routes.geometries) == 3 and fleets.FIT_COUNTS["fitted"] - before == 3
+    point_fleet.route_set.cache_clear()
+    before = point_fleet.FIT_COUNTS["fitted"]
+    key = point_fleet.traffic_experiment(network=str(SPIDER), route_count=3).routes
+    routes = point_fleet.route_set(key, preset("passenger"), "g2", False)
+    assert len(routes.geometries) == 3 and point_fleet.FIT_COUNTS["fitted"] - before == 3
 
 
 def test_a_sweep_with_its_fits_from_disk_gives_the_rows_of_one_that_fitted(reference, tmp_path, monkeypatch):

@@ -16,7 +16,7 @@ SCRIPT = textwrap.dedent(
     import json, subprocess, sys
     from pathlib import Path
     import numpy as np
-    from experiments import fleets
+    from experiments import point_fleet
 
     work = Path(sys.argv[1])
     bindir = Path(sys.executable).parent
@@ -29,14 +29,14 @@ SCRIPT = textwrap.dedent(
                     "-o", str(work / "two.net.xml"), "--no-turnarounds", "true"], check=True, capture_output=True)
     (work / "v.rou.xml").write_text('<routes><vehicle id="v" depart="0"><route edges="AB BC"/></vehicle>'
                                     '<vehicle id="w" depart="0"><route edges="AB BC"/></vehicle></routes>')
-    exp = fleets.traffic_experiment(network=str(work / "two.net.xml"), max_time_s=60.0)
-    exp["routes"] = {"file": [str(work / "v.rou.xml")], "on_error": "skip", "seed": 1, "allow_turnarounds": False}
+    exp = point_fleet.traffic_experiment(network=str(work / "two.net.xml"), max_time_s=60.0,
+                                         route_files=[work / "v.rou.xml"])
     point = {"Mp": 0.1, "ts": 2.0, "agents": 2, "localization": "truth"}
-    built = fleets.build(exp, point, seed=1)
+    built = point_fleet.build(exp, point, seed=1)
     fleet = built.fleet
-    coupled = fleets.traffic_for(exp, point, built, 1, {}, work)
+    coupled = point_fleet.traffic_for(exp, point, built, 1, None, work)
     traffic = coupled.traffic
-    state = fleets.start_state(built)
+    state = point_fleet.start_state(built)
     ls = None
     with traffic:
         ls = traffic.sumo

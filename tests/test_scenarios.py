@@ -10,17 +10,21 @@ import numpy as np
 import pytest
 
 from experiments.config import resco_home
-from experiments.fleets import route_set, routes_key
-from fleet.vehicle import PRESETS, preset_for_vclass
+from experiments.point_fleet import route_set
+from experiments.run_spec import RouteSource
+from fleet.vehicle import PRESETS, preset, preset_for_vclass
 from networks.route_files import DEFAULT_SPEED_DEV, Demand, speed_factor
 
+PASSENGER = preset("passenger")
 
-def scenario_key(name: str, max_time_s: float, dt: float = 1.0) -> str:
-    """A scenario's routes key; SUMO's insertion routes come from a run at step ``dt``
-    (1 s here, ten times cheaper than the runs' 0.1 s, where a test needs no other)."""
-    exp = {"routes": {"on_error": "skip", "seed": 0}, "network": "", "scenario": str(resco_home() / name),
-           "fleet": {"agent_share": 1.0}, "seed": 1, "max_time_s": max_time_s, "dt": dt}  # fmt: skip
-    return routes_key(exp)
+
+def scenario_key(name: str, max_time_s: float, dt: float = 1.0, home=None) -> RouteSource:
+    """A scenario's routes; SUMO's insertion routes come from a run at step ``dt`` (1 s
+    here, ten times cheaper than the runs' 0.1 s, where a test needs no other)."""
+    from networks.scenario import read_sumocfg
+
+    cfg = read_sumocfg((resco_home() if home is None else home) / name)
+    return RouteSource(network=cfg.net_file, scenario=cfg, agent_seed=1, max_time_s=max_time_s, dt=dt)
 
 
 def sumo_at_insertion(run, until_s: float) -> dict:
@@ -47,7 +51,7 @@ def test_a_tapas_trip_file_with_its_own_vtype_is_routed_by_sumo_with_nothing_ski
     """cologne1's 2,015 trips use vType ``pkw``, defined in their own route file: the router
     pathfleet started knew only the network and skipped every trip ('The vehicle type
     'pkw' is not known'). SUMO alone routes them all."""
-    routes = route_set(scenario_key("cologne1/cologne1.sumocfg", 600.0), "passenger", "g2", True)
+    routes = route_set(scenario_key("cologne1/cologne1.sumocfg", 600.0), PASSENGER, "g2", True)
     assert routes.skipped == []
     assert len(routes.demands) > 250  # the trips of the first 10 minutes
     assert all(d.vtype == "pkw" for d in routes.demands)
@@ -57,10 +61,10 @@ def test_a_tapas_trip_file_with_its_own_vtype_is_routed_by_sumo_with_nothing_ski
 
 
 def test_buses_drive_as_agents_with_the_bus_preset():
-    routes = route_set(scenario_key("ingolstadt1/ingolstadt1.sumocfg", 900.0), "passenger", "g2", True)
+    routes = route_set(scenario_key("ingolstadt1/ingolstadt1.sumocfg", 900.0), PASSENGER, "g2", True)
     kinds = {d.vclass for d in routes.demands}
     assert {"passenger", "bus"} <= kinds
-    bus_routes = {routes.presets[r] for d, r in zip(routes.demands, routes.route_of_demand)
+    bus_routes = {routes.presets[r].name for d, r in zip(routes.demands, routes.route_of_demand)
                   if d.vclass == "bus" and r >= 0}  # fmt: skip
     assert bus_routes == {"bus"}
 
@@ -133,7 +137,7 @@ def test_in_a_real_city_every_agents_path_stays_on_its_own_lanes_and_turnarounds
     import shapely
     import sumolib
 
-    routes = route_set(scenario_key("cologne8/cologne8.sumocfg", 900.0), "passenger", "g2", True)
+    routes = route_set(scenario_key("cologne8/cologne8.sumocfg", 900.0), PASSENGER, "g2", True)
     net = sumolib.net.readNet(routes.net_file, withInternal=True)
     worst = 0.0
     for geometry in routes.geometries:
@@ -169,38 +173,38 @@ def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch
     in libsumo here, each vehicle's route read as it departs. The routes are cached: a
     second build runs no SUMO, and an edited demand routes again."""
 
-    import experiments.fleets as fleets
+    import experiments.point_fleet as point_fleet
     from fleet.traffic.sumo import SumoRun
     from networks.scenario import read_sumocfg, sumo_router
 
     monkeypatch.setenv("PATHFLEET_CACHE", str(tmp_path / "cache"))
     cfg = read_sumocfg(resco_home() / "ingolstadt21/ingolstadt21.sumocfg")
     key = scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0, dt=0.1)
-    fleets.route_set.cache_clear()
-    demands = {d.id: d.edges for d in route_set(key, "passenger", "g2", True).demands}
+    point_fleet.route_set.cache_clear()
+    demands = {d.id: d.edges for d in route_set(key, PASSENGER, "g2", True).demands}
     run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), begin=cfg.begin, end=cfg.begin + 151.0,
                   dt=0.1, seed=1)  # fmt: skip
     sumo = {v: edges for v, (_, edges) in sumo_at_insertion(run, cfg.begin + 151.0).items()}
     assert len(sumo) > 100
     assert all(demands[v] == tuple(edges) for v, edges in sumo.items())
     with sumo_router(cfg.net_file, [], cfg.route_files) as free_flow:  # what trips took before
-        types = {d.id: d.vtype for d in route_set(key, "passenger", "g2", True).demands}
+        types = {d.id: d.vtype for d in route_set(key, PASSENGER, "g2", True).demands}
         free = {v: free_flow(edges[0], edges[-1], types[v]) for v, edges in sumo.items()}
     assert sum(free[v] != tuple(edges) for v, edges in sumo.items()) > 0  # free-flow routes would fail
 
     def no_sumo(*_, **__):
         raise AssertionError("the cached routes were not used")
 
-    monkeypatch.setattr("networks.scenario.insertion_routes", no_sumo)
-    fleets.route_set.cache_clear()
-    assert {d.id: d.edges for d in route_set(key, "passenger", "g2", True).demands} == demands
+    monkeypatch.setattr("experiments.point_fleet.insertion_routes", no_sumo)
+    point_fleet.route_set.cache_clear()
+    assert {d.id: d.edges for d in route_set(key, PASSENGER, "g2", True).demands} == demands
     calls = []
-    monkeypatch.setattr("networks.scenario.insertion_routes", lambda *a, **k: calls.append(a) or {})
+    monkeypatch.setattr("experiments.point_fleet.insertion_routes", lambda *a, **k: calls.append(a) or {})
     edited = tmp_path / "edited.rou.xml"
     edited.write_text(cfg.route_files[0].read_text().replace("57600.30", "57600.40"))
-    fleets.insertion_routes_cached(cfg.net_file, [edited], [], cfg.begin, cfg.begin + 151.0, 0.1, 1)
+    point_fleet.insertion_routes_cached(cfg.net_file, [edited], [], cfg.begin, cfg.begin + 151.0, 0.1, 1)
     assert len(calls) == 1  # an edited file is routed again
-    fleets.route_set.cache_clear()
+    point_fleet.route_set.cache_clear()
 
 
 def test_a_vehicle_of_a_vtype_distribution_is_the_member_sumo_drew_for_it():
@@ -216,9 +220,8 @@ def test_a_vehicle_of_a_vtype_distribution_is_the_member_sumo_drew_for_it():
     from networks.scenario import read_sumocfg
 
     sumocfg = Path(sumo.SUMO_HOME) / "tools" / "game" / "fkk_in.sumocfg"
-    exp = {"routes": {"on_error": "skip", "seed": 0}, "network": "", "scenario": str(sumocfg),
-           "fleet": {"agent_share": 1.0}, "seed": 1, "max_time_s": 300.0, "dt": 1.0}  # fmt: skip
-    demands = {d.id: d for d in route_set(routes_key(exp), "passenger", "g2", True).demands}
+    source = scenario_key(sumocfg.name, 300.0, home=sumocfg.parent)
+    demands = {d.id: d for d in route_set(source, PASSENGER, "g2", True).demands}
     cfg = read_sumocfg(sumocfg)  # its window: [0, 180] s
     run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), [*cfg.additional_files], begin=cfg.begin,
                   end=cfg.end + 1.0, dt=1.0, seed=1)  # fmt: skip
@@ -235,7 +238,7 @@ def test_a_change_across_two_lanes_is_one_s_curve_per_lane_as_sumo_makes_it():
     a lane short while the agent drove on through the queue (3.2 m from its vehicle, 26
     overlap events in the first 150 s). Each lane crossed is now its own stretch, from one
     lane to its neighbour on the same edge, so the agent waits before each."""
-    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), "passenger", "g2", True)
+    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), PASSENGER, "g2", True)
     crossed, multi = [], 0
     for geometry in routes.geometries:
         changes = [(lane, left) for lane, left in zip(geometry.lane, geometry.from_lane) if left]
@@ -264,7 +267,7 @@ def test_sumo_itself_takes_every_link_the_path_takes(tmp_path):
 
     from networks.sumo import RoadNetwork
 
-    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), "passenger", "g2", True)
+    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), PASSENGER, "g2", True)
     trip = ["124812856#0", "124812856#1", "201956821#0", "201956821#1.68", "201963537#1", "104010475#0",
             "104012170", "-32124745", "-32124743", "-32124744", "-201089423#2", "22716549#0", "24634509#0",
             "24634509#1"]  # fmt: skip
@@ -317,7 +320,7 @@ def cologne8_by_grade(tmp_path_factory):
     coupled and SUMO alone on the same route file and options, per localization grade."""
     from experiments.traffic_validation import MATCHED_POINT, experiment, run_case
 
-    agents = experiment("cologne8_5min")["fleet"]["agents"]
+    agents = experiment("cologne8_5min").agents
     return {
         grade: run_case("cologne8_5min", tmp_path_factory.mktemp(grade),
                         {**MATCHED_POINT, "agents": agents, "localization": grade})
@@ -357,7 +360,7 @@ def test_junctions_drawn_in_short_chords_leave_room_for_ramps():
     from networks.routes import build_route, lane_check
     from networks.sumo import RoadNetwork
 
-    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), "passenger", "g2", True)
+    routes = route_set(scenario_key("ingolstadt21/ingolstadt21.sumocfg", 150.0), PASSENGER, "g2", True)
     net = RoadNetwork(routes.net_file, allow_turnarounds=True)
     car = PRESETS["passenger"]
     limits = Limits(vmax=13.9, amaxlat=5.5, amaxlon=2.6, v_end=13.9, steer_rate=car.max_steer_rate,

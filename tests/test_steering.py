@@ -121,7 +121,7 @@ def test_force_form_and_guard_at_rest():
 
 
 def test_gain_design_rejects_bad_requests():
-    with pytest.raises(ValueError, match="settling_time"):
+    with pytest.raises(ValueError, match=r"ts=-1\.0 s"):
         design_gains(0.1, -1.0, 1.0, 1.0)
     with pytest.raises(ValueError, match="method"):
         design_gains(0.1, 1.0, 1.0, 1.0, method="magic")

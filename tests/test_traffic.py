@@ -96,18 +96,18 @@ def test_an_agent_starts_where_and_as_fast_as_sumo_inserts_its_vehicle(tmp_path)
     """``departPos`` and ``departSpeed="max"``, as SUMO
     honours them: each agent starts at its vehicle's front bumper and speed at insertion,
     not at rest at the route's start."""
-    from experiments import fleets
+    from experiments import point_fleet
 
     net = Path(__file__).resolve().parents[1] / "networks" / "data" / "grid.net.xml"
     where = ["25", "60", "12", "40", "30", "80"]  # front bumper positions on the first lane [m]
     trips = "".join(f'<vehicle id="v{k}" depart="{2 * k}" departPos="{p}" departSpeed="max">'
                     f'<route edges="A0A1 A1A2 A2A3"/></vehicle>' for k, p in enumerate(where))  # fmt: skip
     (tmp_path / "r.rou.xml").write_text(f"<routes>{trips}</routes>")
-    exp = fleets.traffic_experiment(network=str(net), max_time_s=80.0)
-    exp["routes"] = {"file": [str(tmp_path / "r.rou.xml")], "on_error": "skip", "seed": 1}
+    exp = point_fleet.traffic_experiment(network=str(net), max_time_s=80.0,
+                                         route_files=[tmp_path / "r.rou.xml"])
     point = {"Mp": 0.1, "ts": 2.0, "agents": 6, "localization": "truth"}
-    built = fleets.build(exp, point, seed=1)
-    result, coupled = fleets.run_in_traffic(exp, point, built, 1, {}, tmp_path)
+    built = point_fleet.build(exp, point, seed=1)
+    result, coupled = point_fleet.run_in_traffic(exp, point, built, 1, None, tmp_path)
     assert result.meta["separation_p99_m"] <= 1.0 and result.meta["resyncs"] == 0, result.meta
     first = {}
     for row in ET.parse(tmp_path / "vehicles.rou.xml").getroot().iter("vehicle"):
@@ -252,13 +252,15 @@ def test_each_overlap_episode_is_recorded_once_as_the_fcd_shows_it(cross_run):
 
 def _cross_bodies(exp_file) -> dict:
     """Each vehicle's (length, width) from its vType, as the run had them."""
-    from experiments import fleets
+    from experiments import point_fleet
     from experiments.config import load_experiment
-    from experiments.runner import exp_as_dict, identity
+    from experiments.run_spec import run_spec
+    from experiments.runner import identity, identity_text
     from experiments.traffic_validation import _bodies
 
     exp = load_experiment(exp_file)
-    built = fleets.build(exp_as_dict(exp, identity(exp), exp_file.parent), exp.points()[0], 1)
+    spec = run_spec(exp, identity_text(identity(exp)), exp_file.parent)
+    built = point_fleet.build(spec, exp.points()[0], 1)
     return _bodies(built.crowd, built.routes, built.car)
 
 
@@ -270,12 +272,13 @@ def test_the_baseline_is_sumo_alone_as_its_own_binary_runs_the_scenario(cross_ru
 
     from experiments.baseline import baseline_spec
     from experiments.config import load_experiment
-    from experiments.runner import exp_as_dict, identity
+    from experiments.run_spec import run_spec
+    from experiments.runner import identity, identity_text
     from fleet.traffic.sumo import SumoRun
 
     out, _ = cross_run
     exp = load_experiment(out.parent / "cross.toml")
-    spec = baseline_spec(exp_as_dict(exp, identity(exp), out))
+    spec = baseline_spec(run_spec(exp, identity_text(identity(exp)), out))
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["sumo_alone"]["spec"] == spec
     run = SumoRun(Path(spec["net"]), ",".join(spec["routes"]), [Path(f) for f in spec["additional"]],
@@ -342,19 +345,19 @@ def test_the_agents_on_the_road_stepping_alone_drive_as_the_whole_batch_does(tmp
     where SUMO inserts them) with the agents on the road always stepping as a batch of
     their own, and never: SUMO gets the same commands, so every agent's trip is the same."""
     import fleet.fleet as module
-    from experiments import fleets
+    from experiments import point_fleet
 
     net = Path(__file__).resolve().parents[1] / "networks" / "data" / "grid.net.xml"
-    exp = fleets.traffic_experiment(network=str(net), agents=30, depart_every_s=3.0, route_count=12,
+    exp = point_fleet.traffic_experiment(network=str(net), agents=30, depart_every_s=3.0, route_count=12,
                                     max_time_s=400.0)  # fmt: skip
     point = {"Mp": 0.1, "ts": 2.0, "agents": 30, "localization": "rtk"}
     results = {}
     for pool, share in (("always", 1.0), ("never", 0.0)):
         monkeypatch.setattr(module, "ACTIVE_SET_MIN_IDLE", 0)
         monkeypatch.setattr(module, "ACTIVE_SET_SHARE", share)
-        built = fleets.build(exp, point, seed=1)
+        built = point_fleet.build(exp, point, seed=1)
         (tmp_path / pool).mkdir()
-        results[pool], _ = fleets.run_in_traffic(exp, point, built, 1, {}, tmp_path / pool)
+        results[pool], _ = point_fleet.run_in_traffic(exp, point, built, 1, None, tmp_path / pool)
     always, never = results["always"], results["never"]
     # Trips overlap: some arrive before the last departs, and every one ended in the window.
     assert np.nanmin(always.columns["arrival_s"]) < np.nanmax(always.columns["depart_s"])

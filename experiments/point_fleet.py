@@ -1,5 +1,6 @@
-"""The fleet of one run point: its routes fitted, its agents' settings, sensors and gains,
-and with traffic its SUMO scenario (:mod:`fleet.traffic`).
+"""The one builder of a run point's fleet: its routes fitted, its agents' settings, sensors
+and gains, and with traffic its SUMO side (:mod:`fleet.traffic`), from the experiment's
+:class:`~experiments.run_spec.RunSpec` and the point's settings.
 
 Routes come three ways: ``count`` random routes, a SUMO route file (``file``), or a SUMO
 scenario (``scenario``, a ``.sumocfg``: its network, route files, additional files and
@@ -11,7 +12,6 @@ vehicle, and ``agent_share`` of them (a seeded draw on their ids) are pathfleet 
 from __future__ import annotations
 
 import hashlib
-import json
 import tempfile
 from collections import Counter
 from dataclasses import dataclass, field, fields
@@ -19,6 +19,28 @@ from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
+
+from experiments.baseline import cache_root, content_key, read_cached, write_cached
+from experiments.fit_cache import FitCache
+from experiments.run_spec import CoupledOutputs, RouteSource, RunSpec
+from fleet.agent import AgentParams, Controller
+from fleet.fleet import Fleet, RouteGeometry
+from fleet.sensors import localization, on_vehicle
+from fleet.traffic.coupled import CoupledFleet
+from fleet.traffic.lanes import RouteLanes
+from fleet.traffic.sumo import SumoRun, SumoTraffic
+from fleet.vehicle import VehiclePreset, front_reach, preset, preset_for_vclass, rear_overhang, stacked
+from networks.route_files import Demand, read_route_file, speed_factor
+from networks.routes import build_route, lane_check, random_routes
+from networks.scenario import (
+    Inserted,
+    insertion_routes,
+    read_sumocfg,
+    sumo_router,
+    vtype_ids,
+    write_route_file,
+)
+from networks.sumo import NetworkError, RoadNetwork
 
 #: In traffic the fit may leave a junction's internal lane by at most this much [m]
 #: (2 m alone): a wider cut meets the car waiting on the lane beside.
@@ -33,10 +55,11 @@ class RouteSet:
     """An experiment's vehicles and their fitted routes (cached per worker process).
 
     ``geometries[i]`` is fitted route ``i``, for the vehicle preset ``presets[i]`` (a
-    route is fitted once per preset that drives it); ``demands`` are a route file's or
-    scenario's vehicles with the route index each one drives (-1: SUMO drives it,
-    background), or ``None`` for random routes; ``skipped`` names the vehicles left out,
-    and why; ``sumo_driven`` the would-be agents SUMO drives instead, and why.
+    :class:`~fleet.vehicle.VehiclePreset`; a route is fitted once per preset that drives
+    it); ``demands`` are a route file's or scenario's vehicles with the route index each
+    one drives (-1: SUMO drives it, background), or ``None`` for random routes;
+    ``skipped`` names the vehicles left out, and why; ``sumo_driven`` the would-be agents
+    SUMO drives instead, and why.
     """
 
     geometries: list
@@ -52,42 +75,20 @@ class RouteSet:
     sumo_driven: list = field(default_factory=list)
 
 
-def routes_key(exp: dict, point: dict | None = None) -> str:
-    """What fixes an experiment's vehicles and routes (which are agents: the point's
-    ``agent_share``, else the fleet's), as the cache key of ``route_set``."""
-    spec = {**exp["routes"], "network": exp["network"], "scenario": exp.get("scenario")}
-    spec["agent_share"] = float((point or {}).get("agent_share", exp["fleet"].get("agent_share", 1.0)))
-    spec["agent_seed"] = exp["seed"]
-    spec["max_time_s"] = exp["max_time_s"]  # a demand ends with the run's window
-    spec["dt"] = exp["dt"]  # SUMO's routes at insertion come from a run with the runs' step
-    return json.dumps(spec, sort_keys=True)
-
-
 def traffic_experiment(
     *, network: str = "", scenario: str | None = None, agents: int = 100, depart_every_s: float = 1.0,
-    route_count: int = 40, dt: float = 0.1, max_time_s: float = 900.0,
-) -> dict:  # fmt: skip
-    """A resolved experiment with SUMO's traffic (as ``load_experiment`` hands one to a run)
-    for the scripts that build their own: the validation against SUMO alone and the
-    traffic benchmark. ``agents`` random routes' vehicles, or a scenario's."""
-    return {
-        "network": str(network),
-        "scenario": scenario,
-        "routes": {"count": route_count, "seed": 1, "on_error": "skip", "allow_turnarounds": False},
-        "fleet": {
-            "agents": agents,
-            "depart_every_s": depart_every_s,
-            "vehicle": "passenger",
-            "interactions": True,
-            "agent_share": 1.0,
-        },  # fmt: skip
-        "seed": 1,
-        "dt": dt,
-        "max_time_s": max_time_s,
-        "agents_given": False,
-        "geometry": "g2",
-        "error_bound_m": float("inf"),
-    }
+    route_count: int = 40, route_files=(), dt: float = 0.1, max_time_s: float = 900.0,
+) -> RunSpec:  # fmt: skip
+    """An experiment with SUMO's traffic (as a sweep hands one to a run) for the scripts
+    and tests that build their own: the validation against SUMO alone and the traffic
+    benchmark. ``agents`` random routes' vehicles, a route file's, or a scenario's."""
+    files = tuple(Path(f) for f in route_files)
+    source = RouteSource(
+        network=Path(network), scenario=read_sumocfg(scenario) if scenario else None, files=files,
+        count=None if files or scenario else route_count, seed=1, agent_seed=1, max_time_s=max_time_s, dt=dt,
+    )  # fmt: skip
+    return RunSpec(name="traffic", routes=source, vehicle=preset("passenger"), agents=agents,
+                   depart_every_s=depart_every_s, seed=1, dt=dt, max_time_s=max_time_s)  # fmt: skip
 
 
 def is_agent(vehicle_id: str, share: float, seed: int) -> bool:
@@ -99,37 +100,31 @@ def is_agent(vehicle_id: str, share: float, seed: int) -> bool:
 
 
 @lru_cache(maxsize=8)
-def route_set(routes_key: str, vehicle: str, geometry: str, coupled: bool) -> RouteSet:
-    """The routes of an experiment (``routes_key``: its resolved ``[routes]``, network and
-    scenario as JSON), fitted with ``geometry`` for each vehicle's preset: ``vehicle``
-    for random routes and for a demand's passenger cars, the vClass's own preset for its
-    buses, trucks and delivery vans (:data:`fleet.vehicle.VCLASS_PRESETS`). Other classes
-    are never agents: SUMO drives them (coupled) or they are skipped (independent)."""
-    from fleet.vehicle import preset_for_vclass
-    from networks.routes import random_routes
-    from networks.sumo import NetworkError, RoadNetwork
-
-    spec = json.loads(routes_key)
-    sumo = _scenario(spec)
-    net_file = sumo.net_file if sumo else spec["network"]
+def route_set(source: RouteSource, vehicle: VehiclePreset, geometry: str, coupled: bool) -> RouteSet:
+    """The routes of an experiment's ``source``, fitted with ``geometry`` for each
+    vehicle's preset: ``vehicle`` for random routes and for a demand's passenger cars, the
+    vClass's own preset for its buses, trucks and delivery vans
+    (:data:`fleet.vehicle.VCLASS_PRESETS`). Other classes are never agents: SUMO drives
+    them (coupled) or they are skipped (independent). Cached per process: a sweep's runs
+    share one source."""
+    sumo = source.scenario
+    net_file = source.net_file
     # SUMO's router routes a demand's trips through turnarounds where the network has them.
-    from_sumo = sumo is not None or (coupled and "file" in spec)
-    turnarounds = spec.get("allow_turnarounds", False) or from_sumo
-    net = RoadNetwork(net_file, allow_turnarounds=turnarounds)
+    from_sumo = sumo is not None or (coupled and bool(source.files))
+    net = RoadNetwork(net_file, allow_turnarounds=source.allow_turnarounds or from_sumo)
     tolerance = TRAFFIC_JUNCTION_TOLERANCE if coupled else None
-    if "file" not in spec and sumo is None:
-        edge_routes = [(tuple(r), vehicle) for r in random_routes(net, spec["count"], spec["seed"])]
+    if not source.files and sumo is None:
+        edge_routes = [(tuple(r), vehicle) for r in random_routes(net, source.count, source.seed)]
         geometries, index, failed = _fit(net, edge_routes, geometry, tolerance)
         if not geometries:
             raise NetworkError(f"{net_file}: none of the {len(edge_routes)} routes could be fitted")
         return RouteSet(geometries, None, None, {}, [], str(net_file), presets=[vehicle] * len(geometries))
-    demands, vtypes, skipped = _read_demand(net, spec, sumo, coupled)
-    share, seed = float(spec.get("agent_share", 1.0)), int(spec.get("agent_seed", 0))
-    wants = {d.id: preset_for_vclass(d.vclass, vehicle) if is_agent(d.id, share, seed) else None
-             for d in demands}  # fmt: skip
+    demands, vtypes, skipped = _read_demand(net, source, coupled)
+    wants = {d.id: _agent_preset(d.vclass, vehicle) if is_agent(d.id, source.agent_share, source.agent_seed)
+             else None for d in demands}  # fmt: skip
     keys = list(dict.fromkeys((d.edges, wants[d.id]) for d in demands if wants[d.id]))
     geometries, index, failed = _fit(net, keys, geometry, tolerance)
-    if failed and spec.get("on_error") == "fail":
+    if failed and source.on_error == "fail":
         (edges, _), why = next(iter(failed.items()))
         raise NetworkError(f"route {' '.join(edges)} cannot be fitted: {why}")
     route_of, kept, sumo_driven = [], [], []
@@ -151,45 +146,42 @@ def route_set(routes_key: str, vehicle: str, geometry: str, coupled: bool) -> Ro
             f"{net_file}: none of the routes could be fitted ({len(skipped)} skipped, "
             f"{len(sumo_driven)} left to SUMO{'; most: ' + why[0][0] if why else ''})"
         )
-    extra = (
-        {"additional_files": [str(f) for f in sumo.additional_files], "begin": sumo.begin, "end": sumo.end}
-        if sumo
-        else {}
-    )
-    presets = [name for _, name in sorted(((i, name) for (_, name), i in index.items()))]
+    extra = {}
+    if sumo:
+        extra = {"additional_files": list(sumo.additional_files), "begin": sumo.begin, "end": sumo.end}
+    presets = [car for (_, car), _ in sorted(index.items(), key=lambda item: item[1])]
     return RouteSet(geometries, kept, np.asarray(route_of, np.int64), vtypes, skipped, str(net_file),
                     presets=presets, sumo_driven=sumo_driven, **extra)  # fmt: skip
 
 
-def _scenario(spec: dict):
-    from networks.scenario import read_sumocfg
+def _agent_preset(vclass: str, passenger: VehiclePreset) -> VehiclePreset | None:
+    """The preset an agent of SUMO vehicle class ``vclass`` drives with (``passenger`` for
+    passenger cars), or ``None``: SUMO drives that class."""
+    name = preset_for_vclass(vclass, passenger.name)
+    return None if name is None else passenger if name == passenger.name else preset(name)
 
-    return read_sumocfg(spec["scenario"]) if spec.get("scenario") else None
 
-
-def _read_demand(net, spec: dict, sumo, coupled: bool):
+def _read_demand(net, source: RouteSource, coupled: bool):
     """A route file's or scenario's vehicles. With SUMO's traffic, each trip takes the
     route SUMO gives it at insertion in SUMO alone on the same demand, options and seed
     (:func:`insertion_routes_cached`); one that SUMO alone does not insert in the window
     is routed by SUMO's own router for its vType and vClass (the vTypes of every file
     known); every vehicle class is kept for SUMO to drive. Independent agents' trips
     take the network's shortest route."""
-    from networks.route_files import read_route_file
-    from networks.scenario import sumo_router
-
-    on_error, seed = spec.get("on_error", "skip"), spec.get("seed", 0)
+    sumo, on_error, seed = source.scenario, source.on_error, source.seed
     if sumo is None and not coupled:
-        found = read_route_file(net, spec["file"], on_error, seed)
+        found = read_route_file(net, list(source.files), on_error, seed)
         return found.demands, found.vtypes, list(found.skipped)
-    window = float(spec.get("max_time_s", np.inf))  # vehicles that depart within the run's window
+    window = source.max_time_s  # vehicles that depart within the run's window
     if sumo is None:
-        additional, route_files, until, since = [], spec["file"], window, -np.inf
+        additional, route_files, until, since = [], list(source.files), window, -np.inf
     else:
-        additional, route_files, since = sumo.additional_files, sumo.route_files, sumo.begin
+        additional, route_files, since = list(sumo.additional_files), list(sumo.route_files), sumo.begin
         until = min(sumo.end, sumo.begin + window)
     files = [*additional, *route_files]  # vTypes may come with the additional files
-    begin, step, run_seed = since if np.isfinite(since) else 0.0, spec["dt"], spec["agent_seed"]
-    inserted = insertion_routes_cached(net.path, route_files, additional, begin, until + 1.0, step, run_seed)
+    begin = since if np.isfinite(since) else 0.0
+    inserted = insertion_routes_cached(net.path, route_files, additional, begin, until + 1.0, source.dt,
+                                       source.agent_seed)  # fmt: skip
     with sumo_router(net.path, additional, route_files) as router:
         found = read_route_file(net, files, on_error, seed, router=router, until=until, every_class=True,
                                 since=since, inserted=inserted)  # fmt: skip
@@ -206,9 +198,6 @@ def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, s
     ``insertion-routes``), keyed by the SHA-256 of every input file, the window, step,
     seed and :data:`INSERTION_ROUTES_VERSION`: every run of a sweep and every probe of a
     tune reads them, and an edited file routes again."""
-    from experiments.baseline import cache_root, content_key, read_cached, write_cached
-    from networks.scenario import Inserted, insertion_routes
-
     seed = int(seed) % 2**31
     options = [float(begin), float(end), float(dt), seed]
     key = content_key([net_file, *route_files, *additional], options, INSERTION_ROUTES_VERSION)
@@ -221,12 +210,10 @@ def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, s
 
 
 def _fit(net, keys, geometry: str, junction_tol):
-    """Each distinct ``(edges, preset name)`` fitted once, or read from the fits kept on disk
+    """Each distinct ``(edges, preset)`` fitted once, or read from the fits kept on disk
     (:mod:`experiments.fit_cache`): ``(geometries, index by key, failures by key)``. In
     traffic (``junction_tol`` given) a fit must also pass
     :func:`networks.routes.lane_check` against its own lanes."""
-    from experiments.fit_cache import FitCache
-
     cache = FitCache(net, geometry, junction_tol)
     outcomes = cache.read(keys)
     fresh = {key: _fit_one(net, key, geometry, junction_tol) for key in keys if key not in outcomes}
@@ -250,19 +237,14 @@ FIT_COUNTS = Counter()
 
 
 def _fit_one(net, key, geometry: str, junction_tol) -> tuple[str, object]:
-    """``("fitted", RouteGeometry)`` or ``("failed", why)`` for one ``(edges, preset name)``."""
-    from fleet.fleet import RouteGeometry
-    from fleet.vehicle import preset
-    from networks.routes import build_route, lane_check
-    from networks.sumo import NetworkError
-
-    edges, name = key
+    """``("fitted", RouteGeometry)`` or ``("failed", why)`` for one ``(edges, preset)``."""
+    edges, car = key
     options = {} if junction_tol is None else {"junction_tol": junction_tol}
     try:
-        fitted = build_route(net, list(edges), preset(name), geometry, **options)
+        fitted = build_route(net, list(edges), car, geometry, **options)
     except NetworkError as exc:
         return "failed", str(exc).split(": ", 1)[-1]
-    if junction_tol is not None and (why := lane_check(fitted, car=preset(name), net=net)) is not None:
+    if junction_tol is not None and (why := lane_check(fitted, car=car, net=net)) is not None:
         return "failed", why  # in traffic a fit off its lanes is SUMO's to drive
     return "fitted", RouteGeometry.from_route(fitted)
 
@@ -284,16 +266,13 @@ def agent_params(point: dict, car, crowd, error_bound: float, coupled: bool):
     In SUMO's traffic an agent arrives at speed, as SUMO's vehicles do (their default
     ``arrivalSpeed`` is the current one); alone it stops at the route's end, as the
     thesis's profile does (§4.2)."""
-    from fleet.agent import AgentParams
-    from fleet.vehicle import preset
-
-    names = np.asarray(crowd.presets, dtype=object)
+    names = np.array([c.name for c in crowd.presets], dtype=object)
     n = crowd.route_of.size
-    groups = [(name, np.flatnonzero(names == name)) for name in dict.fromkeys(crowd.presets)]
+    groups = [(c, np.flatnonzero(names == c.name)) for c in dict.fromkeys(crowd.presets)]
     if len(groups) == 1:
-        return _preset_params(point, preset(groups[0][0]), car, crowd, slice(None), n, error_bound, coupled)
-    parts = [(idx, _preset_params(point, preset(name), car, crowd, idx, idx.size, error_bound, coupled))
-             for name, idx in groups]  # fmt: skip
+        return _preset_params(point, groups[0][0], car, crowd, slice(None), n, error_bound, coupled)
+    parts = [(idx, _preset_params(point, vehicle, car, crowd, idx, idx.size, error_bound, coupled))
+             for vehicle, idx in groups]  # fmt: skip
     values = {}
     for f in fields(AgentParams):
         column = np.empty(n, dtype=getattr(parts[0][1], f.name).dtype)
@@ -306,8 +285,6 @@ def agent_params(point: dict, car, crowd, error_bound: float, coupled: bool):
 def _preset_params(point, vehicle, car, crowd, idx, n, error_bound, coupled):
     """The parameters of agents ``idx``, all of preset ``vehicle``: the point's limits
     apply to the experiment's own preset ``car``, every other preset keeps its own."""
-    from fleet.agent import AgentParams
-
     own = vehicle.name == car.name
     keys = ("lateral_margin", "steer_rate_margin", "speed_scale")
     values = dict(
@@ -332,8 +309,6 @@ def _preset_params(point, vehicle, car, crowd, idx, n, error_bound, coupled):
 def sensors(point: dict, vehicle, seed: int):
     """``(SensorModel or None, localizer name)``: a localization grade, or the separate keys,
     on ``vehicle`` (a preset, or :func:`fleet.vehicle.stacked` presets, one per agent)."""
-    from fleet.sensors import localization, on_vehicle
-
     if "localization" in point:
         model = localization(point["localization"], vehicle, seed)
         return model, (None if model is None else point.get("localizer", "default"))
@@ -353,8 +328,8 @@ def sensors(point: dict, vehicle, seed: int):
 @dataclass
 class Agents:
     """Each agent's route, departure [s], speed limit [m/s], body [m], vehicle id, preset
-    name and speed factor (SUMO's ``speedFactor``, written for its vehicle); with traffic,
-    the background vehicles' demands too."""
+    and speed factor (SUMO's ``speedFactor``, written for its vehicle); with traffic, the
+    background vehicles' demands too."""
 
     route_of: np.ndarray
     depart: np.ndarray
@@ -363,38 +338,34 @@ class Agents:
     width: np.ndarray
     ids: list
     demands: list = field(default_factory=list)  # every SUMO vehicle, agents first
-    presets: list = field(default_factory=list)
+    presets: list = field(default_factory=list)  # each agent's VehiclePreset
     speed_factor: np.ndarray | None = None
 
 
-def agents(exp: dict, point: dict, routes: RouteSet, seed: int, car) -> Agents:
+def agents(spec: RunSpec, point: dict, routes: RouteSet, seed: int) -> Agents:
     """A route file's or scenario's agents (departures, vTypes' ``maxSpeed``, ``length``,
     ``width``, and with traffic each one's ``speedFactor`` drawn as SUMO draws it), or
     ``agents`` agents on random routes departing ``depart_every_s`` apart."""
-    from fleet.vehicle import preset
-    from networks.route_files import Demand, speed_factor
-
+    car = spec.vehicle
     if routes.demands is None:
         vmax = point_limit(point, car, "vmax")
         n = int(point["agents"])
         route_of = np.random.default_rng(seed).integers(0, len(routes.geometries), n)
-        depart = np.arange(n) * float(exp["fleet"]["depart_every_s"])
+        depart = np.arange(n) * spec.depart_every_s
         ids = [str(i) for i in range(n)]
         edges = [tuple(routes.geometries[r].edges) for r in route_of]
         demands = [Demand(i, float(t), AGENT_VTYPE, e) for i, t, e in zip(ids, depart, edges)]
         return Agents(route_of, depart, np.full(n, vmax), np.full(n, car.length), np.full(n, car.width),
-                      ids, demands, [car.name] * n, np.ones(n))  # fmt: skip
+                      ids, demands, [car] * n, np.ones(n))  # fmt: skip
     chosen = np.flatnonzero(routes.route_of_demand >= 0)
-    if exp["agents_given"]:
+    if spec.agents_given:
         chosen = chosen[: int(point["agents"])]
     picked = [routes.demands[i] for i in chosen]
     route_of = routes.route_of_demand[chosen]
-    names = [routes.presets[r] for r in route_of]
-    cars = [preset(name) for name in names]
+    cars = [routes.presets[r] for r in route_of]
     vtype = [routes.vtypes.get(d.vtype, {}) for d in picked]
-    coupled = bool(exp["fleet"]["interactions"])
-    seed_of_draws = int(exp["seed"])
-    factor = np.array([speed_factor(d, v, seed_of_draws) if coupled else 1.0 for d, v in zip(picked, vtype)])
+    coupled = spec.interactions
+    factor = np.array([speed_factor(d, v, spec.seed) if coupled else 1.0 for d, v in zip(picked, vtype)])
     cap = np.array([float(v.get("maxSpeed", np.inf)) for v in vtype])
     # In traffic SUMO's vehicles drive at speedFactor x each lane's limit: so do the agents.
     own = [routes.geometries[r].speed_limit for r in route_of] if coupled else [c.vmax for c in cars]
@@ -411,12 +382,12 @@ def agents(exp: dict, point: dict, routes: RouteSet, seed: int, car) -> Agents:
         np.array([float(v.get("width", c.width)) for v, c in zip(vtype, cars)]),
         [d.id for d in picked],
         picked + background,
-        names,
+        cars,
         factor,
     )
 
 
-def agent_vtype(car, vmax: float, amaxlon: float) -> dict:
+def agent_vtype(car: VehiclePreset, vmax: float, amaxlon: float) -> dict:
     """The SUMO vType of agents on random routes, matched to the vehicle preset."""
     a = f"{amaxlon:g}"
     return {
@@ -430,29 +401,24 @@ def agent_vtype(car, vmax: float, amaxlon: float) -> dict:
 class PointFleet:
     """One run point's fleet and what built it."""
 
-    fleet: object  # fleet.fleet.Fleet
+    fleet: Fleet
     routes: RouteSet
     crowd: Agents
-    car: object  # the experiment's vehicle preset
+    car: VehiclePreset  # the experiment's vehicle preset
     localizer: str | None
     geometry: str
 
 
-def build(exp: dict, point: dict, seed: int) -> PointFleet:
+def build(spec: RunSpec, point: dict, seed: int) -> PointFleet:
     """The fleet of one run point: its routes, agents, settings, controller and sensors."""
-    from fleet.agent import Controller
-    from fleet.fleet import Fleet
-    from fleet.vehicle import preset, stacked
-
-    car = preset(exp["fleet"]["vehicle"])
-    geometry = point.get("geometry", exp["geometry"])
-    coupled = bool(exp["fleet"]["interactions"])
-    routes = route_set(routes_key(exp, point), car.name, geometry, coupled)
-    crowd = agents(exp, point, routes, seed, car)
-    params = agent_params(point, car, crowd, exp["error_bound_m"], coupled)
-    controller = Controller(dt=exp["dt"], planner=point.get("planner", "time-optimal"))
-    kinds = set(crowd.presets)
-    vehicle = car if kinds <= {car.name} else stacked([preset(name) for name in crowd.presets])
+    car = spec.vehicle
+    geometry = point.get("geometry", spec.geometry)
+    coupled = spec.interactions
+    routes = route_set(spec.route_source(point), car, geometry, coupled)
+    crowd = agents(spec, point, routes, seed)
+    params = agent_params(point, car, crowd, spec.error_bound_m, coupled)
+    controller = Controller(dt=spec.dt, planner=point.get("planner", "time-optimal"))
+    vehicle = car if all(c == car for c in crowd.presets) else stacked(crowd.presets)
     model, localizer = sensors(point, vehicle, seed)
     fleet = Fleet(routes.geometries, crowd.route_of, params, controller, depart=crowd.depart,
                   sensors=model, localizer=localizer)  # fmt: skip
@@ -460,20 +426,19 @@ def build(exp: dict, point: dict, seed: int) -> PointFleet:
 
 
 def run_in_traffic(
-    exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None, journal=None
-):
+    spec: RunSpec, point: dict, built: PointFleet, seed: int, outputs: CoupledOutputs | None = None,
+    work=None, journal=None,
+):  # fmt: skip
     """A coupled run of a built fleet (:func:`traffic_for`, then the run): its result and
     the :class:`~fleet.traffic.coupled.CoupledFleet` that ran it. ``work`` holds the route
     file written for SUMO. Each agent starts where SUMO inserts its vehicle (``departPos``
     ``base``: the rear bumper at the route's start, :func:`start_state`)."""
-    coupled = traffic_for(exp, point, built, seed, outputs, work, journal)
-    return coupled.run(exp["max_time_s"], state=start_state(built)), coupled
+    coupled = traffic_for(spec, point, built, seed, outputs, work, journal)
+    return coupled.run(spec.max_time_s, state=start_state(built)), coupled
 
 
 def start_state(built: PointFleet):
     """A coupled fleet's first state: each agent with its rear bumper at its route's start."""
-    from fleet.vehicle import rear_overhang
-
     wheelbase = built.fleet.params.wheelbase
     return built.fleet.initial_state(station=rear_overhang(built.crowd.length, wheelbase))
 
@@ -487,17 +452,14 @@ def _placed_by_sumo(attributes: dict) -> bool:
 
 
 def traffic_for(
-    exp: dict, point: dict, built: PointFleet, seed: int, outputs: dict, work=None, journal=None
-):
+    spec: RunSpec, point: dict, built: PointFleet, seed: int, outputs: CoupledOutputs | None = None,
+    work=None, journal=None,
+) -> CoupledFleet:  # fmt: skip
     """A built fleet coupled to SUMO (:class:`~fleet.traffic.coupled.CoupledFleet`): the
     route file written for SUMO into ``work`` (every vehicle with its route; agents on the
-    lane their path starts on, with their speed factor) and the SUMO side."""
-    from fleet.traffic.coupled import CoupledFleet
-    from fleet.traffic.lanes import RouteLanes
-    from fleet.traffic.sumo import SumoRun, SumoTraffic
-    from fleet.vehicle import front_reach
-    from networks.scenario import vtype_ids, write_route_file
-
+    lane their path starts on, with their speed factor) and the SUMO side, writing
+    ``outputs``."""
+    outputs = CoupledOutputs() if outputs is None else outputs
     routes, crowd, car = built.routes, built.crowd, built.car
     vtypes = dict(routes.vtypes)
     if routes.demands is None:
@@ -515,13 +477,13 @@ def traffic_for(
         route_file,
         [Path(f) for f in routes.additional_files],
         begin=routes.begin,
-        end=min(routes.end, routes.begin + float(exp["max_time_s"]) + 1.0),
-        dt=float(exp["dt"]),
+        end=min(routes.end, routes.begin + spec.max_time_s + 1.0),
+        dt=spec.dt,
         seed=seed % 2**31,
-        tripinfo_file=outputs.get("tripinfo"),
+        tripinfo_file=outputs.tripinfo,
     )
     front = front_reach(crowd.length, built.fleet.params.wheelbase)
     own = {d.id: d.attributes for d in crowd.demands}
     placed = [_placed_by_sumo(own.get(vid, {})) for vid in crowd.ids]
     traffic = SumoTraffic(run, crowd.ids, front, crowd.length, crowd.width, journal, placed)
-    return CoupledFleet(built.fleet, traffic, route_lanes, outputs.get("fcd"))
+    return CoupledFleet(built.fleet, traffic, route_lanes, outputs.fcd)
