@@ -88,7 +88,7 @@ class RunSpec:
     geometry: str = "g2"
     fcd: bool = False
     tripinfo: bool = False
-    identity: str = ""
+    identity: str = "{}"
     out: Path | None = None
     sumo_alone: AloneFigures | None = None
 

@@ -38,7 +38,7 @@ RUNS = "runs"
 #: A run's rows are ``runs/<id>.parquet``; in traffic its overlap episodes, ``runs/<id>.overlaps.parquet``.
 OVERLAPS_SUFFIX = ".overlaps.parquet"
 #: Bumped whenever a change to the code changes the rows a run gives.
-RESULTS_VERSION = 9
+RESULTS_VERSION = 8
 
 
 @dataclass
@@ -87,10 +87,12 @@ def identity_text(ident: dict) -> str:
     return json.dumps(ident, sort_keys=True, default=float)
 
 
-def run_id(point: dict, identity: str = "") -> str:
+def run_id(point: dict, identity: str = "{}") -> str:
     """A stable id for a run point of an experiment (``identity``: its
-    :func:`identity_text`): 12 hex digits of the hash of both."""
-    blob = json.dumps({"experiment": identity, "point": point}, sort_keys=True, default=float)
+    :func:`identity_text`): 12 hex digits of the hash of both, as the JSON of
+    ``{"experiment": identity, "point": point}`` with sorted keys."""
+    point_text = json.dumps(point, sort_keys=True, default=float)
+    blob = f'{{"experiment": {identity}, "point": {point_text}}}'
     return hashlib.sha256(blob.encode()).hexdigest()[:12]
 
 
@@ -556,7 +558,9 @@ def _execute(
 
 
 def _execute_dask(spec: RunSpec, todo, settle, interrupts, scheduler, dask_local) -> None:
-    from distributed import Client, LocalCluster
+    from concurrent.futures import CancelledError
+
+    from distributed import Client, KilledWorker, LocalCluster
     from distributed import as_completed as dask_completed
 
     cluster = LocalCluster(n_workers=dask_local, threads_per_worker=1, processes=True) if dask_local else None
@@ -567,7 +571,7 @@ def _execute_dask(spec: RunSpec, todo, settle, interrupts, scheduler, dask_local
             point = futures[fut]
             try:
                 rid, outcome = fut.result()
-            except Exception as exc:  # the worker died (a native crash): that run fails alone
+            except (KilledWorker, CancelledError, OSError) as exc:  # the worker died: that run fails alone
                 rid = run_id(point, spec.identity)
                 outcome = (failure_reason(exc), traceback.format_exc())
             settle(rid, outcome, point)

@@ -86,9 +86,9 @@ class FleetState:
     its agents' rows into the arrays of the one it stepped from (:meth:`Fleet._step_agents`):
     keep the newest only, or a deep copy.
 
-    There is one arrival time, the agents' own (``agents.arrival_time``, on the batch's
-    clock ``agents.t``); the fleet's clock (SUMO's, when coupled) runs ``clock_offset``
-    ahead of it (0 alone), so an arrival on the fleet's clock is :meth:`arrival_s`."""
+    There is one arrival time, the agents' own (``agents.arrival_time``): the batch
+    interpolates it within the step, and :meth:`Fleet.step` puts it on the fleet's clock
+    (SUMO's, when coupled) as the agent arrives."""
 
     agents: AgentState
     departed: np.ndarray
@@ -97,11 +97,6 @@ class FleetState:
     diverged: np.ndarray  # taken off the road: its state stopped being finite
     lost: np.ndarray  # SUMO removed its vehicle first
     steps: int = 0
-    clock_offset: float = 0.0  # [s], the fleet's clock less the agents'
-
-    def arrival_s(self) -> np.ndarray:
-        """Each agent's arrival on the fleet's clock [s]; NaN until arrived."""
-        return self.agents.arrival_time + self.clock_offset
 
 
 @dataclass
@@ -254,15 +249,19 @@ class Fleet:
         agents = state.agents
         departed = state.departed | entering
         active = departed & ~agents.arrived & ~diverged & ~state.lost
-        offset = clock - agents.t
+        arrived_before, t_before = agents.arrived.copy(), agents.t
         due = ~departed & ~diverged & (state.depart_time <= clock + POOL_LOOKAHEAD_S)
         new_agents = self._step_agents(agents, active, due, speed_cap, cap_brake, planned)  # agents is spent
+        arrived_now = new_agents.arrived & ~arrived_before
+        if arrived_now.any():  # on the fleet's clock from now on
+            arrival = new_agents.arrival_time
+            arrival = np.where(arrived_now, clock + (arrival - t_before), arrival)
+            new_agents = replace(new_agents, arrival_time=arrival)
         return replace(
             state,
             agents=new_agents,
             departed=departed,
             depart_time=np.where(entering, clock, state.depart_time),
-            clock_offset=offset,
             stretch=self._locate_stretch(state.stretch, new_agents.nav.s),
             diverged=diverged,
             steps=state.steps + 1,
@@ -357,7 +356,7 @@ class Fleet:
         an agent still driving at the end was cut off by the run's window (in traffic, as
         every city window does), not timed out (alone, ``max_time_s`` is its own limit)."""
         a, m = state.agents, state.agents.metrics
-        arrival = state.arrival_s()
+        arrival = a.arrival_time
         traversal = arrival - state.depart_time
         bound = self.batch.time_optimal()
         collisions = np.zeros(self.n, np.int64) if collisions is None else np.asarray(collisions, np.int64)

@@ -260,13 +260,12 @@ def _caps(traffic: SumoTraffic, speed, distance):
 
 
 def _sumo_arrivals(state: FleetState, events: StepEvents) -> FleetState:
-    """Agents SUMO arrived (their front passed the route's end) end there, at SUMO's time
-    (on the agents' clock: :class:`~fleet.fleet.FleetState`'s ``clock_offset``)."""
+    """Agents SUMO arrived (their front passed the route's end) end there, at SUMO's time."""
     if not events.arrived.size:
         return state
     a = state.agents
     arrived, arrival = a.arrived.copy(), a.arrival_time.copy()
     fresh = events.arrived[~arrived[events.arrived]]
-    arrived[fresh], arrival[fresh] = True, events.time - state.clock_offset
+    arrived[fresh], arrival[fresh] = True, events.time
     agents = replace(a, arrived=arrived, arrival_time=arrival, v=np.where(arrived, 0.0, a.v))
     return replace(state, agents=agents)
