@@ -139,7 +139,9 @@ class Routes(Strict):
         return self
 
 
-class Fleet(Strict):
+class FleetTable(Strict):
+    """The experiment's `[fleet]`: the agents of a run (a :class:`fleet.fleet.Fleet`)."""
+
     agents: Whole(1, MAX_AGENTS) = 100
     depart_every_s: Number(ge=0, le=3600) = 0.2
     vehicle: Vehicle = "passenger"
@@ -173,7 +175,7 @@ class ExperimentFile(Strict):
     max_time_s: Number(gt=0, le=7 * 86400) = 300.0
     dt: Number(gt=0, le=10) = 0.1
     routes: Routes = Routes()
-    fleet: Fleet = Fleet()
+    fleet: FleetTable = FleetTable()
     agent: AgentSettings = AgentSettings()
     grid: dict[str, Annotated[list, Field(min_length=1, max_length=1000)]] = {}
     report: Report = Report()
@@ -225,8 +227,8 @@ class Experiment:
 
 
 def _known_keys() -> dict:
-    tables = {"": ExperimentFile, "routes": Routes, "fleet": Fleet, "agent": AgentSettings, "report": Report}
-    tables["output"] = Output
+    tables = {"": ExperimentFile, "routes": Routes, "fleet": FleetTable, "agent": AgentSettings}
+    tables.update(report=Report, output=Output)
     return known_keys(tables)
 
 
