@@ -39,6 +39,10 @@ RUNS = "runs"
 OVERLAPS_SUFFIX = ".overlaps.parquet"
 #: Bumped whenever a change to the code changes the rows a run gives.
 RESULTS_VERSION = 8
+#: Bumped whenever a change to the coupling to SUMO changes the rows of a run in traffic
+#: (only such runs' identities hold it, so independent runs keep their ids and draws).
+#: 1: the odometers trued up to the bodies' positions (fleet.traffic.coupled).
+COUPLING_VERSION = 1
 
 
 @dataclass
@@ -65,7 +69,9 @@ def identity(exp: Experiment) -> dict:
         cfg = exp.sumo_config
         files = [cfg.file, *cfg.route_files, *cfg.additional_files]
         scenario = {"file": cfg.file.name, "sha256": [file_digest(f) for f in files]}
+    coupling = {"coupling_version": COUPLING_VERSION} if exp.fleet.get("interactions") else {}
     return {
+        **coupling,
         "network": exp.network.name,
         "network_sha256": file_digest(exp.network),
         "scenario": scenario,

@@ -127,6 +127,40 @@ def test_an_agent_starts_where_and_as_fast_as_sumo_inserts_its_vehicle(tmp_path)
     assert 0.9 <= ratio.mean() <= 1.1 and 0.8 < ratio.min() and ratio.max() < 1.2, ratio  # issue 21's band
 
 
+@pytest.mark.parametrize("true_up", [True, False], ids=["trued-up", "maps-only"])
+def test_an_offset_the_lane_maps_cannot_see_is_closed_from_the_positions(tmp_path, monkeypatch, true_up):
+    """A first lane shorter than the car: SUMO inserts the vehicle with its front at the
+    lane's end, 1.5 m short of the agent's front, and the route distances from the lane
+    maps agree with SUMO's odometer all the same. Trued up from the positions, the agent
+    and its vehicle are together within 0.2 m at the median (issue 21 item 3); by the maps
+    alone, the 1.5 m stay."""
+    import subprocess
+    import sys
+
+    from experiments import point_fleet
+    from fleet.traffic import coupled
+
+    if not true_up:  # the control: no true-up at all
+        monkeypatch.setattr(coupled.CoupledFleet, "_true_up", lambda *args: None)
+    bindir = Path(sys.executable).parent
+    (tmp_path / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" x="3.5" y="0"/>'
+                                        '<node id="C" x="400" y="0"/></nodes>')  # fmt: skip
+    (tmp_path / "n.edg.xml").write_text('<edges><edge id="AB" from="A" to="B" speed="13.9"/>'
+                                        '<edge id="BC" from="B" to="C" speed="13.9"/></edges>')  # fmt: skip
+    net = tmp_path / "short.net.xml"
+    nodes, edges = str(tmp_path / "n.nod.xml"), str(tmp_path / "n.edg.xml")
+    options = ["-n", nodes, "-e", edges, "-o", str(net), "--no-turnarounds", "true"]
+    subprocess.run([str(bindir / "netconvert"), *options], check=True, capture_output=True)
+    trips = tmp_path / "v.rou.xml"
+    trips.write_text('<routes><vehicle id="v" depart="0"><route edges="AB BC"/></vehicle></routes>')
+    exp = point_fleet.traffic_experiment(network=str(net), max_time_s=30.0, route_files=[trips])
+    point = {"Mp": 0.1, "ts": 2.0, "agents": 1, "localization": "truth"}
+    built = point_fleet.build(exp, point, seed=1)
+    result, _ = point_fleet.run_in_traffic(exp, point, built, 1, None, tmp_path)
+    median = result.meta["separation_p50_m"]
+    assert (median <= 0.2) if true_up else (median > 1.0), result.meta
+
+
 @pytest.fixture(scope="module")
 def cross_run(tmp_path_factory):
     """SUMO's own ``cross`` scenario, three in ten of its vehicles agents with the 1 m receiver

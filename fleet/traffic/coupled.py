@@ -53,7 +53,14 @@ from fleet.traffic.contacts import OverlapEpisodes, Separation
 from fleet.traffic.fcd import FcdStream
 from fleet.traffic.lane_changes import hold_for_lane_changes, steer_lane_changes
 from fleet.traffic.lanes import RouteLanes
-from fleet.traffic.sumo import RESYNC_DISTANCE, SYNC_TIME, StepEvents, SumoTraffic
+from fleet.traffic.sumo import (
+    RESYNC_DISTANCE,
+    SYNC_TIME,
+    TRUE_UP_LATERAL,
+    TRUE_UP_TIME,
+    StepEvents,
+    SumoTraffic,
+)  # fmt: skip
 
 
 class CoupledFleet:
@@ -106,6 +113,7 @@ class CoupledFleet:
         fleet, traffic = self.fleet, self.traffic
         idx = np.flatnonzero(fleet.on_road(state))
         distance = self._route_distances(state, idx)
+        self._true_up(state, idx, distance)
         planned = fleet.plan(state.agents, idx)  # once: SUMO's wish now, the agents' step below
         lap("plan and route distances")
         far = traffic.command(idx, planned[0][idx], distance[idx])
@@ -174,6 +182,32 @@ class CoupledFleet:
         distance = np.full(self.fleet.n, np.nan)
         distance[idx] = self._front_distances(state, idx)
         return distance
+
+    def _true_up(self, state: FleetState, idx, distance) -> None:
+        """The distance feedback's odometers trued up to the bodies' positions (issue 21
+        item 3). The feedback compares route distances from the lane maps with SUMO's
+        odometer, and so cannot see an offset they agree on: a vehicle inserted at the end
+        of a first lane shorter than itself, or a lane change between lanes whose positions
+        do not line up (SUMO keeps the lane position). Where the agent's front is on a
+        plain lane (:attr:`RouteLanes.stretch_plain`) within :data:`TRUE_UP_LATERAL`
+        sideways of its vehicle's front and neither is changing lanes, the gap along the
+        agent's heading is measured from their positions, and each odometer's zero moves
+        towards it with time constant :data:`TRUE_UP_TIME`."""
+        traffic = self.traffic
+        if not idx.size:
+            return
+        a = state.agents
+        f, h = traffic.front_offset[idx], a.heading[idx]
+        dx = traffic.position[idx, 0] - (a.x[idx] + f * np.cos(h))
+        dy = traffic.position[idx, 1] - (a.y[idx] + f * np.sin(h))
+        ahead = dx * np.cos(h) + dy * np.sin(h)  # the vehicle ahead of the agent [m]
+        sideways = -dx * np.sin(h) + dy * np.cos(h)
+        behind = distance[idx] - traffic.odometer_zero[idx] - traffic.distance[idx]  # as the lane maps say
+        error = behind + ahead  # what the maps miss: 0 when they agree with the positions
+        plain = self.lanes.stretch_plain[state.stretch[idx]] & (traffic.maneuver[idx] < 0)
+        near = (np.abs(sideways) < TRUE_UP_LATERAL) & (np.abs(ahead) < RESYNC_DISTANCE)
+        ok = plain & near & ~traffic.gone[idx] & np.isfinite(error)
+        traffic.odometer_zero[idx[ok]] += error[ok] * min(self.fleet.controller.dt / TRUE_UP_TIME, 1.0)
 
     def resync(self, state: FleetState, far) -> None:
         """Agents ``far``'s vehicles put back at their agents' front bumpers, where the guard

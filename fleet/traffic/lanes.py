@@ -39,6 +39,9 @@ class RouteLanes:
         self.lane_names = lanes
         self.stretch_lane = np.asarray(own, dtype=np.int64)
         self.stretch_second_lane = np.asarray(second, dtype=np.int64)
+        # A stretch on a plain lane: not a junction's internal lane, not a lane change.
+        internal = np.array([lane.startswith(":") for lane in lanes] or [False], dtype=bool)
+        self.stretch_plain = ~internal[self.stretch_lane] & (self.stretch_second_lane < 0)
         # Each lane's index on its edge (SUMO's laneIndex), from its id ``<edge>_<index>``.
         self.lane_number = np.array([int(lane.rsplit("_", 1)[1]) for lane in lanes], dtype=np.int64)
         self._pack_lane_maps(routes)

@@ -115,6 +115,12 @@ class Journal:
 SYNC_TIME = 1.0
 #: A vehicle this far [m] from its agent along the route is put back at the agent.
 RESYNC_DISTANCE = 3.0
+#: How fast [s] the odometers are trued up to the bodies' positions (:func:`true_up`): an
+#: offset the lane maps cannot see fades in about this.
+TRUE_UP_TIME = 2.0
+#: Trued up only where the agent's front is this close [m] sideways to its vehicle's, on a
+#: lane (not a junction's) and not in a lane change: there its heading is the lane's.
+TRUE_UP_LATERAL = 0.3
 #: SUMO's lane-change mode for agents: TraCI requests only, respecting others' gaps and
 #: adapting speed to fulfil them (bits 8-9 = 2); no changes of SUMO's own.
 AGENT_LANE_CHANGE_MODE = 2 << 8
