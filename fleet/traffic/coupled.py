@@ -57,6 +57,7 @@ from fleet.traffic.sumo import (
     RESYNC_DISTANCE,
     SYNC_TIME,
     TRUE_UP_LATERAL,
+    TRUE_UP_SPEED,
     TRUE_UP_TIME,
     StepEvents,
     SumoTraffic,
@@ -190,7 +191,9 @@ class CoupledFleet:
         of a first lane shorter than itself, or a lane change between lanes whose positions
         do not line up (SUMO keeps the lane position). Where the agent's front is on a
         plain lane (:attr:`RouteLanes.stretch_plain`) within :data:`TRUE_UP_LATERAL`
-        sideways of its vehicle's front and neither is changing lanes, the gap along the
+        sideways of its vehicle's front, neither is changing lanes and both move (at more
+        than :data:`TRUE_UP_SPEED`: a queue's standstill at a junction was slower trued up,
+        1.52 against 1.27 times SUMO alone's time on ``grid_rbl``), the gap along the
         agent's heading is measured from their positions, and each odometer's zero moves
         towards it with time constant :data:`TRUE_UP_TIME`."""
         traffic = self.traffic
@@ -206,7 +209,8 @@ class CoupledFleet:
         error = behind + ahead  # what the maps miss: 0 when they agree with the positions
         plain = self.lanes.stretch_plain[state.stretch[idx]] & (traffic.maneuver[idx] < 0)
         near = (np.abs(sideways) < TRUE_UP_LATERAL) & (np.abs(ahead) < RESYNC_DISTANCE)
-        ok = plain & near & ~traffic.gone[idx] & np.isfinite(error)
+        moving = (a.v[idx] > TRUE_UP_SPEED) & (traffic.speed[idx] > TRUE_UP_SPEED)
+        ok = plain & near & moving & ~traffic.gone[idx] & np.isfinite(error)
         traffic.odometer_zero[idx[ok]] += error[ok] * min(self.fleet.controller.dt / TRUE_UP_TIME, 1.0)
 
     def resync(self, state: FleetState, far) -> None:

@@ -121,6 +121,8 @@ TRUE_UP_TIME = 2.0
 #: Trued up only where the agent's front is this close [m] sideways to its vehicle's, on a
 #: lane (not a junction's) and not in a lane change: there its heading is the lane's.
 TRUE_UP_LATERAL = 0.3
+#: ... and where both move faster than this [m/s].
+TRUE_UP_SPEED = 2.0
 #: SUMO's lane-change mode for agents: TraCI requests only, respecting others' gaps and
 #: adapting speed to fulfil them (bits 8-9 = 2); no changes of SUMO's own.
 AGENT_LANE_CHANGE_MODE = 2 << 8
