@@ -16,7 +16,13 @@ SCRIPT = textwrap.dedent(
     import json, subprocess, sys
     from pathlib import Path
     import numpy as np
-    from experiments import point_fleet
+    from fleet.agent import AgentParams, Controller
+    from fleet.fleet import Fleet, RouteGeometry
+    from fleet.traffic.coupled import CoupledFleet
+    from fleet.traffic.sumo import SumoRun, SumoTraffic
+    from fleet.vehicle import front_reach, preset, rear_overhang
+    from networks.routes import build_route
+    from networks.sumo import RoadNetwork
 
     work = Path(sys.argv[1])
     bindir = Path(sys.executable).parent
@@ -27,16 +33,18 @@ SCRIPT = textwrap.dedent(
                                     '<edge id="BC" from="B" to="C" numLanes="1" speed="13.9"/></edges>')
     subprocess.run([str(bindir / "netconvert"), "-n", str(work / "n.nod.xml"), "-e", str(work / "n.edg.xml"),
                     "-o", str(work / "two.net.xml"), "--no-turnarounds", "true"], check=True, capture_output=True)
-    (work / "v.rou.xml").write_text('<routes><vehicle id="v" depart="0"><route edges="AB BC"/></vehicle>'
-                                    '<vehicle id="w" depart="0"><route edges="AB BC"/></vehicle></routes>')
-    exp = point_fleet.traffic_experiment(network=str(work / "two.net.xml"), max_time_s=60.0,
-                                         route_files=[work / "v.rou.xml"])
-    point = {"Mp": 0.1, "ts": 2.0, "agents": 2, "localization": "truth"}
-    built = point_fleet.build(exp, point, seed=1)
-    fleet = built.fleet
-    coupled = point_fleet.traffic_for(exp, point, built, 1, None, work)
-    traffic = coupled.traffic
-    state = point_fleet.start_state(built)
+    (work / "v.rou.xml").write_text('<routes><vehicle id="v" depart="0" departLane="1"><route edges="AB BC"/></vehicle>'
+                                    '<vehicle id="w" depart="0" departLane="1"><route edges="AB BC"/></vehicle></routes>')
+    # The two agents, built from fleet and networks alone (no experiment).
+    car = preset("passenger")
+    route = RouteGeometry.from_route(build_route(RoadNetwork(work / "two.net.xml"), ["AB", "BC"], car))
+    params = AgentParams.designed(2, 0.1, 2.0, vehicle_preset=car, vmax=13.9, v_end=13.9)
+    fleet = Fleet([route], [0, 0], params, Controller(dt=0.1))
+    run = SumoRun(work / "two.net.xml", work / "v.rou.xml", end=61.0, dt=0.1, seed=1)
+    length = np.full(2, car.length)
+    traffic = SumoTraffic(run, ["v", "w"], front_reach(length, car.wheelbase), length, np.full(2, car.width))
+    coupled = CoupledFleet(fleet, traffic)
+    state = fleet.initial_state(station=rear_overhang(length, car.wheelbase))
     ls = None
     with traffic:
         ls = traffic.sumo
