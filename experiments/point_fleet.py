@@ -83,8 +83,9 @@ def traffic_experiment(
     and tests that build their own: the validation against SUMO alone and the traffic
     benchmark. ``agents`` random routes' vehicles, a route file's, or a scenario's."""
     files = tuple(Path(f) for f in route_files)
+    sumo = read_sumocfg(scenario) if scenario else None
     source = RouteSource(
-        network=Path(network), scenario=read_sumocfg(scenario) if scenario else None, files=files,
+        network=sumo.net_file if sumo else Path(network), scenario=sumo, files=files,
         count=None if files or scenario else route_count, seed=1, agent_seed=1, max_time_s=max_time_s, dt=dt,
     )  # fmt: skip
     return RunSpec(name="traffic", routes=source, vehicle=preset("passenger"), agents=agents,
@@ -108,7 +109,7 @@ def route_set(source: RouteSource, vehicle: VehiclePreset, geometry: str, couple
     them (coupled) or they are skipped (independent). Cached per process: a sweep's runs
     share one source."""
     sumo = source.scenario
-    net_file = source.net_file
+    net_file = source.network
     # SUMO's router routes a demand's trips through turnarounds where the network has them.
     from_sumo = sumo is not None or (coupled and bool(source.files))
     net = RoadNetwork(net_file, allow_turnarounds=source.allow_turnarounds or from_sumo)
@@ -120,8 +121,8 @@ def route_set(source: RouteSource, vehicle: VehiclePreset, geometry: str, couple
             raise NetworkError(f"{net_file}: none of the {len(edge_routes)} routes could be fitted")
         return RouteSet(geometries, None, None, {}, [], str(net_file), presets=[vehicle] * len(geometries))
     demands, vtypes, skipped = _read_demand(net, source, coupled)
-    wants = {d.id: _agent_preset(d.vclass, vehicle) if is_agent(d.id, source.agent_share, source.agent_seed)
-             else None for d in demands}  # fmt: skip
+    chosen = {d.id for d in demands if is_agent(d.id, source.agent_share, source.agent_seed)}
+    wants = {d.id: preset_for_vclass(d.vclass, vehicle) if d.id in chosen else None for d in demands}
     keys = list(dict.fromkeys((d.edges, wants[d.id]) for d in demands if wants[d.id]))
     geometries, index, failed = _fit(net, keys, geometry, tolerance)
     if failed and source.on_error == "fail":
@@ -152,13 +153,6 @@ def route_set(source: RouteSource, vehicle: VehiclePreset, geometry: str, couple
     presets = [car for (_, car), _ in sorted(index.items(), key=lambda item: item[1])]
     return RouteSet(geometries, kept, np.asarray(route_of, np.int64), vtypes, skipped, str(net_file),
                     presets=presets, sumo_driven=sumo_driven, **extra)  # fmt: skip
-
-
-def _agent_preset(vclass: str, passenger: VehiclePreset) -> VehiclePreset | None:
-    """The preset an agent of SUMO vehicle class ``vclass`` drives with (``passenger`` for
-    passenger cars), or ``None``: SUMO drives that class."""
-    name = preset_for_vclass(vclass, passenger.name)
-    return None if name is None else passenger if name == passenger.name else preset(name)
 
 
 def _read_demand(net, source: RouteSource, coupled: bool):

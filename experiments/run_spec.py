@@ -25,11 +25,11 @@ from networks.scenario import SumoConfig
 @dataclass(frozen=True)
 class RouteSource:
     """What fixes an experiment's vehicles and their fitted routes: the network (a
-    scenario's own), the demand (a scenario, route files, or ``count`` random routes), which
-    vehicles are agents (``agent_share``, drawn with ``agent_seed``), the run's window
-    (a demand ends with it) and step (SUMO's routes at insertion come from a run with the
-    runs' step). Equal sources give equal routes: the key of
-    :func:`experiments.point_fleet.route_set`."""
+    scenario's own, ``scenario.net_file``), the demand (a scenario, route files, or
+    ``count`` random routes), which vehicles are agents (``agent_share``, drawn with
+    ``agent_seed``), the run's window (a demand ends with it) and step (SUMO's routes at
+    insertion come from a run with the runs' step). Equal sources give equal routes: the
+    key of :func:`experiments.point_fleet.route_set`."""
 
     network: Path
     scenario: SumoConfig | None = None
@@ -42,10 +42,6 @@ class RouteSource:
     agent_seed: int = 0
     max_time_s: float = math.inf
     dt: float = 0.1
-
-    @property
-    def net_file(self) -> Path:
-        return self.scenario.net_file if self.scenario else self.network
 
 
 @dataclass(frozen=True)
@@ -91,10 +87,6 @@ class RunSpec:
     identity: str = "{}"
     out: Path | None = None
     sumo_alone: AloneFigures | None = None
-
-    @property
-    def scenario(self) -> SumoConfig | None:
-        return self.routes.scenario
 
     def route_source(self, point) -> RouteSource:
         """The routes of run ``point``: its own ``agent_share``, if it sweeps one."""

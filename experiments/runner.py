@@ -301,6 +301,7 @@ def _git_revision():
 
 
 def manifest(exp: Experiment, points: list[dict], ident: dict, skipped, sumo_driven=()) -> dict:
+    text = identity_text(ident)
     return {
         "experiment": str(exp.file),
         "identity": ident,
@@ -309,7 +310,7 @@ def manifest(exp: Experiment, points: list[dict], ident: dict, skipped, sumo_dri
         "seed": exp.seed,
         "runs": [
             {"run_id": rid, "seed": run_seed(exp.seed, rid), "point": p}
-            for p, rid in ((p, run_id(p, identity_text(ident))) for p in points)
+            for p, rid in ((p, run_id(p, text)) for p in points)
         ],
         "skipped": [{"vehicle": vid, "reason": why} for vid, why in skipped],
         "sumo_driven": [{"vehicle": vid, "reason": why} for vid, why in sumo_driven],
@@ -406,11 +407,8 @@ def skip_summary(skipped) -> str:
 class Sweep:
     """An experiment's results folder, claimed for it: run points into it, resumably."""
 
-    def __init__(
-        self, exp: Experiment, out: Path, ident: dict, skipped: list, say, spec: RunSpec | None = None
-    ):
-        self.exp, self.out, self.ident, self.skipped, self.say = exp, out, ident, skipped, say
-        self.spec = run_spec(exp, identity_text(ident), out) if spec is None else spec
+    def __init__(self, exp: Experiment, out: Path, spec: RunSpec, skipped: list, say):
+        self.exp, self.out, self.spec, self.skipped, self.say = exp, out, spec, skipped, say
 
     @classmethod
     def open(cls, exp: Experiment, out, points: list[dict], force_new: bool = False, say=print, extra=None):
@@ -428,7 +426,7 @@ class Sweep:
             skipped, sumo_driven = routes.skipped, routes.sumo_driven
         claim_folder(out, exp, points, ident, skipped, force_new, sumo_driven)
         _clean_partial(out)
-        sweep = cls(exp, out, ident, skipped, say, spec)
+        sweep = cls(exp, out, spec, skipped, say)
         sweep.measure_sumo_alone()
         if skipped:
             say(f"{exp.name}: {len(skipped)} vehicles skipped ({skip_summary(skipped)}); see manifest.json")

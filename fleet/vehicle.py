@@ -176,11 +176,14 @@ PRESETS = {
 VCLASS_PRESETS = {"passenger": "passenger", "bus": "bus", "truck": "truck", "delivery": "delivery"}
 
 
-def preset_for_vclass(vclass: str, passenger: str = "passenger") -> str | None:
-    """The preset name an agent of SUMO vehicle class ``vclass`` drives with, or ``None``:
-    that class is not an agent (SUMO drives it)."""
+def preset_for_vclass(vclass: str, passenger: VehiclePreset | None = None) -> VehiclePreset | None:
+    """The preset an agent of SUMO vehicle class ``vclass`` drives with (``passenger``, by
+    default the passenger car, for passenger cars), or ``None``: that class is not an
+    agent (SUMO drives it)."""
     name = VCLASS_PRESETS.get(vclass)
-    return passenger if name == "passenger" else name
+    if name == "passenger":
+        return PRESETS["passenger"] if passenger is None else passenger
+    return None if name is None else PRESETS[name]
 
 
 @dataclass(frozen=True)

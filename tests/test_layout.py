@@ -57,10 +57,12 @@ def test_the_fleet_below_the_coupling_never_imports_it():
     for file in sources("fleet"):
         if "traffic" in file.relative_to(ROOT / "fleet").parts:
             continue
-        tree = ast.walk(ast.parse(file.read_text(), str(file)))
-        names = {a.name for n in tree if isinstance(n, ast.Import) for a in n.names}
-        names |= {n.module for n in ast.walk(ast.parse(file.read_text())) if isinstance(n, ast.ImportFrom)
-                  and n.module}  # fmt: skip
+        names = set()
+        for node in ast.walk(ast.parse(file.read_text(), str(file))):
+            if isinstance(node, ast.Import):
+                names |= {alias.name for alias in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.module:
+                names.add(node.module)
         assert not any(name.startswith("fleet.traffic") for name in names), file.relative_to(ROOT)
 
 

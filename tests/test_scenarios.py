@@ -70,9 +70,9 @@ def test_buses_drive_as_agents_with_the_bus_preset():
 
 
 def test_each_vclass_becomes_its_preset_or_stays_sumos():
-    assert [preset_for_vclass(c) for c in ("passenger", "bus", "truck", "delivery")] == [
+    assert [preset_for_vclass(c).name for c in ("passenger", "bus", "truck", "delivery")] == [
         "passenger", "bus", "truck", "delivery"]  # fmt: skip
-    assert preset_for_vclass("passenger", "rc10t3") == "rc10t3"  # the experiment's own vehicle
+    assert preset_for_vclass("passenger", preset("rc10t3")).name == "rc10t3"  # the experiment's own vehicle
     assert all(preset_for_vclass(c) is None for c in ("bicycle", "pedestrian", "rail", "emergency", "tram"))
 
 

@@ -19,6 +19,11 @@ from fleet.jit import argument, inline, kernel
 _ROW = 1 << 31
 
 
+def fronts(x, y, heading, front_offset):
+    """Front bumpers (SUMO's vehicle position) of rear-axle poses ``front_offset`` ahead [m]."""
+    return x + front_offset * np.cos(heading), y + front_offset * np.sin(heading)
+
+
 def centres(front_x, front_y, heading, length):
     """Body centres from front-bumper positions (SUMO's vehicle position) [m]."""
     return front_x - 0.5 * length * np.cos(heading), front_y - 0.5 * length * np.sin(heading)

@@ -49,6 +49,7 @@ import numpy as np
 
 from fleet.agent import TraceRecorder
 from fleet.fleet import Fleet, FleetResult, FleetState
+from fleet.traffic.bodies import fronts
 from fleet.traffic.contacts import OverlapEpisodes, Separation
 from fleet.traffic.fcd import FcdStream
 from fleet.traffic.lane_changes import hold_for_lane_changes, steer_lane_changes
@@ -165,18 +166,20 @@ class CoupledFleet:
 
     # -- the stages -------------------------------------------------------------------------
 
+    def _front_stations(self, state: FleetState, idx):
+        """Agents ``idx``'s front bumpers as path stations [m], and the stretch of each."""
+        s = state.agents.truth.s[idx] + self.traffic.front_offset[idx]
+        return self.fleet.locate_stretch(state.stretch[idx], s, self.fleet.route_of_agent[idx]), s
+
     def front_lanes(self, state: FleetState, idx):
         """Agents ``idx``'s front bumpers as SUMO has them: the lane of each one's path
         there, and the position on that lane [m]."""
-        s = state.agents.truth.s[idx] + self.traffic.front_offset[idx]
-        k = self.fleet.locate_stretch(state.stretch[idx], s, self.fleet.route_of_agent[idx])
+        k, s = self._front_stations(state, idx)
         return self.lanes.lane_of(k), self.lanes.lane_position(k, s)
 
     def _front_distances(self, state: FleetState, idx) -> np.ndarray:
         """Agents ``idx``'s front bumpers' distances along their routes, as SUMO measures [m]."""
-        front = state.agents.truth.s[idx] + self.traffic.front_offset[idx]
-        k = self.fleet.locate_stretch(state.stretch[idx], front, self.fleet.route_of_agent[idx])
-        return self.lanes.route_distance(k, front)
+        return self.lanes.route_distance(*self._front_stations(state, idx))
 
     def _route_distances(self, state: FleetState, idx) -> np.ndarray:
         """Each agent's front along its route before the step [m], NaN off the road."""
@@ -200,13 +203,12 @@ class CoupledFleet:
         if not idx.size:
             return
         a = state.agents
-        f, h = traffic.front_offset[idx], a.heading[idx]
-        dx = traffic.position[idx, 0] - (a.x[idx] + f * np.cos(h))
-        dy = traffic.position[idx, 1] - (a.y[idx] + f * np.sin(h))
+        h = a.heading[idx]
+        fx, fy = fronts(a.x[idx], a.y[idx], h, traffic.front_offset[idx])
+        dx, dy = traffic.position[idx, 0] - fx, traffic.position[idx, 1] - fy
         ahead = dx * np.cos(h) + dy * np.sin(h)  # the vehicle ahead of the agent [m]
         sideways = -dx * np.sin(h) + dy * np.cos(h)
-        behind = distance[idx] - traffic.odometer_zero[idx] - traffic.distance[idx]  # as the lane maps say
-        error = behind + ahead  # what the maps miss: 0 when they agree with the positions
+        error = traffic.lead(idx, distance[idx]) + ahead  # what the maps miss: 0 when they agree
         plain = self.lanes.stretch_plain[state.stretch[idx]] & (traffic.maneuver[idx] < 0)
         near = (np.abs(sideways) < TRUE_UP_LATERAL) & (np.abs(ahead) < RESYNC_DISTANCE)
         moving = (a.v[idx] > TRUE_UP_SPEED) & (traffic.speed[idx] > TRUE_UP_SPEED)
@@ -256,10 +258,9 @@ class CoupledFleet:
         idx = np.flatnonzero(self.fleet.on_road(state))
         bx, by, bh, bl, bw, bv, background = traffic.background_fronts()
         names = np.concatenate([traffic.id_array[idx], background])
-        f = traffic.front_offset[idx]
         heading = a.heading[idx]
-        fx = np.concatenate([a.x[idx] + f * np.cos(heading), bx])
-        fy = np.concatenate([a.y[idx] + f * np.sin(heading), by])
+        agent_x, agent_y = fronts(a.x[idx], a.y[idx], heading, traffic.front_offset[idx])
+        fx, fy = np.concatenate([agent_x, bx]), np.concatenate([agent_y, by])
         h, length = np.concatenate([heading, bh]), np.concatenate([traffic.length[idx], bl])
         width, v = np.concatenate([traffic.width[idx], bw]), np.concatenate([a.v[idx], bv])
         now_s = traffic.time()
@@ -291,7 +292,7 @@ def _caps(traffic: SumoTraffic, speed, distance):
     cap = speed.copy()
     idx = np.flatnonzero(np.isfinite(distance) & np.isfinite(traffic.odometer_zero) & ~traffic.gone)
     if idx.size:
-        ahead = distance[idx] - traffic.odometer_zero[idx] - traffic.distance_before[idx]
+        ahead = traffic.lead(idx, distance[idx], traffic.distance_before)
         lead = np.clip(ahead, -RESYNC_DISTANCE, RESYNC_DISTANCE)
         cap[idx] = np.maximum(speed[idx] - lead / SYNC_TIME, 0.0)
     return cap

@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from fleet.fleet import Fleet, FleetState
+from fleet.traffic.bodies import fronts
 from fleet.traffic.lanes import RouteLanes
 from fleet.traffic.sumo import MANEUVER_STARTED, MAX_SPEED_LAT, MIN_SPEED_LAT, SumoTraffic
 
@@ -85,9 +86,7 @@ def steer_lane_changes(fleet: Fleet, traffic: SumoTraffic, state: FleetState) ->
     if not idx.size:
         return
     a = state.agents
-    f = traffic.front_offset[idx]
-    fx = a.x[idx] + f * np.cos(a.heading[idx])
-    fy = a.y[idx] + f * np.sin(a.heading[idx])
+    fx, fy = fronts(a.x[idx], a.y[idx], a.heading[idx], traffic.front_offset[idx])
     sx, sy, h = traffic.front_poses(idx)
     left = np.nan_to_num(-np.sin(h) * (fx - sx) + np.cos(h) * (fy - sy))
     done = state.stretch[idx] > traffic.maneuver[idx]

@@ -208,7 +208,7 @@ class SumoTraffic:
         agent's cap does the same the other way, so a gap closes from both sides). Returns
         the agents whose vehicles are more than :data:`RESYNC_DISTANCE` off, for
         :meth:`resync`."""
-        behind = route_distance - self.odometer_zero[idx] - self.distance[idx]
+        behind = self.lead(idx, route_distance)
         far = np.abs(behind) > RESYNC_DISTANCE
         ask = np.maximum(wish + np.where(far, 0.0, behind) / SYNC_TIME, 0.0)
         set_speed = self.sumo.vehicle.setSpeed
@@ -219,6 +219,13 @@ class SumoTraffic:
                 self.lost[i] = self.gone[i] = True
         self.journal.call(f"vehicle.setSpeed x {len(ask)}")
         return np.asarray(idx)[far]
+
+    def lead(self, idx, route_distance, odometer=None) -> np.ndarray:
+        """How far [m] agents ``idx``'s fronts, at ``route_distance`` along their routes, are
+        ahead of their vehicles by the lane maps: less the odometer's zero and SUMO's
+        odometer (``odometer``, by default after the last step; negative: behind)."""
+        odometer = self.distance if odometer is None else odometer
+        return route_distance - self.odometer_zero[idx] - odometer[idx]
 
     def resync(self, idx, lanes, pos) -> None:
         """Put agents ``idx``'s vehicles, far from their agents, back at them (a stall): at
