@@ -38,11 +38,13 @@ RUNS = "runs"
 #: A run's rows are ``runs/<id>.parquet``; in traffic its overlap episodes, ``runs/<id>.overlaps.parquet``.
 OVERLAPS_SUFFIX = ".overlaps.parquet"
 #: Bumped whenever a change to the code changes the rows a run gives.
-RESULTS_VERSION = 8
+#: 9: a route's lane changes on the first edge with room for them (networks.sumo.plan_lanes).
+RESULTS_VERSION = 9
 #: Bumped whenever a change to the coupling to SUMO changes the rows of a run in traffic
 #: (only such runs' identities hold it, so independent runs keep their ids and draws).
 #: 1: the odometers trued up to the bodies' positions (fleet.traffic.coupled).
-COUPLING_VERSION = 1
+#: 2: two agents waiting for each other's lane, one drives on (fleet.traffic.lane_changes.swap_ahead).
+COUPLING_VERSION = 2
 
 
 @dataclass

@@ -219,7 +219,8 @@ class RoadNetwork:
         return conns
 
     def plan_lanes(self, edges: list[str], lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH):
-        """Lane per edge and connection per junction with the fewest lane changes.
+        """Lane per edge and connection per junction with the fewest lane changes, each made
+        on the first edge with room for it.
 
         Returns ``(arrive, leave, conns)``: the lane index the vehicle arrives on and
         leaves from on each edge, and the connection used after each edge but the last.
@@ -254,11 +255,16 @@ class RoadNetwork:
                 for leave, c in links.items():
                     change = abs(leave - arrive)
                     # On the first edge the start lane is free; elsewhere a change needs room.
-                    if i > 0 and change * lane_change_length > room[i]:
+                    cramped = change * lane_change_length > room[i]
+                    if i > 0 and cramped:
                         continue
-                    options.append((change + best[i + 1][c.getToLane().getIndex()][0], leave, c))
+                    options.append((change + best[i + 1][c.getToLane().getIndex()][0], cramped, leave, c))
                 if options:
-                    cost, leave, c = min(options, key=lambda o: (o[0], o[1] != arrive))
+                    # Of equally few changes, the earliest with room, as SUMO's drivers change
+                    # as soon as their lane plan says. Put off to the last edge, the agents
+                    # stopped to change at the back of its turning queue and blocked the lane
+                    # behind them (Ingolstadt's soak: 692 of SUMO alone's 720 arrivals, 716 early).
+                    cost, _, leave, c = min(options, key=lambda o: (o[0], o[1], o[2] == arrive))
                     best[i][arrive] = (cost, (leave, c))
         start = [lane for lane in allowed[0] if lane in best[0]]
         if not start:
@@ -266,7 +272,12 @@ class RoadNetwork:
                 f"{self.path}: route {edges[0]!r} .. {edges[-1]!r} needs a lane change but no edge on the "
                 f"way is {lane_change_length:.0f} m long per lane to change"
             )
-        lane = min(start, key=lambda la: best[0][la][0])
+
+        def cramped_start(la):  # a change on the first edge without the room for it
+            leave = best[0][la][1][0] if best[0][la][1] else la
+            return abs(leave - la) * lane_change_length > room[0]
+
+        lane = min(start, key=lambda la: (best[0][la][0], cramped_start(la)))
         # The start lane is chosen freely, so no change is needed on the first edge.
         arrive, leave, used = [], [], []
         for i in range(n):

@@ -379,3 +379,32 @@ def test_junctions_drawn_in_short_chords_leave_room_for_ramps():
     stations = np.linspace(internal[0].start, internal[-1].end, 200)
     lane_speed = min(net.net.getLane(s.lane).getSpeed() for s in internal)
     assert SpeedProfile(fitted.path, limits).speed(stations).min() >= 0.5 * lane_speed
+
+
+def test_a_lane_change_is_planned_on_the_edge_where_sumos_own_driver_makes_it(tmp_path):
+    """Of lane plans with equally few changes, the path changes on the first edge with room
+    for it, as SUMO's drivers change when their lane plan says. This Ingolstadt route
+    needs lane 2 of ``201201950#4``; put off to that last edge, the agents stopped at the
+    back of its turning queue to change and blocked the lane behind them (arrivals 0.961
+    of SUMO alone's in the soak, 0.994 changing early). SUMO's own car, alone on the road
+    from lane 1, changes on ``201201950#0``."""
+    import subprocess
+    import sys
+
+    from networks.sumo import RoadNetwork
+
+    net_file = resco_home() / "ingolstadt21" / "ingolstadt21.net.xml"
+    edges = ["315392062#0", "201238718#0", "201238718#1", "201201950#0", "201201950#1", "201201950#2",
+             "201201950#3", "201201950#4", "272042145"]  # fmt: skip
+    arrive, leave, _ = RoadNetwork(net_file, allow_turnarounds=True).plan_lanes(edges)
+    planned = [edges[i] for i in range(len(edges)) if arrive[i] != leave[i]]
+    (tmp_path / "r.rou.xml").write_text(
+        f'<routes><vehicle id="v" depart="0" departLane="{arrive[0]}"><route edges="{" ".join(edges)}"/>'
+        "</vehicle></routes>"
+    )
+    changes = tmp_path / "lanechanges.xml"
+    args = ["-n", str(net_file), "-r", str(tmp_path / "r.rou.xml"), "--lanechange-output", str(changes)]
+    args += ["--step-length", "0.1", "--no-step-log", "true", "--no-warnings", "true"]
+    subprocess.run([str(Path(sys.executable).parent / "sumo"), *args], check=True, capture_output=True)
+    sumos = [c.get("from").rsplit("_", 1)[0] for c in ET.parse(changes).getroot().iter("change")]
+    assert planned == sumos == ["201201950#0"]

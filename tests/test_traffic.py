@@ -16,6 +16,7 @@ from pathfleet_cli import pathfleet
 from experiments.runner import row_files
 from experiments.traffic_validation import run_case
 from fleet.traffic.bodies import centres, overlap_depths, overlapping_pairs
+from fleet.traffic.lane_changes import SWAP_REACH, swap_ahead
 
 
 @functools.cache
@@ -25,17 +26,37 @@ def validated(case: str) -> dict:
         return run_case(case, Path(tmp))
 
 
-@pytest.mark.parametrize("case", ["grid", "grid_priority", "corridor"])
+@pytest.mark.parametrize("case", ["grid", "grid_priority", "grid_rbl", "corridor"])
 def test_the_coupled_fleet_drives_like_sumo_alone(case):
     """Issue 11's numbers, every vehicle an agent with exact localization, against SUMO alone
-    on the same route file and options: the signalled grid, the priority-road grid, and
-    SUMO's own ``corridor`` scenario (whose insertions SUMO teleports in both runs)."""
+    on the same route file and options: the signalled grid, the priority-road grid, the
+    right-before-left grid (1.32 times SUMO alone's time while lane changes were put off to
+    each route's last edge), and SUMO's own ``corridor`` scenario (whose insertions SUMO
+    teleports in both runs)."""
     row = validated(case)
     assert 0.9 <= row["time_ratio"] <= 1.2, row
     assert row["arrived_coupled"] >= row["arrived_sumo"], row
     if row["teleports_sumo"] == 0:
         assert row["teleports_coupled"] == 0 and row["arrived_sumo"] == row["vehicles"], row
     assert row["overlaps_per_1000_coupled"] <= row["overlaps_per_1000_sumo"] + 1.0, row
+
+
+def test_two_agents_waiting_for_each_others_lane_do_not_wait_for_ever():
+    """``grid``'s gridlock: agents 129 and 180 stood side by side at their changes' start
+    on ``B0B1``, each wanting the other's lane, for 300 s. Of such a pair, the one changing
+    from the lane with the lower number drives on; one waiting for a gap that is not the
+    other's, or still moving, waits."""
+    lane_now = np.array([3, 7, 3, 5, 7])  # lanes as indices into the lane tables
+    target = np.array([7, 3, 5, 9, 3])
+    to_start = np.array([0.2, 0.4, 0.1, 0.0, 0.3])
+    v = np.zeros(5)
+    # 3 -> 7 and 7 -> 3 wait on each other: the 3 -> 7s drive on; 3 -> 5 and 5 -> 9 wait on no one.
+    assert swap_ahead(lane_now, target, to_start, v).tolist() == [True, False, False, False, False]
+    pair = [0, 1]
+    assert swap_ahead(lane_now[pair], target[pair], to_start[pair], v[pair]).tolist() == [True, False]
+    # not standing at the start yet, or still moving: no one is stuck
+    assert not swap_ahead(lane_now[pair], target[pair], to_start[pair] + 2 * SWAP_REACH, v[pair]).any()
+    assert not swap_ahead(lane_now[pair], target[pair], to_start[pair], np.array([1.0, 0.0])).any()
 
 
 def test_an_agent_whose_vehicle_sumo_teleports_is_lost_and_sumo_drives_it_on():

@@ -26,6 +26,9 @@ from fleet.traffic.sumo import MANEUVER_STARTED, MAX_SPEED_LAT, MIN_SPEED_LAT, S
 LOOK_AHEAD = 3
 #: The agent asks SUMO for a change this long [s] before its braking distance runs out.
 REQUEST_LEAD_S = 0.5
+#: An agent this close [m] to its change's start and this slow [m/s] stands there waiting
+#: (:func:`swap_ahead`).
+SWAP_REACH, SWAP_SPEED = 1.0, 0.1
 
 
 def hold_for_lane_changes(
@@ -62,7 +65,29 @@ def hold_for_lane_changes(
                                      lane_now[ask].tolist()):  # fmt: skip
         traffic.request_lane(i, lane, stretch, now)
     stop = np.maximum(to_start - 0.5, 0.0)
-    cap[idx] = np.minimum(cap[idx], np.maximum(np.sqrt(2.0 * amax * stop) - amax * fleet.controller.dt, 0.0))
+    held = np.maximum(np.sqrt(2.0 * amax * stop) - amax * fleet.controller.dt, 0.0)
+    go = swap_ahead(lanes.stretch_lane[k[idx]], lanes.stretch_lane[change], to_start, v)
+    cap[idx[~go]] = np.minimum(cap[idx[~go]], held[~go])
+
+
+def swap_ahead(lane_now, target, to_start, v) -> np.ndarray:
+    """Which waiting agents drive on past their change's start (the rest wait there).
+
+    Two agents that stand at their changes' starts, each wanting the other's lane, wait
+    for ever: the changes start at the same place on an edge, so each stands in the gap
+    the other needs (``grid``: a gridlock from 205 s to 500 s). Of each such pair of
+    lanes, the agents changing one way (from the lane with the lower lane number in
+    pathfleet's tables) drive on: their own change waits for its gap further along the
+    S-curve, and the gap they leave lets the others change. ``lane_now``, ``target``:
+    each waiting agent's lane and the lane it changes to (indices into the tables),
+    ``to_start`` [m] how far it is from the change's start, ``v`` [m/s] its speed."""
+    stuck = (to_start < SWAP_REACH) & (v < SWAP_SPEED)
+    if stuck.sum() < 2:
+        return np.zeros(len(v), bool)
+    width = int(max(lane_now.max(), target.max())) + 1
+    wants = lane_now * width + target
+    mutual = stuck & np.isin(target * width + lane_now, wants[stuck])
+    return mutual & (lane_now < target)
 
 
 def change_begun(lane_now, lateral, target):
