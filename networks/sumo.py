@@ -255,16 +255,17 @@ class RoadNetwork:
                 for leave, c in links.items():
                     change = abs(leave - arrive)
                     # On the first edge the start lane is free; elsewhere a change needs room.
-                    cramped = change * lane_change_length > room[i]
-                    if i > 0 and cramped:
+                    if i > 0 and change * lane_change_length > room[i]:
                         continue
-                    options.append((change + best[i + 1][c.getToLane().getIndex()][0], cramped, leave, c))
+                    options.append((change + best[i + 1][c.getToLane().getIndex()][0], leave, c))
                 if options:
-                    # Of equally few changes, the earliest with room, as SUMO's drivers change
-                    # as soon as their lane plan says. Put off to the last edge, the agents
-                    # stopped to change at the back of its turning queue and blocked the lane
-                    # behind them (Ingolstadt's soak: 692 of SUMO alone's 720 arrivals, 716 early).
-                    cost, _, leave, c = min(options, key=lambda o: (o[0], o[1], o[2] == arrive))
+                    # Of equally few changes, the earliest, as SUMO's drivers change as soon as
+                    # their lane plan says. Put off to the last edge, the agents stopped to
+                    # change at the back of its turning queue and blocked the lane behind them
+                    # (Ingolstadt's soak: 692 of SUMO alone's 720 arrivals, 715 early). The start
+                    # lane, the cheapest, never changes on the first edge: starting on the lane
+                    # it would change to costs that change less.
+                    cost, leave, c = min(options, key=lambda o: (o[0], o[1] == arrive))
                     best[i][arrive] = (cost, (leave, c))
         start = [lane for lane in allowed[0] if lane in best[0]]
         if not start:
@@ -273,11 +274,7 @@ class RoadNetwork:
                 f"way is {lane_change_length:.0f} m long per lane to change"
             )
 
-        def cramped_start(la):  # a change on the first edge without the room for it
-            leave = best[0][la][1][0] if best[0][la][1] else la
-            return abs(leave - la) * lane_change_length > room[0]
-
-        lane = min(start, key=lambda la: (best[0][la][0], cramped_start(la)))
+        lane = min(start, key=lambda la: best[0][la][0])
         # The start lane is chosen freely, so no change is needed on the first edge.
         arrive, leave, used = [], [], []
         for i in range(n):
