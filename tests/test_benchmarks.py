@@ -82,3 +82,15 @@ def test_traffic_benchmark_on_a_users_scenario_times_both_systems_and_every_stag
     assert coupled["fit_s"] > coupled["build_s"] > 0  # the second build read its fits from disk
     stages = [v for k, v in coupled.items() if k.startswith("stage:")]
     assert len(stages) == 8 and 0.9 * coupled["wall_s"] <= sum(stages) <= coupled["wall_s"]
+
+
+def test_sumo_reads_benchmark_times_each_way_of_reading_on_the_same_traffic():
+    rows = json_rows("sumo_reads.py", "--vehicles", "150", "--routes=20", "--max-time", "30", "--repeats=1")
+    by_mode = {r["mode"]: r for r in rows}
+    assert list(by_mode) == ["plain", "subscribed", "getters", "getters+setSpeed"]
+    # reading SUMO's values, by subscription or by getter, does not change its traffic
+    steps = {by_mode[m]["vehicle_steps"] for m in ("plain", "subscribed", "getters")}
+    assert len(steps) == 1 and steps.pop() > 150 * 10
+    assert by_mode["plain"]["cost_x_plain"] == 1.0
+    for row in rows:
+        assert abs(row["step_s"] + row["calls_s"] - row["wall_s"]) < 1e-9 and row["step_s"] > 0

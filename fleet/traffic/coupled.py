@@ -16,7 +16,8 @@ path with SUMO's speed as its cap, the two kept level by a distance feedback. On
    (``moveTo``, where the guard allows).
 2. **SUMO's step** (:meth:`SumoTraffic.advance`): SUMO inserts vehicles and moves all of
    them by its car following, right of way and signals: an agent's vehicle at the lower
-   of its wish and what SUMO allows. Everything comes back in bulk through subscriptions.
+   of its wish and what SUMO allows. Each vehicle's speed, odometer and front bumper are
+   read back by getters (cheaper than subscriptions: :meth:`SumoTraffic._read_agents`).
 3. **Insertions and arrivals**: agents whose vehicles SUMO inserted start where SUMO put
    them; those SUMO arrived end.
 4. **Caps**: the speed SUMO gave each vehicle, less the distance feedback, and a stop
@@ -123,7 +124,7 @@ class CoupledFleet:
         self.resync(state, far)
         lap("commands to SUMO")
         events = traffic.advance()
-        lap("SUMO's step and subscriptions")
+        lap("SUMO's step and reads")
         state = _sumo_arrivals(state, events)
         if not fleet.on_road(state).any() and traffic.finished():
             return state, True

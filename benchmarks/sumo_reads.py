@@ -1,0 +1,162 @@
+"""What the coupling's libsumo calls cost SUMO, with no pathfleet code in the loop.
+
+    python benchmarks/sumo_reads.py [--vehicles 1000 ...] [--routes 200] [--scenario FILE.sumocfg] [--json]
+
+The same route file and options as ``benchmarks/traffic.py`` (``town`` with N vehicles on
+random routes for 90 s, or a scenario as shipped for ``--max-time``), run by libsumo alone
+in four ways, alternately, the best of ``--repeats`` each:
+
+* ``plain``: ``simulationStep`` only (SUMO alone, the benchmark's peer);
+* ``subscribed``: every vehicle subscribed at insertion to the three variables the coupling
+  reads (speed, odometer, position), its results read every step, as the coupling did up to
+  issue 23's last round;
+* ``getters``: the same three values read by one getter call each, as the coupling does now;
+* ``getters+setSpeed``: that, and a ``setSpeed`` and lane-change mode per vehicle as the
+  coupling gives each agent's vehicle (here its own speed plus 0.3 m/s, so SUMO still
+  decides): the floor under any co-simulation that commands every vehicle through libsumo.
+
+``step_s`` is the wall time inside ``simulationStep``, ``calls_s`` the rest; the cost is per
+vehicle-step against ``plain`` in the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from experiments import point_fleet
+from experiments.tables import emit, single_core
+from fleet.traffic.sumo import AGENT_LANE_CHANGE_MODE, start_with
+from networks.data.make_networks import town
+
+single_core()
+
+MODES = ("plain", "subscribed", "getters", "getters+setSpeed")
+DT = 0.1
+
+
+def sumo_run(vehicles: int, scenario: Path | None, max_time_s: float, routes: int = 200):
+    """The SUMO files and options the co-simulation would start (``SumoRun``) and its steps."""
+    if scenario is not None:
+        exp = point_fleet.traffic_experiment(scenario=str(scenario.resolve()), dt=DT, max_time_s=max_time_s)
+        point = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0}
+    else:
+        exp = point_fleet.traffic_experiment(
+            network=town(), agents=vehicles, depart_every_s=60.0 / vehicles, route_count=routes, dt=DT,
+            max_time_s=max_time_s,
+        )  # fmt: skip
+        point = {"Mp": 0.05, "ts": 3.0, "agents": vehicles}
+    built = point_fleet.build(exp, point, seed=1)
+    coupled = point_fleet.traffic_for(exp, point, built, 1, None, Path(tempfile.mkdtemp()))
+    return coupled.traffic.run, int(round(max_time_s / DT))
+
+
+def time_mode(run, steps: int, mode: str) -> dict:
+    """One run of libsumo in ``mode``: vehicle-steps and wall times."""
+    s = start_with(run, [])
+    s.simulation.subscribe([s.VAR_DEPARTED_VEHICLES_IDS, s.VAR_ARRIVED_VEHICLES_IDS])
+    variables = [s.VAR_SPEED, s.VAR_DISTANCE, s.VAR_POSITION]
+    live: dict[str, None] = {}
+    vehicle_steps, step_s = 0, 0.0
+    start = time.perf_counter()
+    try:
+        for _ in range(steps):
+            before = time.perf_counter()
+            s.simulationStep()
+            step_s += time.perf_counter() - before
+            vehicle_steps += s.vehicle.getIDCount()
+            if mode == "plain":
+                continue
+            events = s.simulation.getSubscriptionResults()
+            for vid in events.get(s.VAR_DEPARTED_VEHICLES_IDS, ()):
+                live[vid] = None
+                if mode == "subscribed":
+                    s.vehicle.subscribe(vid, variables)
+                if mode == "getters+setSpeed":
+                    s.vehicle.setLaneChangeMode(vid, AGENT_LANE_CHANGE_MODE)
+            for vid in events.get(s.VAR_ARRIVED_VEHICLES_IDS, ()):
+                live.pop(vid, None)
+            if mode == "subscribed":
+                s.vehicle.getAllSubscriptionResults()
+                continue
+            speed, distance, position = s.vehicle.getSpeed, s.vehicle.getDistance, s.vehicle.getPosition
+            values = [(speed(v), distance(v), position(v)) for v in live]
+            if mode == "getters+setSpeed":
+                set_speed = s.vehicle.setSpeed
+                for vid, (v, _, _) in zip(live, values):
+                    set_speed(vid, v + 0.3)
+    finally:
+        wall_s = time.perf_counter() - start
+        s.close()
+    return {"mode": mode, "vehicle_steps": vehicle_steps, "wall_s": wall_s, "step_s": step_s,
+            "calls_s": wall_s - step_s}  # fmt: skip
+
+
+def rows_for(run, steps: int, repeats: int, label: str) -> list[dict]:
+    """Each mode's best of ``repeats`` (alternating), with its cost against ``plain``."""
+    best: dict[str, dict] = {}
+    for _ in range(repeats):
+        for mode in MODES:
+            row = time_mode(run, steps, mode)
+            if mode not in best or row["wall_s"] < best[mode]["wall_s"]:
+                best[mode] = row
+    plain = best["plain"]
+    rows = []
+    for mode in MODES:
+        row = {"run": label, **best[mode]}
+        row["us_per_vehicle_step"] = per_vehicle_step_us(row)
+        row["cost_x_plain"] = row["us_per_vehicle_step"] / per_vehicle_step_us(plain)
+        rows.append(row)
+    return rows
+
+
+def per_vehicle_step_us(row: dict) -> float:
+    return 1e6 * row["wall_s"] / max(row["vehicle_steps"], 1)
+
+
+COLUMNS = [
+    ("run", "run", ""),
+    ("mode", "mode", ""),
+    ("vehicle_steps", "vehicle-steps", ","),
+    ("wall_s", "wall [s]", ".2f"),
+    ("step_s", "in simulationStep [s]", ".2f"),
+    ("calls_s", "calls [s]", ".2f"),
+    ("us_per_vehicle_step", "us/vehicle-step", ".2f"),
+    ("cost_x_plain", "cost x plain", ".2f"),
+]
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--vehicles", type=int, nargs="+", default=[1000], help="town's vehicles")
+    parser.add_argument("--routes", type=int, default=200, help="random routes town's vehicles share")
+    parser.add_argument("--scenario", type=Path, metavar="FILE.sumocfg", help="a scenario instead of town")
+    parser.add_argument(
+        "--max-time",
+        type=float,
+        help="the window [s] (default: 90 on town, 900 for a scenario)",
+    )
+    parser.add_argument("--repeats", type=int, default=2, help="runs of each mode; the best counts")
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    if args.scenario is not None and not args.scenario.is_file():
+        parser.error(f"--scenario {args.scenario}: no such file; give a SUMO .sumocfg")
+    rows = []
+    if args.scenario is not None:
+        run, steps = sumo_run(0, args.scenario, args.max_time or 900.0)
+        rows += rows_for(run, steps, args.repeats, args.scenario.stem)
+    else:
+        for n in args.vehicles:
+            run, steps = sumo_run(n, None, args.max_time or 90.0, args.routes)
+            rows += rows_for(run, steps, args.repeats, f"town {n:,}")
+    emit(rows, COLUMNS, args.json)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
