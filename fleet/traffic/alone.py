@@ -7,7 +7,7 @@ import numpy as np
 
 from fleet.traffic.bodies import centres, overlapping_pairs, pair_names
 from fleet.traffic.contacts import SumoCollisions
-from fleet.traffic.sumo import SumoRun, start_with
+from fleet.traffic.sumo import INVALID_COORDINATE, SumoRun, start_with
 
 
 def run_alone(run: SumoRun, fcd_file, max_steps: int, measure: bool = False, extra=()) -> dict:
@@ -45,27 +45,31 @@ class _AloneBodies:
 
     def __init__(self, sumo, dt: float):
         self.sumo, self.dt = sumo, dt
-        self.keys = (sumo.VAR_POSITION, sumo.VAR_ANGLE, sumo.VAR_SPEED)
         self.departed, self.durations, self.body = {}, {}, {}
+        self.on_road: dict[str, None] = {}  # in SUMO now, in insertion order
         self.overlapping: set = set()
         self.episodes, self.metres = 0, 0.0
 
     def step(self) -> None:
-        s, (position, angle, speed) = self.sumo, self.keys
+        s = self.sumo
         now = s.simulation.getTime()
         for vid in s.simulation.getDepartedIDList():
             self.departed[vid] = now
             self.body[vid] = (s.vehicle.getLength(vid), s.vehicle.getWidth(vid))
-            s.vehicle.subscribe(vid, list(self.keys))
+            self.on_road[vid] = None
         for vid in s.simulation.getArrivedIDList():
+            self.on_road.pop(vid, None)
             if vid in self.departed:
                 self.durations[vid] = round(now - self.departed[vid], 6)
-        rows = [(vid, r) for vid, r in s.vehicle.getAllSubscriptionResults().items() if position in r]
-        ids = [vid for vid, _ in rows]
-        fx = np.array([r[position][0] for _, r in rows])
-        fy = np.array([r[position][1] for _, r in rows])
-        heading = np.radians(90.0 - np.array([r[angle] for _, r in rows]))
-        self.metres += float(sum(r[speed] for _, r in rows)) * self.dt
+        # Read by getters, as the coupling does (SumoTraffic._read_agents): cheaper than subscriptions.
+        position, angle, speed = s.vehicle.getPosition, s.vehicle.getAngle, s.vehicle.getSpeed
+        ids = list(self.on_road)
+        values = np.array([(*position(vid), angle(vid), speed(vid)) for vid in ids], float).reshape(-1, 4)
+        on_road = values[:, 0] > INVALID_COORDINATE  # a teleporting vehicle is off the road
+        ids = [vid for vid, keep in zip(ids, on_road.tolist()) if keep]
+        fx, fy, sumo_angle, v = values[on_road].T
+        heading = np.radians(90.0 - sumo_angle)
+        self.metres += float(v.sum()) * self.dt
         dims = np.array([self.body[vid] for vid in ids]).reshape(-1, 2)
         cx, cy = centres(fx, fy, heading, dims[:, 0])
         now_pairs = set(pair_names(ids, *overlapping_pairs(cx, cy, heading, dims[:, 0], dims[:, 1])))
