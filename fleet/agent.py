@@ -503,9 +503,13 @@ class AgentBatch:
             localizer=loc_state,
         )
 
-    def tracking(self, seg, x, y, heading) -> Tracking:
-        """Project poses onto the agents' paths, searching from ``seg``."""
-        s, e, seg = self.packed.track(seg, x, y)
+    def tracking(self, seg, x, y, heading, active=None, previous: Tracking | None = None) -> Tracking:
+        """Project poses onto the agents' paths, searching from ``seg``; with ``active``,
+        the others keep their ``previous`` tracking (they have not moved) and do no work."""
+        if active is None:
+            s, e, seg = self.packed.track(seg, x, y)
+        else:
+            s, e, seg = self.packed.track(seg, x, y, active, previous.s, previous.e)
         return Tracking(seg, s, e, wrap_angle(heading - self.packed.heading(seg, s)))
 
     # -- the control law's stages (Appendix B steps 4-15) ------------------------------------
@@ -684,7 +688,7 @@ class AgentBatch:
             return Localized(truth, moved.x, moved.y, np.zeros(self.n), None, None)
         t = state.t + self.controller.dt
         sensor_state, readings = self.sensors.read(
-            state.sensors, t, moved.x, moved.y, moved.heading, moved.ds, moved.curvature
+            state.sensors, t, moved.x, moved.y, moved.heading, moved.ds, moved.curvature, active
         )
         # The curvature sent through the (rate-limited) servo is known to the
         # controller; the plant's unknown bias is not in it.
@@ -692,7 +696,7 @@ class AgentBatch:
         model_curvature = servo_curvature if self.localizer.uses_servo_curvature else cmd.curvature
         loc_state = self.localizer.step(state.localizer, readings, model_curvature, moved.ds, active)
         est = loc_state.estimate
-        nav = self.tracking(state.nav.seg, est.x, est.y, est.heading)
+        nav = self.tracking(state.nav.seg, est.x, est.y, est.heading, active, state.nav)
         error = np.hypot(est.x - moved.x, est.y - moved.y)
         return Localized(nav, est.x, est.y, error, sensor_state, loc_state)
 
@@ -730,7 +734,7 @@ class AgentBatch:
         active = ~state.arrived if active is None else active & ~state.arrived
         cmd = self.control(state.nav, state.v, state.curvature, speed_cap, cap_brake, planned)
         moved = self._move(state, cmd, active)
-        truth = self.tracking(state.truth.seg, moved.x, moved.y, moved.heading)
+        truth = self.tracking(state.truth.seg, moved.x, moved.y, moved.heading, active, state.truth)
         sensed = self._localize(state, moved, cmd, truth, active)
         metrics, lateral_accel = self._measure(state, active, moved, truth, sensed)
         reached, arrival_time = self._arrive(state, active, moved, cmd, sensed)

@@ -272,10 +272,10 @@ class Fleet:
         fleet with few of them on the road, only the pool's agents (:meth:`_pool_for`)
         step, as a batch of their own on their rows of the state, put back into
         ``agents``' arrays (``agents`` is spent): the others do no work (issue 23 item 1).
-        Otherwise the whole batch steps; the idle agents' sensors and filters then run on
-        where they stand, which is harmless: an agent starts afresh when it departs
-        (:meth:`place`), and an arrived one counts no more. ``planned`` rows that are NaN
-        are planned here."""
+        Otherwise the whole batch steps, and inside it the idle agents' plant, projections,
+        sensors and filter skip them; the control law and the gyro still run over every
+        row, which is harmless: an agent starts afresh when it departs (:meth:`place`), and
+        an arrived one counts no more. ``planned`` rows that are NaN are planned here."""
         pool = None if active.all() else self._pool_for(active, due)
         if pool is None:
             return self.batch.step(agents, active, speed_cap, cap_brake, self._planned(agents, planned))[0]

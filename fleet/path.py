@@ -285,10 +285,13 @@ def _locate(seg, s, s0, length, path_of, first, last):
 
 
 @kernel
-def _track(seg, x, y, frames, path_of, first, last, s_out, e_out):
+def _track(seg, x, y, frames, path_of, first, last, active, s_out, e_out):
     """Appendix B step 4, exact: from the last segment, step forward (then back) while the
-    foot point is clamped at the segment's end (start) and the next segment is no further."""
+    foot point is clamped at the segment's end (start) and the next segment is no further.
+    An agent not ``active`` keeps its segment and the ``s_out``, ``e_out`` it came with."""
     for i in range(seg.size):
+        if not active[i]:
+            continue
         g = seg[i]
         px, py = x[i], y[i]
         s, e, d, side = _project_one(g, px, py, frames)
@@ -620,17 +623,25 @@ class PackedPaths:
         _project_spans(first, last, x, y, self.frames, s, e, seg)
         return s, e, seg
 
-    def track(self, seg, x, y):
+    def track(self, seg, x, y, active=None, s=None, e=None):
         """Incremental projection from each agent's last segment (Appendix B step 4, exact).
 
         Projects onto the last segment; where the foot point is clamped at its end
         (start), the search moves to the next (previous) segment while that is
         closer, as the thesis steps forward while the next point is closer. One
         compiled pass over the batch (:func:`_track`); most agents stop after one
-        projection. Returns ``(s, e, seg)``.
+        projection. With ``active``, the others do no work and keep their ``seg``,
+        ``s`` and ``e`` (agents off the road: issue 23 item 1). Returns ``(s, e, seg)``.
         """
         seg = np.array(seg, dtype=np.int64, copy=True)
         x, y = np.ascontiguousarray(x, float), np.ascontiguousarray(y, float)
-        s, e = np.empty(seg.shape), np.empty(seg.shape)
-        _track(seg, x, y, self.frames, self.path_of, self.first, self.last, s, e)
-        return s, e, seg
+        if active is None:
+            s_out, e_out = np.empty(seg.shape), np.empty(seg.shape)
+            active = np.ones(seg.shape, np.bool_)
+        else:
+            s_out, e_out = np.array(s, float, copy=True), np.array(e, float, copy=True)
+            active = argument(active, seg.shape, np.bool_)
+        flat = (a.reshape(-1) for a in (seg, x, y))
+        _track(*flat, self.frames, self.path_of, self.first, self.last, active.reshape(-1), s_out.reshape(-1),
+               e_out.reshape(-1))  # fmt: skip
+        return s_out, e_out, seg

@@ -33,7 +33,7 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 
 from fleet import noise, rows
-from fleet.jit import argument, kernel
+from fleet.jit import argument, inline, kernel
 from fleet.noise import normal_pair_one, uniform_one
 from fleet.vehicle import wheel_speeds_from_curvature
 
@@ -189,21 +189,39 @@ def on_vehicle(
 _CHANNELS_ON = ("wheel_travel_sigma", "gps_dropout", "gps_outlier", "gps_invalid")
 
 
+@inline
+def _idle_one(i, travel0, counts0, next_fix0, history0, travel, counts, history, next_fix, odometry,
+              gps_valid, gps_x, gps_y, encoder_x, encoder_y, sensed_heading):  # fmt: skip
+    """Agent ``i`` off the road (waiting to depart, or arrived): its sensors keep their state
+    and read nothing (issue 23 item 1), as they would outside the fleet's pool."""
+    for w in range(2):
+        travel[i, w], counts[i, w], odometry[w, i] = travel0[i, w], counts0[i, w], 0.0
+    for j in range(history0.shape[1]):
+        history[i, j, 0], history[i, j, 1] = history0[i, j, 0], history0[i, j, 1]
+    next_fix[i] = next_fix0[i]
+    gps_valid[i] = False
+    gps_x[i] = gps_y[i] = encoder_x[i] = encoder_y[i] = sensed_heading[i] = math.nan
+
+
 @kernel
 def _read_batch(
     k, t, x, y, heading, ds, curvature, travel0, counts0, next_fix0, history0, slip, base,
     track, count_length, travel_sigma, gps_rate, gps_sigma, dropout, outlier, outlier_m, invalid,
-    encoder_sigma, encoder_fix, heading_sigma, heading_fix, channels,
+    encoder_sigma, encoder_fix, heading_sigma, heading_fix, channels, active,
     travel, counts, history, next_fix, odometry, gps_valid, gps_x, gps_y, encoder_x, encoder_y,
     sensed_heading,
 ):  # fmt: skip
     """:meth:`Sensors.read_plain` per agent (without the gyro): the same draws, by stream
     ``base``, step ``k`` and channel. ``channels``: wheel reading noise, GPS dropouts,
     outliers and invalid fixes, the encoder position and the heading sensor, each on for
-    some agent of the batch."""
+    some agent of the batch. An agent not ``active`` reads nothing and keeps its state."""
     wheel_noise, drops, jumps, corrupt, any_encoder, any_heading = channels
     latency = history0.shape[1] - 1
     for i in range(x.size):
+        if not active[i]:
+            _idle_one(i, travel0, counts0, next_fix0, history0, travel, counts, history, next_fix, odometry,
+                      gps_valid, gps_x, gps_y, encoder_x, encoder_y, sensed_heading)  # fmt: skip
+            continue
         b = base[i]
         # Wheels: eqs. (15)-(16) per step, slip, then whole counts of the cumulative travel.
         half = 0.5 * track[i] * curvature[i]
@@ -339,22 +357,24 @@ class Sensors:
             yaw_history=np.zeros((n, self.gyro_latency_steps + 1)),
         )
 
-    def read(self, state: SensorState, t: float, x, y, heading, ds, curvature):
+    def read(self, state: SensorState, t: float, x, y, heading, ds, curvature, active=None):
         """Readings after a step that drove ``ds`` at ``curvature`` to ``(x, y, heading)`` at
         ``t``: one compiled pass over the batch (:func:`_read_batch`; :meth:`read_plain`
-        is its plain reference, which the tests hold it equal to)."""
+        is its plain reference, which the tests hold it equal to). Agents not ``active``
+        (default: all are) read nothing and keep their state."""
         m, k, n = self.model, state.step + 1, self.ids.size
         travel, counts = np.empty((n, 2)), np.empty((n, 2))
         history = np.empty((n, self.latency_steps + 1, 2))
         next_fix, odometry = np.empty(n), np.empty((2, n))  # a wheel's row contiguous, for the filter
         gps_valid = np.empty(n, np.bool_)
         gps_x, gps_y, encoder_x, encoder_y, sensed_heading = (np.empty(n) for _ in range(5))
+        reading = argument(True if active is None else active, n, np.bool_)
         _read_batch(
             k, float(t), *(argument(a, n) for a in (x, y, heading, ds, curvature)),
             state.travel, state.counts, state.next_fix, state.history, state.slip, self.streams.base,
             m.track, m.count_length, m.wheel_travel_sigma, m.gps_rate_hz, m.gps_sigma, m.gps_dropout,
             m.gps_outlier, m.gps_outlier_m, m.gps_invalid, m.encoder_sigma, self._encoder_fix,
-            m.heading_sigma, self._heading, self._channels,
+            m.heading_sigma, self._heading, self._channels, reading,
             travel, counts, history, next_fix, odometry, gps_valid, gps_x, gps_y, encoder_x, encoder_y,
             sensed_heading,
         )  # fmt: skip
@@ -365,7 +385,7 @@ class Sensors:
         return state, Readings(gps_valid, gps_x, gps_y, odometry[0], odometry[1], encoder_x, encoder_y,
                                sensed_heading, yaw_rate)  # fmt: skip
 
-    def read_plain(self, state: SensorState, t: float, x, y, heading, ds, curvature):
+    def read_plain(self, state: SensorState, t: float, x, y, heading, ds, curvature, active=None):
         """:meth:`read` in numpy, one stage per call: the reference it is tested against."""
         m, k, rng = self.model, state.step + 1, self.streams
         n = self.ids.size
@@ -417,6 +437,15 @@ class Sensors:
         if self._heading.any():
             nh, _ = rng.normal_pair(k, _HEADING)
             h = np.where(self._heading, heading + np.where(self._heading, m.heading_sigma, 0.0) * nh, np.nan)
+        if active is not None:  # the idle agents read nothing and keep their state
+            idle = ~np.asarray(active, bool)
+            travel, counts = (np.where(idle[:, None], old, new) for old, new in ((state.travel, travel),
+                                                                                  (state.counts, counts)))
+            odometry = np.where(idle[:, None], 0.0, odometry)
+            next_fix = np.where(idle, state.next_fix, next_fix)
+            history = np.where(idle[:, None, None], state.history, history)
+            gps_valid = gps_valid & ~idle
+            gx, gy, ex, ey, h = (np.where(idle, np.nan, a) for a in (gx, gy, ex, ey, h))
         state = replace(state, step=k, travel=travel, counts=counts, next_fix=next_fix, history=history)
         yaw_rate = None
         if self.has_gyro:

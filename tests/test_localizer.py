@@ -414,10 +414,12 @@ def test_sensor_settings_are_validated():
         )
 
 
-def test_the_compiled_sensor_read_is_the_plain_one():
+@pytest.mark.parametrize("idle_share", [0.0, 0.7])
+def test_the_compiled_sensor_read_is_the_plain_one(idle_share):
     """What the agents run (:meth:`Sensors.read`, one compiled pass) reads what
     :meth:`Sensors.read_plain` does, every channel on for some agents: the same fixes,
-    dropouts, outliers, corrupt fixes, counts, encoder positions and headings."""
+    dropouts, outliers, corrupt fixes, counts, encoder positions and headings. Agents off
+    the road (a share of them idle each step) read nothing and keep their state."""
     n, dt = 3000, 0.1
     rng = np.random.default_rng(11)
     some = rng.uniform(size=n) < 0.5
@@ -434,8 +436,16 @@ def test_the_compiled_sensor_read_is_the_plain_one():
         ds, kappa = rng.uniform(0.0, 2.0, n), rng.uniform(-0.3, 0.3, n)
         x, y, heading = x + ds * np.cos(heading), y + ds * np.sin(heading), heading + kappa * ds
         t = (step + 1) * dt
-        compiled, got = sensors.read(compiled, t, x, y, heading, ds, kappa)
-        plain, want = sensors.read_plain(plain, t, x, y, heading, ds, kappa)
+        active = rng.uniform(size=n) >= idle_share if idle_share else None
+        before = compiled
+        compiled, got = sensors.read(compiled, t, x, y, heading, ds, kappa, active)
+        plain, want = sensors.read_plain(plain, t, x, y, heading, ds, kappa, active)
+        if active is not None:
+            idle = ~active
+            assert not got.gps_valid[idle].any() and np.isnan(got.gps_x[idle]).all()
+            assert (got.d_left[idle] == 0).all() and (got.d_right[idle] == 0).all()
+            for name in ("travel", "counts", "next_fix", "history"):
+                assert np.array_equal(getattr(compiled, name)[idle], getattr(before, name)[idle]), name
         for name in ("gps_valid", "gps_x", "gps_y", "d_left", "d_right", "encoder_x", "encoder_y", "heading"):
             np.testing.assert_allclose(getattr(got, name), getattr(want, name), rtol=1e-12, atol=1e-12,
                                        err_msg=f"{name} at step {step}")  # fmt: skip

@@ -111,6 +111,19 @@ def test_packed_paths_keep_each_agent_on_its_own_path():
     assert seg[1] == 3 + 17 and abs(s[1] - 17.3) < 1e-12
 
 
+def test_agents_off_the_road_keep_their_projection_and_the_others_track_as_before():
+    p0 = chain(0, 0, 0, [(10, 0), (np.pi, 0.5), (10, 0)])
+    p1 = chain(100, 0, np.pi / 2, [(1.0, 0)] * 30)
+    packed = PackedPaths([p0, p1])
+    x, y, start = np.array([12.0, 100.0]), np.array([5.0, 17.3]), np.array([0, 3])
+    s_all, e_all, seg_all = packed.track(start, x, y)
+    kept_s, kept_e = np.array([1.5, 2.5]), np.array([0.25, -0.5])
+    s, e, seg = packed.track(start, x, y, np.array([False, True]), kept_s, kept_e)
+    assert (seg[0], s[0], e[0]) == (0, 1.5, 0.25)  # the idle agent: as it came
+    assert (seg[1], s[1], e[1]) == (seg_all[1], s_all[1], e_all[1])  # the active one: tracked
+    assert kept_s[0] == 1.5 and kept_e[1] == -0.5  # its inputs untouched
+
+
 def test_wrap_angle_range():
     raw = np.array([-3 * np.pi, -np.pi, 0, 0.5, np.pi, 3 * np.pi + 0.1, 1e4])
     a = wrap_angle(raw)
