@@ -635,7 +635,7 @@ class PackedPaths:
         """
         seg = np.array(seg, dtype=np.int64, copy=True)
         x, y = np.ascontiguousarray(x, float), np.ascontiguousarray(y, float)
-        if active is None:
+        if active is None or np.all(active):  # every agent moves: no rows to keep
             s_out, e_out = np.empty(seg.shape), np.empty(seg.shape)
             active = np.ones(seg.shape, np.bool_)
         else:
