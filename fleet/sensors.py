@@ -368,13 +368,13 @@ class Sensors:
         next_fix, odometry = np.empty(n), np.empty((2, n))  # a wheel's row contiguous, for the filter
         gps_valid = np.empty(n, np.bool_)
         gps_x, gps_y, encoder_x, encoder_y, sensed_heading = (np.empty(n) for _ in range(5))
-        reading = argument(True if active is None else active, n, np.bool_)
+        awake = argument(True if active is None else active, n, np.bool_)
         _read_batch(
             k, float(t), *(argument(a, n) for a in (x, y, heading, ds, curvature)),
             state.travel, state.counts, state.next_fix, state.history, state.slip, self.streams.base,
             m.track, m.count_length, m.wheel_travel_sigma, m.gps_rate_hz, m.gps_sigma, m.gps_dropout,
             m.gps_outlier, m.gps_outlier_m, m.gps_invalid, m.encoder_sigma, self._encoder_fix,
-            m.heading_sigma, self._heading, self._channels, reading,
+            m.heading_sigma, self._heading, self._channels, awake,
             travel, counts, history, next_fix, odometry, gps_valid, gps_x, gps_y, encoder_x, encoder_y,
             sensed_heading,
         )  # fmt: skip
@@ -439,8 +439,8 @@ class Sensors:
             h = np.where(self._heading, heading + np.where(self._heading, m.heading_sigma, 0.0) * nh, np.nan)
         if active is not None:  # the idle agents read nothing and keep their state
             idle = ~np.asarray(active, bool)
-            travel, counts = (np.where(idle[:, None], old, new) for old, new in ((state.travel, travel),
-                                                                                  (state.counts, counts)))
+            travel = np.where(idle[:, None], state.travel, travel)
+            counts = np.where(idle[:, None], state.counts, counts)
             odometry = np.where(idle[:, None], 0.0, odometry)
             next_fix = np.where(idle, state.next_fix, next_fix)
             history = np.where(idle[:, None, None], state.history, history)

@@ -273,7 +273,6 @@ class RoadNetwork:
                 f"{self.path}: route {edges[0]!r} .. {edges[-1]!r} needs a lane change but no edge on the "
                 f"way is {lane_change_length:.0f} m long per lane to change"
             )
-
         lane = min(start, key=lambda la: best[0][la][0])
         # The start lane is chosen freely, so no change is needed on the first edge.
         arrive, leave, used = [], [], []

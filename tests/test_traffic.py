@@ -422,3 +422,22 @@ def test_the_agents_on_the_road_stepping_alone_drive_as_the_whole_batch_does(tmp
                                    err_msg=name)  # fmt: skip
     assert always.meta["vehicle_steps"] == never.meta["vehicle_steps"]
     assert always.meta["separation_p99_m"] == never.meta["separation_p99_m"]
+
+
+def test_vehicles_read_by_getters_leave_out_one_gone_and_one_teleporting():
+    """``read_vehicles``: a vehicle SUMO no longer has (its getter raises SUMO's error) and
+    one teleporting (at SUMO's invalid position) are left out; the others keep their rows."""
+    import libsumo
+
+    from fleet.traffic.sumo import read_vehicles
+
+    def row(vid):
+        if vid == "gone":
+            raise libsumo.TraCIException(f"Vehicle '{vid}' is not known")
+        x = -1073741824.0 if vid == "teleporting" else float(len(vid))
+        return x, 2.0, 3.0, 4.0
+
+    kept, values = read_vehicles(["a", "gone", "teleporting", "dddd"], row, 4, libsumo.TraCIException)
+    assert kept.tolist() == [0, 3] and values[:, 0].tolist() == [1.0, 4.0] and values.shape == (2, 4)
+    kept, values = read_vehicles([], row, 4, libsumo.TraCIException)
+    assert kept.size == 0 and values.shape == (0, 4)

@@ -7,7 +7,7 @@ import numpy as np
 
 from fleet.traffic.bodies import centres, overlapping_pairs, pair_names
 from fleet.traffic.contacts import SumoCollisions
-from fleet.traffic.sumo import INVALID_COORDINATE, SumoRun, start_with
+from fleet.traffic.sumo import SumoRun, read_vehicles, start_with
 
 
 def run_alone(run: SumoRun, fcd_file, max_steps: int, measure: bool = False, extra=()) -> dict:
@@ -46,7 +46,7 @@ class _AloneBodies:
     def __init__(self, sumo, dt: float):
         self.sumo, self.dt = sumo, dt
         self.departed, self.durations, self.body = {}, {}, {}
-        self.on_road: dict[str, None] = {}  # in SUMO now, in insertion order
+        self.in_sumo: dict[str, None] = {}  # in insertion order
         self.overlapping: set = set()
         self.episodes, self.metres = 0, 0.0
 
@@ -56,18 +56,16 @@ class _AloneBodies:
         for vid in s.simulation.getDepartedIDList():
             self.departed[vid] = now
             self.body[vid] = (s.vehicle.getLength(vid), s.vehicle.getWidth(vid))
-            self.on_road[vid] = None
+            self.in_sumo[vid] = None
         for vid in s.simulation.getArrivedIDList():
-            self.on_road.pop(vid, None)
+            self.in_sumo.pop(vid, None)
             if vid in self.departed:
                 self.durations[vid] = round(now - self.departed[vid], 6)
-        # Read by getters, as the coupling does (SumoTraffic._read_agents): cheaper than subscriptions.
         position, angle, speed = s.vehicle.getPosition, s.vehicle.getAngle, s.vehicle.getSpeed
-        ids = list(self.on_road)
-        values = np.array([(*position(vid), angle(vid), speed(vid)) for vid in ids], float).reshape(-1, 4)
-        on_road = values[:, 0] > INVALID_COORDINATE  # a teleporting vehicle is off the road
-        ids = [vid for vid, keep in zip(ids, on_road.tolist()) if keep]
-        fx, fy, sumo_angle, v = values[on_road].T
+        ids = list(self.in_sumo)
+        kept, values = read_vehicles(ids, lambda v: (*position(v), angle(v), speed(v)), 4, s.TraCIException)
+        ids = [ids[k] for k in kept.tolist()]
+        fx, fy, sumo_angle, v = values.T
         heading = np.radians(90.0 - sumo_angle)
         self.metres += float(v.sum()) * self.dt
         dims = np.array([self.body[vid] for vid in ids]).reshape(-1, 2)

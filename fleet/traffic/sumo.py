@@ -297,35 +297,15 @@ class SumoTraffic:
         return StepEvents(s.simulation.getTime(), departed, arrived, self.speed.copy())
 
     def _read_agents(self) -> None:
-        """Speed, odometer and front bumper of each agent's vehicle in SUMO, one getter
-        call each: libsumo's subscriptions cost SUMO's step more than the calls they
-        save (on ``town`` at 1,000 vehicles, three variables subscribed per vehicle made
-        the step 2.4 times as slow as without; the same values read by getters cost a
-        third of that). A vehicle SUMO no longer has keeps its last values."""
+        """Front bumper, speed and odometer of each agent's vehicle in SUMO
+        (:func:`read_vehicles`); a vehicle SUMO no longer has keeps its last values."""
         idx = np.flatnonzero(self.inserted & ~self.gone)
-        if not idx.size:
-            return
         vehicle = self.sumo.vehicle
-        speed, distance, position = vehicle.getSpeed, vehicle.getDistance, vehicle.getPosition
+        position, speed, distance = vehicle.getPosition, vehicle.getSpeed, vehicle.getDistance
         ids = self.id_array[idx].tolist()
-        try:
-            values = [(speed(vid), distance(vid), *position(vid)) for vid in ids]
-        except self.errors:  # one has gone without an arrival: read the others one by one
-            idx, values = self._read_each(idx, ids)
-            if not values:
-                return
-        values = np.array(values)
-        self.speed[idx], self.distance[idx], self.position[idx] = values[:, 0], values[:, 1], values[:, 2:]
-
-    def _read_each(self, idx, ids):
-        vehicle, kept, values = self.sumo.vehicle, [], []
-        for i, vid in zip(idx.tolist(), ids):
-            try:
-                values.append((vehicle.getSpeed(vid), vehicle.getDistance(vid), *vehicle.getPosition(vid)))
-                kept.append(i)
-            except self.errors:
-                continue
-        return np.asarray(kept, dtype=np.int64), values
+        kept, values = read_vehicles(ids, lambda v: (*position(v), speed(v), distance(v)), 4, self.errors)
+        idx = idx[kept]
+        self.position[idx], self.speed[idx], self.distance[idx] = values[:, :2], values[:, 2], values[:, 3]
 
     def _departures(self, ids) -> np.ndarray:
         s = self.sumo
@@ -457,34 +437,40 @@ class SumoTraffic:
 
     def background_fronts(self):
         """Background vehicles' front bumpers, headings [rad], lengths, widths, speeds and
-        ids, as SUMO has them now (read by getters, as :meth:`_read_agents`); a vehicle off
-        the road (teleporting) or gone is left out."""
+        ids, as SUMO has them now (:func:`read_vehicles`: one off the road is left out)."""
         vehicle = self.sumo.vehicle
         position, angle, speed = vehicle.getPosition, vehicle.getAngle, vehicle.getSpeed
         ids = list(self.background)
-        try:
-            rows = [(*position(vid), angle(vid), speed(vid)) for vid in ids]
-        except self.errors:
-            ids, rows = self._background_each(ids)
-        values = np.array(rows, float).reshape(-1, 4)
-        on_road = values[:, 0] > INVALID_COORDINATE
-        if not on_road.all():
-            values, ids = values[on_road], [vid for vid, keep in zip(ids, on_road.tolist()) if keep]
-        if not ids:
-            return (*(np.zeros(0),) * 6, np.zeros(0, dtype=object))
-        dims = np.array([self.background[vid] for vid in ids])
-        x, y, angle, speed = values.T
-        return x, y, np.radians(90.0 - angle), dims[:, 0], dims[:, 1], speed, np.array(ids, dtype=object)
+        kept, values = read_vehicles(ids, lambda v: (*position(v), angle(v), speed(v)), 4, self.errors)
+        ids = [ids[k] for k in kept.tolist()]
+        dims = np.array([self.background[vid] for vid in ids], float).reshape(-1, 2)
+        x, y, sumo_angle, v = values.T
+        return x, y, np.radians(90.0 - sumo_angle), dims[:, 0], dims[:, 1], v, np.array(ids, dtype=object)
 
-    def _background_each(self, ids):
-        vehicle, kept, rows = self.sumo.vehicle, [], []
-        for vid in ids:
+
+def read_vehicles(ids: list, row, width: int, errors) -> tuple[np.ndarray, np.ndarray]:
+    """``row(id)`` of each vehicle, a tuple of ``width`` values from libsumo's getters,
+    its position first: which of ``ids`` SUMO has on the road (indices) and their rows.
+
+    Getters, one call a value, not subscriptions: SUMO computes every subscribed value
+    inside its own step, and on ``town`` at 1,000 vehicles three variables subscribed for
+    every vehicle made that step 2.4 times as slow; the same values by getters cost a
+    third of that (``benchmarks/sumo_reads.py``). A vehicle that has left SUMO (``errors``)
+    or is teleporting (at SUMO's invalid position) is left out."""
+    try:
+        rows, kept = [row(vid) for vid in ids], np.arange(len(ids))
+    except errors:  # one has left SUMO unannounced: read the others one by one
+        rows, kept = [], []
+        for k, vid in enumerate(ids):
             try:
-                rows.append((*vehicle.getPosition(vid), vehicle.getAngle(vid), vehicle.getSpeed(vid)))
-                kept.append(vid)
-            except self.errors:
+                rows.append(row(vid))
+                kept.append(k)
+            except errors:
                 continue
-        return kept, rows
+        kept = np.asarray(kept, dtype=np.int64)
+    values = np.array(rows, float).reshape(len(rows), width)
+    on_road = values[:, 0] > INVALID_COORDINATE
+    return kept[on_road], values[on_road]
 
 
 class StageClock:
