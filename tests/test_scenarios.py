@@ -408,3 +408,55 @@ def test_a_lane_change_is_planned_on_the_edge_where_sumos_own_driver_makes_it(tm
     subprocess.run([str(Path(sys.executable).parent / "sumo"), *args], check=True, capture_output=True)
     sumos = [c.get("from").rsplit("_", 1)[0] for c in ET.parse(changes).getroot().iter("change")]
     assert planned == sumos == ["201201950#0"]
+
+
+def test_route_distances_count_each_edge_at_its_length_as_sumos_odometer_does(tmp_path):
+    """SUMO's vehicle keeps its lane position through a lane change, so its odometer
+    counts each edge at the length all its lanes share, whichever lanes it drove. Lane 4 of
+    Ingolstadt's curved ``137133006#0`` is drawn 102.1 m long, lane 3 102.7 m, for the edge's
+    103.34 m: a path that changes between them must still be at SUMO's distance where the
+    next edge begins (before, it ran 1.1 m ahead from there to the route's end, and the
+    feedback held each such agent 1.1 m behind its vehicle). Checked against SUMO's own
+    odometer: its FCD ``distance`` less ``pos`` on each lane of the same route."""
+    import subprocess
+    import sys
+
+    from fleet.fleet import RouteGeometry
+    from fleet.traffic.lanes import RouteLanes
+    from networks.routes import build_route
+    from networks.sumo import RoadNetwork
+
+    net_file = resco_home() / "ingolstadt21" / "ingolstadt21.net.xml"
+    net = RoadNetwork(net_file, allow_turnarounds=True)
+    edges = ["-170018165#1", "-170018165#0", "137133006#0", "137133006#1", "201238730"]
+    route = build_route(net, edges, PASSENGER, junction_tol=1.0)
+    assert any(st.from_lane.startswith("137133006#0_") for st in route.stretches)  # the change is there
+    lanes = RouteLanes([RouteGeometry.from_route(route)], np.array([0]))
+    edge_of = [st.lane.rsplit("_", 1)[0] for st in route.stretches]
+    firsts = [j for j in range(len(edge_of)) if j == 0 or edge_of[j] != edge_of[j - 1]]
+    ours = lanes.route_distance(np.array(firsts), np.array([route.stretches[j].start for j in firsts]))
+    lengths = [net.net.getLane(route.stretches[j].lane).getLength() for j in firsts]
+    np.testing.assert_allclose(ours, np.concatenate([[0.0], np.cumsum(lengths[:-1])]), atol=1e-6)
+
+    (tmp_path / "r.rou.xml").write_text(
+        f'<routes><vehicle id="v" depart="0" departLane="{route.stretches[0].lane.rsplit("_", 1)[1]}">'
+        f'<route edges="{" ".join(edges)}"/></vehicle></routes>'
+    )
+    script = (  # SUMO's odometer less its lane position where its vehicle's front is on each edge
+        "import json, sys, libsumo as s\n"
+        "s.start(sys.argv[1:])\n"
+        "entered = {}\n"
+        "while s.simulation.getMinExpectedNumber() > 0:\n"
+        "    s.simulationStep()\n"
+        "    if 'v' in s.vehicle.getIDList():\n"
+        "        edge = s.vehicle.getLaneID('v').rsplit('_', 1)[0]\n"
+        "        entered.setdefault(edge, s.vehicle.getDistance('v') - s.vehicle.getLanePosition('v'))\n"
+        "s.close()\n"
+        "print(json.dumps(entered))\n"
+    )
+    args = ["sumo", "-n", str(net_file), "-r", str(tmp_path / "r.rou.xml"), "--step-length", "0.1",
+            "--no-step-log", "true", "--no-warnings", "true"]  # fmt: skip
+    done = subprocess.run([sys.executable, "-c", script, *args], check=True, capture_output=True, text=True)
+    entered = json.loads(done.stdout.splitlines()[-1])
+    sumo = np.array([entered[edge_of[j]] for j in firsts[1:]])
+    np.testing.assert_allclose(np.diff(ours[1:]), np.diff(sumo), atol=0.01)  # SUMO counts from insertion

@@ -49,10 +49,11 @@ class RouteLanes:
     def _pack_lane_maps(self, routes: list[RouteGeometry]) -> None:
         """Every stretch's samples of (path station, lane position), keyed by stretch, so
         that :meth:`lane_position` interpolates for all agents at once."""
-        keys, values = [], []
+        keys, values, edges = [], [], []
         k = 0
         for r in routes:
             maps = r.lane_maps or [()] * len(r.lane)
+            edges.extend(lane.rsplit("_", 1)[0] for lane in r.lane)
             for j, pair in enumerate(maps):
                 if pair:
                     stations, positions = pair
@@ -64,14 +65,22 @@ class RouteLanes:
         self._map_key = np.concatenate(keys) if keys else np.zeros(0)
         self._map_pos = np.concatenate(values) if values else np.zeros(0)
         # SUMO's distance along each route where each stretch starts: the lane advance of
-        # the stretches before it, summed per route.
+        # the stretches before it, summed per route. Along one edge the advance runs in
+        # lane positions, which its lanes share: SUMO's vehicle keeps its lane position
+        # through a lane change and its odometer counts each edge at its length, so a
+        # change between lanes whose shapes differ in length (a curved edge) jumps the
+        # route distance by what their positions differ there, instead of adding it to
+        # every metre after (Ingolstadt's lane 4 of ``137133006#0``: 1.1 m for the rest of
+        # each trip that changed onto it, which the feedback held as a gap).
         first = np.searchsorted(self._map_key, np.arange(k) * _STRETCH_KEY)
         last = np.searchsorted(self._map_key, (np.arange(k) + 1) * _STRETCH_KEY) - 1
         self.stretch_lane_start = self._map_pos[first] if k else np.zeros(0)
         advance = self._map_pos[last] - self._map_pos[first] if k else np.zeros(0)
+        route_of = np.searchsorted(self.stretch_first, np.arange(k), side="right") - 1
+        same_edge = (route_of[1:] == route_of[:-1]) & (np.array(edges[1:]) == np.array(edges[:-1]))
+        advance[:-1][same_edge] = (self.stretch_lane_start[1:] - self.stretch_lane_start[:-1])[same_edge]
         cum = np.concatenate([[0.0], np.cumsum(advance)])
-        route_first = self.stretch_first[np.searchsorted(self.stretch_first, np.arange(k), side="right") - 1]
-        self.stretch_distance = cum[:-1] - cum[route_first]
+        self.stretch_distance = cum[:-1] - cum[self.stretch_first[route_of]]
 
     def start_lane(self, route: int) -> int:
         """The index of the SUMO lane a route's path starts on, within its edge."""
