@@ -25,7 +25,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fleet import rows, speed, steering, vehicle
-from fleet.jit import argument, kernel, np_max, np_min
+from fleet.jit import argument, every_row, kernel, np_max, np_min
 from fleet.localizer import LOCALIZERS, OdometryFilter, ThesisFilter
 from fleet.metrics import Metrics
 from fleet.path import PackedPaths, Path, curvature_one, heading_one, locate_one, wrap_angle, wrap_one
@@ -521,8 +521,9 @@ class AgentBatch:
         tightest = np.maximum(np.abs(packed.curvature[seg]), np.abs(packed.curvature_at(seg, end)))
         return speed.segment_top_speed(tightest, self.planned_vmax, self.planned_amaxlat)
 
-    def _thesis_speed(self, nav: Tracking, v):
-        """The thesis planner's end speed [m/s], distance [m] and moving time [s] (steps 6-10)."""
+    def _thesis_speed(self, nav: Tracking, v, active=None):
+        """The thesis planner's end speed [m/s], distance [m] and moving time [s] (steps 6-10);
+        NaN for agents not ``active`` (:meth:`_profile_speed`)."""
         dt = self.controller.dt
         seg = nav.seg
         d3 = self.packed.s0[seg] + self.packed.length[seg] - nav.s
@@ -533,13 +534,15 @@ class AgentBatch:
         u = speed.thesis_command(v, d3, v1, v3, a)
         # The thesis lets the speed go negative; it is held at zero here.
         v_new = np.maximum(v + a * u * dt, 0.0)
-        return v_new, v_new * dt, np.full(self.n, dt)  # Appendix C: ds = velocity*dt after the update
+        plan = v_new, v_new * dt, np.full(self.n, dt)  # Appendix C: ds = velocity*dt after the update
+        return plan if active is None else tuple(np.where(active, p, np.nan) for p in plan)
 
-    def _profile_speed(self, nav: Tracking, v):
+    def _profile_speed(self, nav: Tracking, v, active=None):
         """The time-optimal profile's end speed, distance and moving time (the default), in
-        one compiled pass (:func:`speed.track_profile_batch`)."""
+        one compiled pass (:func:`speed.track_profile_batch`). Agents not ``active`` (a
+        mask; default all) do no work (issue 23 item 1): their plan is NaN."""
         return speed.track_profile_batch(
-            v, nav.s, nav.seg, self.controller.dt, self.planned_amaxlon, self.packed, self.profiles
+            v, nav.s, nav.seg, self.controller.dt, self.planned_amaxlon, self.packed, self.profiles, active
         )
 
     def _cap_speed(self, v, command, speed_cap, cap_brake):
@@ -605,7 +608,9 @@ class AgentBatch:
             curvature_cmd = np.clip(curvature_cmd, -grip, grip)
         return curvature_cmd
 
-    def control(self, nav: Tracking, v, curvature, speed_cap=None, cap_brake=None, planned=None) -> Command:
+    def control(
+        self, nav: Tracking, v, curvature, speed_cap=None, cap_brake=None, planned=None, active=None
+    ) -> Command:
         """The control law alone (Appendix B steps 4-15) on the estimated tracking ``nav``,
         speed ``v`` [m/s] and last driven ``curvature`` [1/m]: speed and steering commands.
 
@@ -615,9 +620,11 @@ class AgentBatch:
         ``amaxlon``) can reach is met as closely as that allows. Traffic gives its
         vehicles' emergency deceleration: the car brakes as hard as the car it is.
         ``planned`` is :meth:`speed_command` of these ``nav`` and ``v`` if the caller
-        has it already (the coupled loop asks SUMO for it first).
+        has it already (the coupled loop asks SUMO for it first; only the ``active``
+        rows are read). Agents not ``active`` (a mask; default all) do no work: they are
+        held, at speed ``v``, no distance and their last ``curvature``.
         """
-        v_new, ds, moving_time = self.speed_command(nav, v) if planned is None else planned
+        v_new, ds, moving_time = self.speed_command(nav, v, active) if planned is None else planned
         n, p, c, packed = self.n, self.params, self.controller, self.packed
         out = [np.empty(n) for _ in range(4)]
         cap = np.inf if speed_cap is None else speed_cap
@@ -629,7 +636,8 @@ class AgentBatch:
             argument(nav.seg, n, np.int64), *(argument(a, n) for a in (nav.s, nav.e, nav.heading_error)),
             p.mass, p.amaxlat, p.k_path, p.k_heading, p.min_steering_speed, p.design_speed, self.knee_speed,
             self.end_station, packed.s0, packed.length, packed.path_of, packed.first, packed.last, packed.h0,
-            packed.curvature, packed.sharpness, float(c.dt), flags, *out,
+            packed.curvature, packed.sharpness, float(c.dt), flags,
+            every_row(active, n), *out,
         )  # fmt: skip
         return Command(*out)
 
@@ -732,7 +740,7 @@ class AgentBatch:
         as in :meth:`control`.
         """
         active = ~state.arrived if active is None else active & ~state.arrived
-        cmd = self.control(state.nav, state.v, state.curvature, speed_cap, cap_brake, planned)
+        cmd = self.control(state.nav, state.v, state.curvature, speed_cap, cap_brake, planned, active)
         moved = self._move(state, cmd, active)
         truth = self.tracking(state.truth.seg, moved.x, moved.y, moved.heading, active, state.truth)
         sensed = self._localize(state, moved, cmd, truth, active)
@@ -761,16 +769,19 @@ class AgentBatch:
 def _control_batch(
     planned_v, planned_ds, planned_time, v, driven, cap, brake, seg, s, e, heading_error,
     mass, amaxlat, k_path, k_heading, min_speed, design_speed, knee_speed, end_station,
-    s0, length, path_of, first, last, h0, k0, sharpness, dt, flags,
+    s0, length, path_of, first, last, h0, k0, sharpness, dt, flags, active,
     v_out, ds_out, time_out, curvature_out,
 ):  # fmt: skip
     """:meth:`AgentBatch.control_plain` after the plan, per agent: the cap (``_cap_speed``),
     the nominal term's curvature (``feedforward_curvature``), the errors predicted half a
     step ahead (``tracking_errors``) and the steering law (``steering_curvature``).
     ``flags``: thesis planner, feedforward mode (index in :data:`FEEDFORWARDS`), delay
-    compensation, lateral limit, gain scheduling, capped."""
+    compensation, lateral limit, gain scheduling, capped. An agent not ``active`` is held."""
     thesis, feedforward, delay, lateral, scheduled, capped = flags
     for i in range(v.size):
+        if not active[i]:
+            v_out[i], ds_out[i], time_out[i], curvature_out[i] = v[i], 0.0, dt, driven[i]
+            continue
         vi, v_new, ds, moving = v[i], planned_v[i], planned_ds[i], planned_time[i]
         if capped:
             floor = np_max(vi - brake[i] * dt, 0.0)

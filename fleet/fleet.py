@@ -278,25 +278,26 @@ class Fleet:
         an arrived one counts no more. ``planned`` rows that are NaN are planned here."""
         pool = None if active.all() else self._pool_for(active, due)
         if pool is None:
-            return self.batch.step(agents, active, speed_cap, cap_brake, self._planned(agents, planned))[0]
+            planned = self._planned(agents, planned, active)
+            return self.batch.step(agents, active, speed_cap, cap_brake, planned)[0]
         own = rows.take(agents, pool, self.n)
         mine = None if planned is None else tuple(p[pool] for p in planned)
         stepped, _ = self._pool_batch.step(
             own, active[pool], _rows_of(speed_cap, pool), _rows_of(cap_brake, pool),
-            self._planned(own, mine, self._pool_batch),
+            self._planned(own, mine, active[pool], self._pool_batch),
         )  # fmt: skip
         return rows.put(agents, stepped, pool, self.n, in_place=True)
 
-    def _planned(self, agents: AgentState, planned, batch: AgentBatch | None = None):
-        """``planned`` with its NaN rows (or all, if ``None``) planned by ``batch``
-        (default the fleet's) from ``agents``."""
+    def _planned(self, agents: AgentState, planned, active, batch: AgentBatch | None = None):
+        """``planned`` with its ``active`` rows that are NaN (all ``active`` ones, if
+        ``None``) planned by ``batch`` (default the fleet's) from ``agents``."""
         batch = self.batch if batch is None else batch
         if planned is None:
-            return batch.speed_command(agents.nav, agents.v)
-        missing = np.isnan(planned[0])
+            return batch.speed_command(agents.nav, agents.v, active)
+        missing = np.isnan(planned[0]) & active
         if not missing.any():
             return planned
-        fresh = batch.speed_command(agents.nav, agents.v)
+        fresh = batch.speed_command(agents.nav, agents.v, missing)
         return tuple(np.where(missing, new, old) for new, old in zip(fresh, planned))
 
     def _pool_for(self, active, due) -> np.ndarray | None:
@@ -322,13 +323,16 @@ class Fleet:
 
     def plan(self, agents: AgentState, idx):
         """The agents' own speed plan (:meth:`AgentBatch.speed_command`: end speed, distance,
-        moving time) as arrays over all agents, for agents ``idx`` at least: for the pool
-        stepping on its own if it holds them all (NaN for the rest: :meth:`step` plans any
-        of them that it steps), else for every agent."""
+        moving time) as arrays over all agents, for agents ``idx``, NaN for the rest
+        (:meth:`step` plans any of them that it steps): by the pool stepping on its own if
+        it holds them all, else by the whole batch, whose other agents do no work."""
         pool = self._pool
-        if pool is None or not np.isin(idx, pool, assume_unique=True).all():
-            return self.batch.speed_command(agents.nav, agents.v)
-        own = self._pool_batch.speed_command(rows.take(agents.nav, pool, self.n), agents.v[pool])
+        wanted = np.zeros(self.n, bool)
+        wanted[idx] = True
+        if pool is None or wanted[pool].sum() != len(idx):
+            return self.batch.speed_command(agents.nav, agents.v, wanted)
+        nav = rows.take(agents.nav, pool, self.n)
+        own = self._pool_batch.speed_command(nav, agents.v[pool], wanted[pool])
         out = tuple(np.full(self.n, np.nan) for _ in range(3))
         for whole, part in zip(out, own):
             whole[pool] = part

@@ -9,13 +9,14 @@ from batch kernels and, through thin wrappers, from Python, so a formula is writ
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numba
 import numpy as np
 
 kernel = numba.njit(cache=True, nogil=True, error_model="numpy")
 
-__all__ = ["argument", "inline", "kernel", "np_max", "np_min"]
+__all__ = ["argument", "every_row", "inline", "kernel", "np_max", "np_min"]
 
 #: The same, inlined into its callers at compile time: for the small helpers of a
 #: per-agent loop, where a call costs more than the arithmetic.
@@ -51,3 +52,15 @@ def argument(value, shape, dtype=np.float64) -> np.ndarray:
     ):
         return value
     return np.ascontiguousarray(np.broadcast_to(np.asarray(value, dtype), shape))
+
+
+def every_row(mask, n: int) -> np.ndarray:
+    """``mask`` as a kernel takes a row mask (:func:`argument`), ``None`` meaning every
+    one of ``n`` rows: a kept all-true array (kernels only read it), so that a call for
+    every row pays no allocation."""
+    return _all_true(n) if mask is None else argument(mask, n, np.bool_)
+
+
+@lru_cache(maxsize=64)
+def _all_true(n: int) -> np.ndarray:
+    return np.ones(n, np.bool_)

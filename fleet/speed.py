@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fleet.jit import argument, kernel
+from fleet.jit import argument, every_row, kernel
 from fleet.path import PackedPaths, Path, locate_one
 
 #: Share of the vehicle's steering rate the default profile plans to use (per agent:
@@ -565,12 +565,16 @@ class SpeedProfiles:
 
 
 @kernel
-def _track_profile_batch(v, s, seg, dt, amaxlon, offset, rows, s0, length, path_of, first, last,
+def _track_profile_batch(v, s, seg, dt, amaxlon, offset, rows, s0, length, path_of, first, last, active,
                          w_out, ds_out, time_out):  # fmt: skip
     """:func:`track_profile` per agent, in one pass: agent ``i`` on its profile's rows from
-    ``offset[i]``, each landing point located from ``seg[i]`` (:func:`locate_one`)."""
+    ``offset[i]``, each landing point located from ``seg[i]`` (:func:`locate_one`); an
+    agent not ``active`` is not planned (NaN)."""
     for i in range(v.size):
         vi, si, ai = v[i], s[i], amaxlon[i]
+        if not active[i]:
+            w_out[i] = ds_out[i] = time_out[i] = math.nan
+            continue
         ds = vi * dt
         p = g = w = 0.0
         for _ in range(2):
@@ -590,16 +594,17 @@ def _track_profile_batch(v, s, seg, dt, amaxlon, offset, rows, s0, length, path_
         w_out[i], ds_out[i], time_out[i] = w, ds, moving
 
 
-def track_profile_batch(v, s, seg, dt, amaxlon, packed: PackedPaths, profiles: SpeedProfiles):
+def track_profile_batch(v, s, seg, dt, amaxlon, packed: PackedPaths, profiles: SpeedProfiles, active=None):
     """:func:`track_profile` for every agent on ``profiles`` in one compiled pass, each
     landing point located from the agent's segment ``seg``: what the agents run
-    (``track_profile`` is its plain reference, the tests hold them equal)."""
+    (``track_profile`` is its plain reference, the tests hold them equal). Agents not
+    ``active`` (a mask; default all) do no work: their plan is NaN."""
     n = np.size(v)
     out = [np.empty(n) for _ in range(3)]
     _track_profile_batch(
         argument(v, n), argument(s, n), argument(seg, n, np.int64), float(dt), argument(amaxlon, n),
-        profiles.offset, profiles.rows,
-        packed.s0, packed.length, packed.path_of, packed.first, packed.last, *out,
+        profiles.offset, profiles.rows, packed.s0, packed.length, packed.path_of, packed.first, packed.last,
+        every_row(active, n), *out,
     )  # fmt: skip
     return tuple(out)
 

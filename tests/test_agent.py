@@ -118,3 +118,13 @@ def test_the_compiled_control_law_is_the_plain_one(controller):
             np.testing.assert_allclose(getattr(got, name), getattr(want, name), rtol=1e-12, atol=1e-12,
                                        err_msg=name)  # fmt: skip
     assert (got.v < batch.control_plain(state.nav, v, driven).v).any()  # the cap bit somewhere
+    # Agents off the road do no work (issue 23 item 1): the others' commands are the same
+    # to the last bit, and the idle ones are held at their speed, still, their curvature.
+    active = rng.uniform(size=n) < 0.3
+    part = batch.control(state.nav, v, driven, caps[1], brake, active=active)
+    for name in ("v", "ds", "moving_time", "curvature"):
+        np.testing.assert_array_equal(getattr(part, name)[active], getattr(got, name)[active], err_msg=name)
+    idle = ~active
+    np.testing.assert_array_equal(part.v[idle], v[idle])
+    np.testing.assert_array_equal(part.curvature[idle], driven[idle])
+    assert (part.ds[idle] == 0).all() and (part.moving_time[idle] == controller.dt).all()

@@ -152,3 +152,9 @@ def test_the_compiled_profile_ride_is_the_plain_one():
     for name, a, b in zip(("speed", "distance", "moving time"), plain, compiled):
         np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12, err_msg=name)
     assert (plain[2] < 0.1).sum() > 10  # some came to their final stop within the step
+    # Agents off the road are not planned (NaN); the others' plans are the same to the last bit.
+    active = rng.uniform(size=n) < 0.3
+    part = track_profile_batch(v, nav.s, nav.seg, 0.1, batch.planned_amaxlon, packed, profiles, active)
+    for name, a, b in zip(("speed", "distance", "moving time"), compiled, part):
+        np.testing.assert_array_equal(b[active], a[active], err_msg=name)
+        assert np.isnan(b[~active]).all(), name
