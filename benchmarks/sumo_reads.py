@@ -12,16 +12,26 @@ in four ways, alternately, the best of ``--repeats`` each:
   issue 23's last round;
 * ``getters``: the same three values read by one getter call each, as the coupling does now;
 * ``getters+setSpeed``: that, and a ``setSpeed`` and lane-change mode per vehicle as the
-  coupling gives each agent's vehicle (here its own speed plus 0.3 m/s, so SUMO still
-  decides): the floor under any co-simulation that commands every vehicle through libsumo.
+  coupling gives each agent's vehicle (here its own speed plus 0.3 m/s; it changes the
+  traffic, so its vehicle-steps differ);
+* ``coupled``: the co-simulation itself, every vehicle an agent, run once in a child process
+  (after an untimed warm-up run of :data:`WARM_UP_S`) that records every command it gives
+  SUMO's vehicles (speeds, lane changes, lane-change modes, moves), step by step;
+* ``replayed``: those commands given to libsumo alone, each before the step it came before,
+  and the same reads as ``getters``: the same traffic as ``coupled`` to the vehicle-step, with
+  no pathfleet code between SUMO's steps. Its ``step_s`` against ``coupled``'s is what
+  pathfleet's work between the steps costs SUMO's own step (its caches: on Ingolstadt,
+  replayed in a fresh process, 10 s against 21 s inside the co-simulation).
 
-``step_s`` is the wall time inside ``simulationStep``, ``calls_s`` the rest; the cost is per
-vehicle-step against ``plain`` in the same run.
+``step_s`` is the wall time inside ``simulationStep``, ``calls_s`` the rest (for ``coupled``,
+everything pathfleet does); the cost is per vehicle-step against ``plain`` in the same run.
 """
 
 from __future__ import annotations
 
 import argparse
+import multiprocessing
+import pickle
 import sys
 import tempfile
 import time
@@ -34,12 +44,23 @@ from networks.data.make_networks import town
 
 single_core()
 
-MODES = ("plain", "subscribed", "getters", "getters+setSpeed")
+MODES = ("plain", "subscribed", "getters", "getters+setSpeed", "replayed")
 DT = 0.1
+#: The co-simulation runs this long [s] untimed first, in the same process.
+WARM_UP_S = 20.0
+#: The vehicle commands the co-simulation gives SUMO (``libsumo.vehicle``'s setters it calls).
+COMMANDS = ("setSpeed", "changeLane", "setLaneChangeMode", "setMaxSpeedLat", "moveTo", "remove")
 
 
 def sumo_run(vehicles: int, scenario: Path | None, max_time_s: float, routes: int = 200):
     """The SUMO files and options the co-simulation would start (``SumoRun``) and its steps."""
+    coupled, _, steps = co_simulation(vehicles, scenario, max_time_s, routes)
+    return coupled.traffic.run, steps
+
+
+def co_simulation(vehicles: int, scenario: Path | None, max_time_s: float, routes: int = 200):
+    """The co-simulation the benchmark's SUMO runs stand for, every vehicle an agent (not
+    started), its agents' start and its steps."""
     if scenario is not None:
         exp = point_fleet.traffic_experiment(scenario=str(scenario.resolve()), dt=DT, max_time_s=max_time_s)
         point = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0}
@@ -51,11 +72,67 @@ def sumo_run(vehicles: int, scenario: Path | None, max_time_s: float, routes: in
         point = {"Mp": 0.05, "ts": 3.0, "agents": vehicles}
     built = point_fleet.build(exp, point, seed=1)
     coupled = point_fleet.traffic_for(exp, point, built, 1, None, Path(tempfile.mkdtemp()))
-    return coupled.traffic.run, int(round(max_time_s / DT))
+    return coupled, point_fleet.start_state(built), int(round(max_time_s / DT))
 
 
-def time_mode(run, steps: int, mode: str) -> dict:
-    """One run of libsumo in ``mode``: vehicle-steps and wall times."""
+def record_coupled(setup: tuple, out: str) -> None:
+    """Run the co-simulation of ``setup`` (:func:`co_simulation`'s arguments) and pickle
+    to ``out`` its row and every command it gave SUMO's vehicles, as ``(steps done before it,
+    name, arguments)``. Run in a child process (:func:`coupled_row`), so that the parent's
+    SUMO runs share no memory with pathfleet's."""
+    import libsumo
+
+    vehicles, scenario, max_time_s, routes = setup
+    warm, warm_state, warm_steps = co_simulation(vehicles, scenario, min(WARM_UP_S, max_time_s), routes)
+    warm.run(warm_steps * DT, state=warm_state)  # the compiled passes loaded from disk, not in the timed loop
+    coupled, state, steps = co_simulation(*setup)
+    calls, clock = [], {"steps": 0, "step_s": 0.0, "vehicle_steps": 0}
+    step = libsumo.simulationStep
+
+    def timed_step(*args):
+        before = time.perf_counter()
+        step(*args)
+        clock["step_s"] += time.perf_counter() - before
+        clock["steps"] += 1
+        clock["vehicle_steps"] += libsumo.vehicle.getIDCount()
+
+    def recorded(name, command):
+        def call(*args):
+            calls.append((clock["steps"], name, args))
+            return command(*args)
+
+        return call
+
+    libsumo.simulationStep = timed_step
+    for name in COMMANDS:
+        setattr(libsumo.vehicle, name, recorded(name, getattr(libsumo.vehicle, name)))
+    coupled.run(steps * DT, state=state)
+    wall_s = sum(coupled.traffic.stages.seconds.values())  # the loop, as the other modes time (not the start)
+    row = {"mode": "coupled", "vehicle_steps": clock["vehicle_steps"], "wall_s": wall_s,
+           "step_s": clock["step_s"], "calls_s": wall_s - clock["step_s"]}  # fmt: skip
+    Path(out).write_bytes(pickle.dumps((row, calls)))
+
+
+def coupled_row(setup: tuple) -> tuple[dict, dict]:
+    """The co-simulation's row and its commands by step (:func:`record_coupled`, in a child
+    process)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = str(Path(tmp) / "calls.pickle")
+        child = multiprocessing.get_context("spawn").Process(target=record_coupled, args=(setup, out))
+        child.start()
+        child.join()
+        if child.exitcode != 0:
+            raise RuntimeError(f"the co-simulation's recording run failed (exit status {child.exitcode})")
+        row, calls = pickle.loads(Path(out).read_bytes())
+    by_step: dict[int, list] = {}
+    for k, name, args in calls:
+        by_step.setdefault(k, []).append((name, args))
+    return row, by_step
+
+
+def time_mode(run, steps: int, mode: str, commands: dict | None = None) -> dict:
+    """One run of libsumo in ``mode``: vehicle-steps and wall times; ``commands`` are the
+    co-simulation's by step, for ``replayed``."""
     s = start_with(run, [])
     s.simulation.subscribe([s.VAR_DEPARTED_VEHICLES_IDS, s.VAR_ARRIVED_VEHICLES_IDS])
     variables = [s.VAR_SPEED, s.VAR_DISTANCE, s.VAR_POSITION]
@@ -63,7 +140,14 @@ def time_mode(run, steps: int, mode: str) -> dict:
     vehicle_steps, step_s = 0, 0.0
     start = time.perf_counter()
     try:
-        for _ in range(steps):
+        for k in range(steps):
+            for name, args in (commands or {}).get(k, ()):
+                try:
+                    getattr(s.vehicle, name)(*args)
+                except s.TraCIException:  # as in the co-simulation, where it failed too
+                    pass
+                if name == "remove":  # SUMO reports no arrival for it
+                    live.pop(args[0], None)
             before = time.perf_counter()
             s.simulationStep()
             step_s += time.perf_counter() - before
@@ -95,17 +179,19 @@ def time_mode(run, steps: int, mode: str) -> dict:
             "calls_s": wall_s - step_s}  # fmt: skip
 
 
-def rows_for(run, steps: int, repeats: int, label: str) -> list[dict]:
-    """Each mode's best of ``repeats`` (alternating), with its cost against ``plain``."""
-    best: dict[str, dict] = {}
+def rows_for(run, steps: int, repeats: int, label: str, setup: tuple) -> list[dict]:
+    """Each mode's best of ``repeats`` (alternating), with its cost against ``plain``; the
+    co-simulation (``coupled``) once."""
+    coupled, commands = coupled_row(setup)
+    best: dict[str, dict] = {"coupled": coupled}
     for _ in range(repeats):
         for mode in MODES:
-            row = time_mode(run, steps, mode)
+            row = time_mode(run, steps, mode, commands if mode == "replayed" else None)
             if mode not in best or row["wall_s"] < best[mode]["wall_s"]:
                 best[mode] = row
     plain = best["plain"]
     rows = []
-    for mode in MODES:
+    for mode in (*MODES, "coupled"):
         row = {"run": label, **best[mode]}
         row["us_per_vehicle_step"] = per_vehicle_step_us(row)
         row["cost_x_plain"] = row["us_per_vehicle_step"] / per_vehicle_step_us(plain)
@@ -147,13 +233,13 @@ def main(argv=None) -> int:
     if args.scenario is not None and not args.scenario.is_file():
         parser.error(f"--scenario {args.scenario}: no such file; give a SUMO .sumocfg")
     rows = []
+    setups = [(n, None, args.max_time or 90.0, args.routes) for n in args.vehicles]
     if args.scenario is not None:
-        run, steps = sumo_run(0, args.scenario, args.max_time or 900.0)
-        rows += rows_for(run, steps, args.repeats, args.scenario.stem)
-    else:
-        for n in args.vehicles:
-            run, steps = sumo_run(n, None, args.max_time or 90.0, args.routes)
-            rows += rows_for(run, steps, args.repeats, f"town {n:,}")
+        setups = [(0, args.scenario, args.max_time or 900.0, args.routes)]
+    for setup in setups:
+        run, steps = sumo_run(*setup)
+        label = setup[1].stem if setup[1] is not None else f"town {setup[0]:,}"
+        rows += rows_for(run, steps, args.repeats, label, setup)
     emit(rows, COLUMNS, args.json)
     return 0
 

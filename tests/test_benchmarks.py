@@ -87,10 +87,13 @@ def test_traffic_benchmark_on_a_users_scenario_times_both_systems_and_every_stag
 def test_sumo_reads_benchmark_times_each_way_of_reading_on_the_same_traffic():
     rows = json_rows("sumo_reads.py", "--vehicles", "150", "--routes=20", "--max-time", "30", "--repeats=1")
     by_mode = {r["mode"]: r for r in rows}
-    assert list(by_mode) == ["plain", "subscribed", "getters", "getters+setSpeed"]
+    assert list(by_mode) == ["plain", "subscribed", "getters", "getters+setSpeed", "replayed", "coupled"]
     # reading SUMO's values, by subscription or by getter, does not change its traffic
     steps = {by_mode[m]["vehicle_steps"] for m in ("plain", "subscribed", "getters")}
     assert len(steps) == 1 and steps.pop() > 150 * 10
+    # SUMO alone given the co-simulation's recorded commands drives the co-simulation's traffic,
+    # to the vehicle-step: every command pathfleet gives SUMO is recorded
+    assert by_mode["replayed"]["vehicle_steps"] == by_mode["coupled"]["vehicle_steps"]
     assert by_mode["plain"]["cost_x_plain"] == 1.0
     for row in rows:
         assert abs(row["step_s"] + row["calls_s"] - row["wall_s"]) < 1e-9 and row["step_s"] > 0
