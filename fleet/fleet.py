@@ -272,8 +272,8 @@ class Fleet:
         fleet with few of them on the road, only the pool's agents (:meth:`_pool_for`)
         step, as a batch of their own on their rows of the state, put back into
         ``agents``' arrays (``agents`` is spent): the others do no work (issue 23 item 1).
-        Otherwise the whole batch steps, and inside it the idle agents' plant, projections,
-        sensors and filter skip them; the control law and the gyro still run over every
+        Otherwise the whole batch steps, and inside it the idle agents' plan, control law,
+        plant, projections, sensors and filter skip them; the gyro still runs over every
         row, which is harmless: an agent starts afresh when it departs (:meth:`place`), and
         an arrived one counts no more. ``planned`` rows that are NaN are planned here."""
         pool = None if active.all() else self._pool_for(active, due)

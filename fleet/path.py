@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fleet.jit import argument, inline, kernel
+from fleet.jit import argument, every_row, inline, kernel
 
 #: Joints must meet to this distance [m] and heading [rad] to count as tangent.
 JOINT_POSITION_TOLERANCE = 1e-6
@@ -637,11 +637,11 @@ class PackedPaths:
         x, y = np.ascontiguousarray(x, float), np.ascontiguousarray(y, float)
         if active is None or np.all(active):  # every agent moves: no rows to keep
             s_out, e_out = np.empty(seg.shape), np.empty(seg.shape)
-            active = np.ones(seg.shape, np.bool_)
+            active = None
         else:
             s_out, e_out = np.array(s, float, copy=True), np.array(e, float, copy=True)
-            active = argument(active, seg.shape, np.bool_)
+            active = np.broadcast_to(np.asarray(active, np.bool_), seg.shape).reshape(-1)
         flat = (a.reshape(-1) for a in (seg, x, y))
-        _track(*flat, self.frames, self.path_of, self.first, self.last, active.reshape(-1), s_out.reshape(-1),
-               e_out.reshape(-1))  # fmt: skip
+        _track(*flat, self.frames, self.path_of, self.first, self.last, every_row(active, seg.size),
+               s_out.reshape(-1), e_out.reshape(-1))  # fmt: skip
         return s_out, e_out, seg

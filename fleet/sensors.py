@@ -33,7 +33,7 @@ from dataclasses import dataclass, fields, replace
 import numpy as np
 
 from fleet import noise, rows
-from fleet.jit import argument, inline, kernel
+from fleet.jit import argument, every_row, inline, kernel
 from fleet.noise import normal_pair_one, uniform_one
 from fleet.vehicle import wheel_speeds_from_curvature
 
@@ -368,7 +368,7 @@ class Sensors:
         next_fix, odometry = np.empty(n), np.empty((2, n))  # a wheel's row contiguous, for the filter
         gps_valid = np.empty(n, np.bool_)
         gps_x, gps_y, encoder_x, encoder_y, sensed_heading = (np.empty(n) for _ in range(5))
-        awake = argument(True if active is None else active, n, np.bool_)
+        awake = every_row(active, n)
         _read_batch(
             k, float(t), *(argument(a, n) for a in (x, y, heading, ds, curvature)),
             state.travel, state.counts, state.next_fix, state.history, state.slip, self.streams.base,
