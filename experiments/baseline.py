@@ -31,7 +31,7 @@ import time
 from pathlib import Path
 
 #: Bumped whenever a change here changes what the baseline measures.
-BASELINE_VERSION = 1
+BASELINE_VERSION = 2  # 2: each vehicle's lanes (``lanes``)
 #: SUMO alone must finish within this [s] (a city's hour runs in minutes).
 TIMEOUT_S = 3600.0
 
@@ -119,7 +119,8 @@ def cache_key(spec: dict) -> str:
 
 def sumo_alone(spec: dict, say=None) -> dict:
     """The baseline of ``spec`` (:func:`baseline_spec`), from the cache or run now:
-    ``{"key", "cached", "durations" (vehicle id -> s), "departed", "arrived",
+    ``{"key", "cached", "durations" (vehicle id -> s), "lanes" (vehicle id -> edge -> the
+    lane index it left each edge of more than one lane from), "departed", "arrived",
     "teleports", "sumo_collisions", "overlap_events", "vehicle_km",
     "overlaps_per_1000_km", "wall_s"}``."""
     key = cache_key(spec)
@@ -146,8 +147,8 @@ def sumo_alone(spec: dict, say=None) -> dict:
 
 
 def summary(baseline: dict) -> dict:
-    """A baseline without its per-vehicle times: what the manifest records."""
-    return {k: v for k, v in baseline.items() if k != "durations"}
+    """A baseline without its per-vehicle times and lanes: what the manifest records."""
+    return {k: v for k, v in baseline.items() if k not in ("durations", "lanes")}
 
 
 def measure(spec: dict) -> dict:
@@ -160,7 +161,7 @@ def measure(spec: dict) -> dict:
     start = time.perf_counter()
     steps = math.ceil((spec["end"] - spec["begin"]) / spec["dt"] - 1e-9)
     alone = run_alone(run, None, steps, measure=True, extra=["--ignore-route-errors", "true"])
-    keep = ("durations", "departed", "arrived", "teleports", "sumo_collisions", "overlap_events",
+    keep = ("durations", "lanes", "departed", "arrived", "teleports", "sumo_collisions", "overlap_events",
             "vehicle_km", "overlaps_per_1000_km")  # fmt: skip
     return {**{k: alone[k] for k in keep}, "wall_s": time.perf_counter() - start, "spec": spec}
 

@@ -47,18 +47,21 @@ class RouteSource:
 @dataclass(frozen=True)
 class AloneFigures:
     """SUMO alone's baseline on the same demand (:func:`experiments.baseline.sumo_alone`):
-    each vehicle's travel time [s] and the totals a run is set beside."""
+    each vehicle's travel time [s], the lane it left each edge of more than one lane from,
+    and the totals a run is set beside."""
 
     durations: tuple[tuple[str, float], ...]
     arrived: int
     teleports: int
     sumo_collisions: int
     overlaps_per_1000_km: float
+    lanes: tuple[tuple[str, tuple[tuple[str, int], ...]], ...] = ()
 
     @classmethod
     def of(cls, alone: dict) -> AloneFigures:
+        lanes = tuple((vid, tuple(edges.items())) for vid, edges in alone["lanes"].items())
         return cls(tuple(alone["durations"].items()), int(alone["arrived"]), int(alone["teleports"]),
-                   int(alone["sumo_collisions"]), float(alone["overlaps_per_1000_km"]))  # fmt: skip
+                   int(alone["sumo_collisions"]), float(alone["overlaps_per_1000_km"]), lanes)  # fmt: skip
 
 
 @dataclass(frozen=True)

@@ -161,6 +161,9 @@ def run_point(spec: RunSpec, point: dict, journal=None):
         df["overlaps_per_1000_km"] = overlaps_per_1000_km(overlaps, df["distance_m"].sum())
     if spec.sumo_alone is not None:
         _against_sumo_alone(df, spec.sumo_alone)
+        df["alone_lane_edges"], df["alone_lanes_agree"] = lanes_as_sumo_alone(
+            built.fleet, df["vehicle_id"], dict(spec.sumo_alone.lanes)
+        )
     return rid, RunOutput(df, overlaps)
 
 
@@ -175,6 +178,31 @@ def _against_sumo_alone(df, alone: AloneFigures) -> None:
     )
     for key in ("overlaps_per_1000_km", "sumo_collisions", "teleports", "arrived"):
         df[f"sumo_alone_{key}"] = getattr(alone, key)
+
+
+def lanes_as_sumo_alone(fleet, vehicle_ids, alone_lanes: dict):
+    """How often each agent's path is on the lane its vehicle drove in SUMO alone: of the
+    edges of more than one lane both drove (``alone_lanes``: vehicle id -> ((edge, lane
+    index), ...), from the baseline), how many, and on how many the path leaves the edge
+    from the lane SUMO alone's vehicle left it from. A path's lanes are fixed when it is
+    fitted (:meth:`networks.sumo.RoadNetwork.plan_lanes`); SUMO's drivers also change lanes
+    for speed, to keep right and to let others in, which this measures."""
+    import numpy as np
+
+    edges, agree = np.zeros(len(vehicle_ids), np.int64), np.zeros(len(vehicle_ids), np.int64)
+    for i, vid in enumerate(vehicle_ids):
+        theirs = dict(alone_lanes.get(vid, ()))
+        if not theirs:
+            continue
+        ours = {}
+        for lane in fleet.routes[fleet.route_of_agent[i]].lane:
+            if not lane.startswith(":"):
+                edge, index = lane.rsplit("_", 1)
+                ours[edge] = int(index)  # the last stretch on the edge: the lane it leaves from
+        both = theirs.keys() & ours.keys()
+        edges[i] = len(both)
+        agree[i] = sum(ours[e] == theirs[e] for e in both)
+    return edges, agree
 
 
 def overlap_frame(records: list, rid: str):

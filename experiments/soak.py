@@ -38,6 +38,7 @@ COLUMNS = [
     ("overlaps_per_1000", "overlaps/1000", ".1f"),
     ("sumo_collisions", "SUMO collisions", ""),
     ("separation_p99_m", "separation p99 [m]", ".2f"),
+    ("lanes_as_alone", "lanes as alone", ".3f"),
     ("time_ratio_vs_alone", "time / alone", ".3f"),
     ("wall_s", "wall [s]", ".0f"),
 ]
@@ -76,6 +77,16 @@ def _time_ratio(tripinfo: Path, alone: dict) -> float:
     return sum(mine[v] / alone[v] for v in both) / len(both) if both else float("nan")
 
 
+def _lanes_as_alone(df) -> float:
+    """The share of agents' edges of more than one lane on which the path leaves the edge
+    from the lane SUMO alone's vehicle left it from (``alone_lanes_agree``); NaN for a run
+    written before it was measured."""
+    if "alone_lane_edges" not in df:
+        return float("nan")
+    edges = int(df["alone_lane_edges"].sum())
+    return int(df["alone_lanes_agree"].sum()) / edges if edges else float("nan")
+
+
 def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
     """One experiment run (resumed) and compared with SUMO alone, a row per run."""
     from experiments.config import load_experiment
@@ -108,6 +119,7 @@ def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
             "overlaps_per_1000": 1000.0 * df["collision_events"].iloc[0] / departed,
             "sumo_collisions": int(df["sumo_collisions"].iloc[0]),
             "separation_p99_m": float(df["separation_p99_m"].iloc[0]),
+            "lanes_as_alone": _lanes_as_alone(df),
             "time_ratio_vs_alone": _time_ratio(tripinfo, alone["durations"]),
             "warning": df["warning"].iloc[0],
         })  # fmt: skip

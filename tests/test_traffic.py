@@ -305,17 +305,23 @@ def test_each_overlap_episode_is_recorded_once_as_the_fcd_shows_it(cross_run):
                 assert d <= 0.02, (pair, t, d)
 
 
-def _cross_bodies(exp_file) -> dict:
-    """Each vehicle's (length, width) from its vType, as the run had them."""
+def _cross_built(exp_file):
+    """The run's fleet, built again (its routes are the demand's, fitted the same)."""
     from experiments import point_fleet
     from experiments.config import load_experiment
     from experiments.run_spec import run_spec
     from experiments.runner import identity, identity_text
-    from experiments.traffic_validation import _bodies
 
     exp = load_experiment(exp_file)
     spec = run_spec(exp, identity_text(identity(exp)), exp_file.parent)
-    built = point_fleet.build(spec, exp.points()[0], 1)
+    return point_fleet.build(spec, exp.points()[0], 1)
+
+
+def _cross_bodies(exp_file) -> dict:
+    """Each vehicle's (length, width) from its vType, as the run had them."""
+    from experiments.traffic_validation import _bodies
+
+    built = _cross_built(exp_file)
     return _bodies(built.crowd, built.routes, built.car)
 
 
@@ -338,8 +344,9 @@ def test_the_baseline_is_sumo_alone_as_its_own_binary_runs_the_scenario(cross_ru
     assert manifest["sumo_alone"]["spec"] == spec
     run = SumoRun(Path(spec["net"]), ",".join(spec["routes"]), [Path(f) for f in spec["additional"]],
                   begin=spec["begin"], end=spec["end"], dt=spec["dt"], seed=spec["seed"])  # fmt: skip
-    tripinfo = out.parent / "alone.tripinfo.xml"
+    tripinfo, fcd = out.parent / "alone.tripinfo.xml", out.parent / "alone.fcd.xml"
     args = [*run.arguments()[1:], "--ignore-route-errors", "true", "--tripinfo-output", str(tripinfo)]
+    args += ["--fcd-output", str(fcd)]
     subprocess.run([str(Path(sys.executable).parent / "sumo"), *args], check=True, capture_output=True)
     durations = {t.get("id"): float(t.get("duration")) for t in ET.parse(tripinfo).getroot()}
     df, _ = _rows_and_overlaps(out)
@@ -349,6 +356,27 @@ def test_the_baseline_is_sumo_alone_as_its_own_binary_runs_the_scenario(cross_ru
         assert abs(row.sumo_alone_time_s - durations[row.vehicle_id]) < 1e-6
     done = df[df["completed"] & df["sumo_alone_time_s"].notna()]
     assert np.allclose(done["time_ratio_vs_sumo"], done["traversal_time_s"] / done["sumo_alone_time_s"])
+    # Each agent's lanes against its vehicle's in SUMO alone, read from SUMO's own FCD: the
+    # lane it was last on on each edge of more than one lane, where its path leaves from.
+    import sumolib
+
+    net = sumolib.net.readNet(spec["net"])
+    theirs = {}
+    for step in ET.parse(fcd).getroot():
+        for v in step:
+            edge, index = v.get("lane").rsplit("_", 1)
+            if not edge.startswith(":") and len(net.getEdge(edge).getLanes()) > 1:
+                theirs.setdefault(v.get("id"), {})[edge] = int(index)
+    fleet = _cross_built(out.parent / "cross.toml").fleet
+    for i, row in enumerate(df.itertuples()):
+        ours = {}
+        for lane in fleet.routes[fleet.route_of_agent[i]].lane:
+            if not lane.startswith(":"):
+                ours[lane.rsplit("_", 1)[0]] = int(lane.rsplit("_", 1)[1])
+        both = ours.keys() & theirs.get(row.vehicle_id, {}).keys()
+        assert row.alone_lane_edges == len(both)
+        assert row.alone_lanes_agree == sum(ours[e] == theirs[row.vehicle_id][e] for e in both)
+    assert (df["alone_lane_edges"] >= 1).all()  # every approach of cross has two or three lanes
 
 
 def test_without_room_for_a_cache_the_baseline_is_run_all_the_same(tmp_path, monkeypatch):

@@ -40,8 +40,8 @@ def run_alone(run: SumoRun, fcd_file, max_steps: int, measure: bool = False, ext
 
 
 class _AloneBodies:
-    """SUMO alone's vehicles, step by step: departures and arrivals, distance driven and
-    body-overlap episodes (for :func:`run_alone`)."""
+    """SUMO alone's vehicles, step by step: departures and arrivals, distance driven,
+    body-overlap episodes and the lanes they drive (for :func:`run_alone`)."""
 
     def __init__(self, sumo, dt: float):
         self.sumo, self.dt = sumo, dt
@@ -49,6 +49,8 @@ class _AloneBodies:
         self.in_sumo: dict[str, None] = {}  # in insertion order
         self.overlapping: set = set()
         self.episodes, self.metres = 0, 0.0
+        self.lanes: dict[str, dict[str, int]] = {}  # vehicle -> edge -> lane it left it from
+        self._lane_count: dict[str, int] = {}
 
     def step(self) -> None:
         s = self.sumo
@@ -73,6 +75,22 @@ class _AloneBodies:
         now_pairs = set(pair_names(ids, *overlapping_pairs(cx, cy, heading, dims[:, 0], dims[:, 1])))
         self.episodes += len(now_pairs - self.overlapping)
         self.overlapping = now_pairs
+        self._record_lanes(ids)
+
+    def _record_lanes(self, ids) -> None:
+        """Each vehicle's lane on each edge of more than one lane: the last it was on there,
+        the lane it leaves the edge from (set beside the agents' paths' lanes by the runner)."""
+        lane_of, count = self.sumo.vehicle.getLaneID, self._lane_count
+        for vid in ids:
+            lane = lane_of(vid)
+            if not lane or lane[0] == ":":
+                continue
+            edge, index = lane.rsplit("_", 1)
+            lanes = count.get(edge)
+            if lanes is None:
+                lanes = count[edge] = self.sumo.edge.getLaneNumber(edge)
+            if lanes > 1:
+                self.lanes.setdefault(vid, {})[edge] = int(index)
 
     def totals(self) -> dict:
         km = self.metres / 1000.0
@@ -83,4 +101,5 @@ class _AloneBodies:
             "overlap_events": self.episodes,
             "vehicle_km": km,
             "overlaps_per_1000_km": 1000.0 * self.episodes / km if km > 0 else float("nan"),
+            "lanes": self.lanes,
         }
