@@ -438,8 +438,10 @@ def start_state(built: PointFleet):
 
 
 def _placed_by_sumo(attributes: dict) -> bool:
-    """Whether a demand's ``departPos`` or ``departSpeed`` is not SUMO's default (the rear
-    bumper at the route's start, at rest): its agent starts where SUMO inserts it."""
+    """Whether a demand's ``departPos`` or ``departSpeed`` puts its vehicle anywhere but at
+    rest with its rear bumper at the route's start (what pathfleet writes for an agent whose
+    demand gives neither, :func:`networks.scenario.write_route_file`): its agent starts
+    where SUMO inserts it."""
     position = attributes.get("departPos", "base")
     speed = attributes.get("departSpeed", "0")
     return position != "base" or not (speed.replace(".", "").strip("0") == "")

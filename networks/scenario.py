@@ -156,9 +156,11 @@ def write_route_file(
 
     ``lanes`` gives an agent's start lane (its fitted path starts there), which replaces
     the demand's ``departLane``; an agent keeps its demand's ``departPos`` and
-    ``departSpeed`` (SUMO's defaults else: the rear bumper at the route's start, at rest;
-    the run places the agent where SUMO inserts it) and gets the speed factor its agent
-    drives with (``speed_factors``). The others keep their own attributes. vTypes in
+    ``departSpeed`` (the run places the agent where SUMO inserts it), else departs with its
+    rear bumper at the route's start, at rest. That is not SUMO's own default speed
+    (``--default.departspeed avg`` in SUMO 1.29: the lane's speed when it is free; see the
+    README's soak for what taking it changed). It gets the speed factor its agent drives
+    with (``speed_factors``). The others keep their own attributes. vTypes in
     ``defined`` (by the scenario's additional files) are not written again.
     """
     speed_factors = speed_factors or {}
