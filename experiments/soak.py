@@ -38,6 +38,8 @@ COLUMNS = [
     ("overlaps_per_1000", "overlaps/1000", ".1f"),
     ("sumo_collisions", "SUMO collisions", ""),
     ("separation_p99_m", "separation p99 [m]", ".2f"),
+    ("separation_along_p99_m", "along p99 [m]", ".2f"),
+    ("separation_beyond_share", "beyond 1 m", ".4f"),
     ("lanes_as_alone", "lanes as alone", ".3f"),
     ("time_ratio_vs_alone", "time / alone", ".3f"),
     ("wall_s", "wall [s]", ".0f"),
@@ -87,6 +89,32 @@ def _lanes_as_alone(df) -> float:
     return int(df["alone_lanes_agree"].sum()) / edges if edges else float("nan")
 
 
+def _separation(df) -> dict:
+    """A run's separation figures beyond its p99: the p99 along the agent's heading, the
+    share of agent-steps beyond 1 m and the lanes with the most of them; NaN and none for
+    a run written before they were measured."""
+
+    def first(name, default):
+        return df[name].iloc[0] if name in df else default
+
+    return {
+        "separation_along_p99_m": float(first("separation_along_p99_m", float("nan"))),
+        "separation_beyond_share": float(first("separation_beyond_share", float("nan"))),
+        "separation_beyond_lanes": json.loads(first("separation_beyond_lanes", "{}")),
+    }
+
+
+def beyond_lines(rows: list[dict], named: int = 3) -> list[str]:
+    """Per run, the lanes with the most agent-steps more than 1 m from their vehicles."""
+    lines = []
+    for row in rows:
+        lanes = list(row["separation_beyond_lanes"].items())[:named]
+        if lanes:
+            text = ", ".join(f"{lane} ({steps:,})" for lane, steps in lanes)
+            lines.append(f"{row['scenario']} {row['localization']}: {text}")
+    return lines
+
+
 def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
     """One experiment run (resumed) and compared with SUMO alone, a row per run."""
     from experiments.config import load_experiment
@@ -118,7 +146,7 @@ def soak_rows(exp_file: Path, out: Path, workers: int) -> list[dict]:
             "resyncs": int(df["resyncs"].iloc[0]), "resyncs_refused": int(df["resyncs_refused"].iloc[0]),
             "overlaps_per_1000": 1000.0 * df["collision_events"].iloc[0] / departed,
             "sumo_collisions": int(df["sumo_collisions"].iloc[0]),
-            "separation_p99_m": float(df["separation_p99_m"].iloc[0]),
+            "separation_p99_m": float(df["separation_p99_m"].iloc[0]), **_separation(df),
             "lanes_as_alone": _lanes_as_alone(df),
             "time_ratio_vs_alone": _time_ratio(tripinfo, alone["durations"]),
             "warning": df["warning"].iloc[0],
@@ -134,7 +162,14 @@ def main(argv=None) -> int:
     parser.add_argument("--json", action="store_true", help="print the rows as JSON")
     args = parser.parse_args(argv)
     rows = [row for file in args.experiments for row in soak_rows(file, args.out, args.workers)]
-    print(json.dumps(rows, indent=2) if args.json else format_table(rows, COLUMNS))
+    if args.json:
+        print(json.dumps(rows, indent=2))
+    else:
+        print(format_table(rows, COLUMNS))
+        lines = beyond_lines(rows)
+        if lines:
+            print("\nagent-steps more than 1 m from their SUMO vehicles, the lanes with the most:")
+            print("\n".join(lines))
     return 0
 
 

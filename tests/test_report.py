@@ -132,3 +132,20 @@ def test_a_grid_of_a_named_setting_and_speed_scales_is_labelled_by_name(tmp_path
     assert len(slowing) == 2  # one grade, two planners
     assert sum(line.startswith("- default, planner thesis: speed scale 1 -> 0.6") for line in slowing) == 1
     assert (out / "speed_scale.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_the_soak_reads_a_run_written_before_the_separations_parts():
+    """A soak resumed on a folder whose runs predate the separation's parts shows NaN and
+    names no lanes, and one that has them names its worst lanes in order."""
+    import math
+
+    from experiments.soak import _separation, beyond_lines
+
+    old = _separation(pd.DataFrame({"separation_p99_m": [0.9]}))
+    assert math.isnan(old["separation_along_p99_m"]) and old["separation_beyond_lanes"] == {}
+    lanes = json.dumps({":J_0_0": 9, "a_0": 4, "b_1": 2, "c_0": 1})
+    new = _separation(pd.DataFrame({"separation_along_p99_m": [0.35], "separation_beyond_share": [0.007],
+                                    "separation_beyond_lanes": [lanes]}))  # fmt: skip
+    rows = [{"scenario": "old", "localization": "truth", **old},
+            {"scenario": "city", "localization": "rtk", **new}]  # fmt: skip
+    assert beyond_lines(rows) == ["city rtk: :J_0_0 (9), a_0 (4), b_1 (2)"]

@@ -256,6 +256,63 @@ def test_the_manifest_names_the_scenario_and_skips_no_trip_of_it(cross_run):
     assert manifest["skipped"] == [] and "1 runs done, 0 already complete, 0 failed" in stdout
 
 
+def test_the_separation_and_its_parts_are_binned_as_numpy_quantiles_say():
+    """Issue 21's separation: its p50/p99 and the p99 of its parts along and across the
+    agent's heading are the upper edges of the bins numpy's own percentiles (inverted CDF)
+    fall in, the share beyond 1 m is the exact count, and an offset SUMO did not measure
+    (NaN) is left out."""
+    from fleet.traffic.contacts import SEPARATION_BINS, Separation
+
+    rng = np.random.default_rng(7)
+    sep = Separation()
+    all_dx, all_dy, all_h = [], [], []
+    for _ in range(40):  # steps of 50 agents: mostly close, a few metres off now and then
+        far = rng.choice([1.0, 8.0], 50, p=[0.95, 0.05])
+        dx, dy = rng.normal(0.0, 0.3, 50), rng.normal(0.0, 0.2, 50) * far
+        h = rng.normal(0.0, 0.2, 50)  # near east: along is mostly dx, across mostly dy
+        dx[rng.integers(50)] = np.nan
+        sep.add(dx, dy, h)
+        all_dx.append(dx), all_dy.append(dy), all_h.append(h)
+    dx, dy, h = (np.concatenate(a) for a in (all_dx, all_dy, all_h))
+    keep = np.isfinite(dx)
+    dx, dy, h = dx[keep], dy[keep], h[keep]
+    gap = np.hypot(dx, dy)
+    along, across = np.abs(dx * np.cos(h) + dy * np.sin(h)), np.abs(dy * np.cos(h) - dx * np.sin(h))
+
+    def edge(values, q):  # the upper edge of the bin holding numpy's percentile
+        value = np.percentile(values, q, method="inverted_cdf")
+        return SEPARATION_BINS[np.searchsorted(SEPARATION_BINS, value)]
+
+    figures = sep.quantiles()
+    assert figures["separation_p50_m"] == edge(gap, 50) and figures["separation_p99_m"] == edge(gap, 99)
+    assert figures["separation_along_p99_m"] == edge(along, 99)
+    assert figures["separation_across_p99_m"] == edge(across, 99)
+    assert figures["separation_max_m"] == pytest.approx(gap.max())
+    assert figures["separation_beyond_share"] == pytest.approx(np.mean(gap > 1.0))
+    assert np.allclose(np.hypot(along, across), gap)
+
+
+def test_a_runs_separation_names_its_parts_and_the_lanes_beyond_1_m(cross_run):
+    """On ``cross`` with the 1 m receiver: the parts' p99 are at most the distance's (each
+    part is at most the distance, step by step), the share beyond 1 m says on which side
+    of 1 m the p99 lies, and the lanes named for the agent-steps beyond it are lanes of
+    the agents' routes, with no more agent-steps than there were beyond 1 m."""
+    import sumolib
+
+    from experiments import traffic_validation
+
+    df, _ = _rows_and_overlaps(cross_run[0])
+    row = df.iloc[0]
+    p99, share = row["separation_p99_m"], row["separation_beyond_share"]
+    assert row["separation_along_p99_m"] <= p99 and row["separation_across_p99_m"] <= p99, row
+    assert (p99 <= 1.0) == (share <= 0.01), (p99, share)
+    lanes = json.loads(row["separation_beyond_lanes"])
+    assert share > 0 and lanes, "the 1 m receiver puts some agent-steps beyond 1 m"
+    net_file = traffic_validation.experiment("cross").routes.network
+    net = sumolib.net.readNet(str(net_file), withInternal=True)
+    assert all(net.getLane(lane) is not None and steps > 0 for lane, steps in lanes.items()), lanes
+
+
 def _rows_and_overlaps(out):
     import pandas as pd
 

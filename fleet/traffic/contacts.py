@@ -8,8 +8,13 @@ way, as distinct pairs and episodes.
 
 from __future__ import annotations
 
+import json
+import math
+from collections import Counter
+
 import numpy as np
 
+from fleet.jit import kernel
 from fleet.traffic.bodies import centres, overlap_depths, overlapping_pairs, pair_names
 
 #: The columns of a run's overlap records (``runs/<id>.overlaps.parquet``): when the episode
@@ -23,6 +28,11 @@ OVERLAP_FIELDS = (
 
 #: Bin edges [m] of the agent-to-vehicle separation (front bumpers), 1 cm to 1 km.
 SEPARATION_BINS = np.geomspace(0.01, 1000.0, 101)
+#: Issue 21's bound on the separation's 99th percentile [m]; the agent-steps beyond it are
+#: counted by lane (:class:`Separation`). One of :data:`SEPARATION_BINS`' edges.
+SEPARATION_BOUND_M = 1.0
+#: The lanes with the most agent-steps beyond the bound that a run's totals name.
+SEPARATION_LANES_NAMED = 10
 
 
 class SumoCollisions:
@@ -45,31 +55,76 @@ class SumoCollisions:
 
 
 class Separation:
-    """How far each agent's front bumper is from its SUMO vehicle's, binned over a run
-    (:data:`SEPARATION_BINS`), with the largest."""
+    """How far each agent's front bumper is from its SUMO vehicle's, over a run: the
+    distance, and its parts along and across the agent's heading (the distance feedback
+    closes the first; the second is where the path leaves SUMO's lane centre), each binned
+    (:data:`SEPARATION_BINS`), with the largest distance, and the lanes (the agent's front's)
+    of the agent-steps beyond :data:`SEPARATION_BOUND_M`."""
 
     def __init__(self):
-        self.counts = np.zeros(SEPARATION_BINS.size + 1, np.int64)
+        size = SEPARATION_BINS.size + 1
+        self.counts, self.along, self.across = (np.zeros(size, np.int64) for _ in range(3))
         self.largest = 0.0
+        self.beyond_lanes: Counter = Counter()
 
-    def add(self, gap) -> None:
-        gap = np.asarray(gap, float)
-        gap = gap[np.isfinite(gap)]
-        if gap.size:
-            self.counts += np.bincount(np.searchsorted(SEPARATION_BINS, gap), minlength=self.counts.size)
-            self.largest = max(self.largest, float(gap.max()))
+    def add(self, dx, dy, heading) -> np.ndarray:
+        """This step's offsets of the vehicles' fronts from the agents' [m] and the agents'
+        headings [rad] (NaN offsets: not measured); returns which are beyond the bound,
+        for :meth:`add_lanes`."""
+        dx, dy, heading = (np.ascontiguousarray(a, float) for a in (dx, dy, heading))
+        beyond = np.zeros(dx.size, np.bool_)
+        largest = _bin_separations(dx, dy, heading, SEPARATION_BINS, SEPARATION_BOUND_M,
+                                   self.counts, self.along, self.across, beyond)  # fmt: skip
+        self.largest = max(self.largest, largest)
+        return beyond
+
+    def add_lanes(self, lanes) -> None:
+        """The lanes of this step's agent-steps beyond the bound."""
+        self.beyond_lanes.update(lanes)
 
     def quantiles(self) -> dict:
-        """p50 and p99 (the upper edge of their bin) and the max of the separations [m]."""
-        total = self.counts.sum()
+        """p50 and p99 of the distance and p99 of its parts (the upper edge of their bin),
+        the largest distance, the share of agent-steps beyond the bound and the lanes with
+        the most of them (JSON: lane to agent-steps)."""
         out = {"separation_max_m": float(self.largest)}
         for q in (50, 99):
-            if total == 0:
-                out[f"separation_p{q}_m"] = float("nan")
-                continue
-            k = int(np.searchsorted(np.cumsum(self.counts), q / 100 * total))
-            out[f"separation_p{q}_m"] = float(SEPARATION_BINS[min(k, SEPARATION_BINS.size - 1)])
+            out[f"separation_p{q}_m"] = _upper_edge(self.counts, q)
+        out["separation_along_p99_m"] = _upper_edge(self.along, 99)
+        out["separation_across_p99_m"] = _upper_edge(self.across, 99)
+        total = int(self.counts.sum())
+        beyond = int(self.counts[np.searchsorted(SEPARATION_BINS, SEPARATION_BOUND_M) + 1 :].sum())
+        out["separation_beyond_share"] = beyond / total if total else float("nan")
+        named = self.beyond_lanes.most_common(SEPARATION_LANES_NAMED)
+        out["separation_beyond_lanes"] = json.dumps(dict(named))
         return out
+
+
+def _upper_edge(counts, q: float) -> float:
+    """The upper edge [m] of the bin that holds a histogram's ``q``-th percentile."""
+    total = counts.sum()
+    if total == 0:
+        return float("nan")
+    k = int(np.searchsorted(np.cumsum(counts), q / 100 * total))
+    return float(SEPARATION_BINS[min(k, SEPARATION_BINS.size - 1)])
+
+
+@kernel
+def _bin_separations(dx, dy, heading, edges, bound, counts, along, across, beyond):
+    """One pass of :meth:`Separation.add`: each finite offset's distance and its parts
+    along and across the heading into their bins (``np.searchsorted``'s left side, as the
+    edges are read), ``beyond`` where the distance exceeds ``bound``; the largest."""
+    largest = 0.0
+    for i in range(dx.size):
+        if not (math.isfinite(dx[i]) and math.isfinite(dy[i])):
+            continue
+        gap = math.hypot(dx[i], dy[i])
+        c, s = math.cos(heading[i]), math.sin(heading[i])
+        counts[np.searchsorted(edges, gap)] += 1
+        along[np.searchsorted(edges, abs(dx[i] * c + dy[i] * s))] += 1
+        across[np.searchsorted(edges, abs(dy[i] * c - dx[i] * s))] += 1
+        beyond[i] = gap > bound
+        largest = max(largest, gap)
+    return largest
 
 
 class OverlapEpisodes:

@@ -269,9 +269,12 @@ class CoupledFleet:
             traffic.stages.lap("overlap check")
             self.fcd.step(now_s, names, fx, fy, h, v)
             traffic.stages.lap("FCD output")
-        here = ~traffic.gone[idx]
-        sx, sy = traffic.position[idx, 0], traffic.position[idx, 1]
-        self.separation.add(np.hypot(fx[: idx.size] - sx, fy[: idx.size] - sy)[here])
+        here = np.flatnonzero(~traffic.gone[idx])
+        vehicle = traffic.position[idx[here]]
+        dx, dy = vehicle[:, 0] - agent_x[here], vehicle[:, 1] - agent_y[here]
+        beyond = self.separation.add(dx, dy, heading[here])
+        if beyond.any():  # where the agent-steps beyond the bound are: the lanes of their fronts
+            self.separation.add_lanes(self.lanes.lane_of(self._front_stations(state, idx[here[beyond]])[0]))
         self.episodes.add(now_s, names, fx, fy, h, length, width, v, traffic.lane_id)
 
 
