@@ -189,7 +189,9 @@ def lanes_as_sumo_alone(fleet, vehicle_ids, alone_lanes: dict):
     for speed, to keep right and to let others in, which this measures."""
     import numpy as np
 
-    leaves = [_lanes_left_from(route.lane) for route in fleet.routes]  # once per route, not per agent
+    from fleet.traffic.lanes import lanes_left_from
+
+    leaves = [lanes_left_from(route.lane) for route in fleet.routes]  # once per route, not per agent
     edges, agree = np.zeros(len(vehicle_ids), np.int64), np.zeros(len(vehicle_ids), np.int64)
     for i, vid in enumerate(vehicle_ids):
         theirs = dict(alone_lanes.get(vid, ()))
@@ -198,16 +200,6 @@ def lanes_as_sumo_alone(fleet, vehicle_ids, alone_lanes: dict):
         edges[i] = len(both)
         agree[i] = sum(ours[e] == theirs[e] for e in both)
     return edges, agree
-
-
-def _lanes_left_from(stretch_lanes) -> dict[str, int]:
-    """A path's lane index on each normal edge where it leaves it: its last stretch there."""
-    out = {}
-    for lane in stretch_lanes:
-        if not lane.startswith(":"):
-            edge, index = lane.rsplit("_", 1)
-            out[edge] = int(index)
-    return out
 
 
 def overlap_frame(records: list, rid: str):

@@ -7,6 +7,7 @@ import numpy as np
 
 from fleet.traffic.bodies import centres, overlapping_pairs, pair_names
 from fleet.traffic.contacts import SumoCollisions
+from fleet.traffic.lanes import edge_and_index
 from fleet.traffic.sumo import SumoRun, read_vehicles, start_with
 
 
@@ -85,12 +86,12 @@ class _AloneBodies:
             lane = lane_of(vid)
             if not lane or lane[0] == ":":
                 continue
-            edge, index = lane.rsplit("_", 1)
+            edge, index = edge_and_index(lane)
             lanes = count.get(edge)
             if lanes is None:
                 lanes = count[edge] = self.sumo.edge.getLaneNumber(edge)
             if lanes > 1:
-                self.lanes.setdefault(vid, {})[edge] = int(index)
+                self.lanes.setdefault(vid, {})[edge] = index
 
     def totals(self) -> dict:
         km = self.metres / 1000.0

@@ -19,6 +19,19 @@ from fleet.jit import argument, kernel, np_max, np_min
 _STRETCH_KEY = 1e7
 
 
+def edge_and_index(lane: str) -> tuple[str, int]:
+    """A SUMO lane id ``<edge>_<index>`` as its edge and its index on the edge (SUMO's
+    ``laneIndex``)."""
+    edge, index = lane.rsplit("_", 1)
+    return edge, int(index)
+
+
+def lanes_left_from(lanes) -> dict[str, int]:
+    """The lane index a sequence of lanes leaves each normal edge from (its last lane
+    there; a junction's internal lanes are left out)."""
+    return dict(edge_and_index(lane) for lane in lanes if not lane.startswith(":"))
+
+
 class RouteLanes:
     """The SUMO lanes of every stretch of ``routes``, their stretches numbered from
     ``stretch_first`` (each route's first stretch, as the fleet numbers them).
@@ -43,7 +56,7 @@ class RouteLanes:
         internal = np.array([lane.startswith(":") for lane in lanes] or [False], dtype=bool)
         self.stretch_plain = ~internal[self.stretch_lane] & (self.stretch_second_lane < 0)
         # Each lane's index on its edge (SUMO's laneIndex), from its id ``<edge>_<index>``.
-        self.lane_number = np.array([int(lane.rsplit("_", 1)[1]) for lane in lanes], dtype=np.int64)
+        self.lane_number = np.array([edge_and_index(lane)[1] for lane in lanes], dtype=np.int64)
         self._pack_lane_maps(routes)
 
     def _pack_lane_maps(self, routes: list[RouteGeometry]) -> None:
@@ -53,7 +66,7 @@ class RouteLanes:
         k = 0
         for r in routes:
             maps = r.lane_maps or [()] * len(r.lane)
-            edges.extend(lane.rsplit("_", 1)[0] for lane in r.lane)
+            edges.extend(edge_and_index(lane)[0] for lane in r.lane)
             for j, pair in enumerate(maps):
                 if pair:
                     stations, positions = pair
