@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import math
-from collections import Counter
 
 import numpy as np
 
@@ -58,14 +57,15 @@ class Separation:
     """How far each agent's front bumper is from its SUMO vehicle's, over a run: the
     distance, and its parts along and across the agent's heading (the distance feedback
     closes the first; the second is where the path leaves SUMO's lane centre), each binned
-    (:data:`SEPARATION_BINS`), with the largest distance, and the lanes (the agent's front's)
-    of the agent-steps beyond :data:`SEPARATION_BOUND_M`."""
+    (:data:`SEPARATION_BINS`), with the largest distance, and the lanes (the agent's front's,
+    indices into ``lane_names``) of the agent-steps beyond :data:`SEPARATION_BOUND_M`."""
 
-    def __init__(self):
+    def __init__(self, lane_names=()):
         size = SEPARATION_BINS.size + 1
         self.counts, self.along, self.across = (np.zeros(size, np.int64) for _ in range(3))
         self.largest = 0.0
-        self.beyond_lanes: Counter = Counter()
+        self.lane_names = list(lane_names)
+        self.beyond_by_lane = np.zeros(len(self.lane_names), np.int64)
 
     def add(self, dx, dy, heading) -> np.ndarray:
         """This step's offsets of the vehicles' fronts from the agents' [m] and the agents'
@@ -79,8 +79,8 @@ class Separation:
         return beyond
 
     def add_lanes(self, lanes) -> None:
-        """The lanes of this step's agent-steps beyond the bound."""
-        self.beyond_lanes.update(lanes)
+        """The lanes (indices into ``lane_names``) of this step's agent-steps beyond the bound."""
+        np.add.at(self.beyond_by_lane, lanes, 1)
 
     def quantiles(self) -> dict:
         """p50 and p99 of the distance and p99 of its parts (the upper edge of their bin),
@@ -94,8 +94,9 @@ class Separation:
         total = int(self.counts.sum())
         beyond = int(self.counts[np.searchsorted(SEPARATION_BINS, SEPARATION_BOUND_M) + 1 :].sum())
         out["separation_beyond_share"] = beyond / total if total else float("nan")
-        named = self.beyond_lanes.most_common(SEPARATION_LANES_NAMED)
-        out["separation_beyond_lanes"] = json.dumps(dict(named))
+        worst = np.argsort(-self.beyond_by_lane, kind="stable")[:SEPARATION_LANES_NAMED]
+        named = {self.lane_names[k]: int(self.beyond_by_lane[k]) for k in worst if self.beyond_by_lane[k]}
+        out["separation_beyond_lanes"] = json.dumps(named)
         return out
 
 

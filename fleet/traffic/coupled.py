@@ -81,7 +81,7 @@ class CoupledFleet:
         self.fleet, self.traffic, self.fcd_file = fleet, traffic, fcd_file
         self.lanes = RouteLanes(fleet.routes, fleet.stretch_first) if lanes is None else lanes
         self.episodes = OverlapEpisodes(traffic.index, traffic.run.dt)
-        self.separation = Separation()
+        self.separation = Separation(self.lanes.lane_names)
         self.fcd: FcdStream | None = None
 
     def run(self, max_time: float, state: FleetState | None = None, trace_agents=None) -> FleetResult:
@@ -274,7 +274,8 @@ class CoupledFleet:
         dx, dy = vehicle[:, 0] - agent_x[here], vehicle[:, 1] - agent_y[here]
         beyond = self.separation.add(dx, dy, heading[here])
         if beyond.any():  # where the agent-steps beyond the bound are: the lanes of their fronts
-            self.separation.add_lanes(self.lanes.lane_of(self._front_stations(state, idx[here[beyond]])[0]))
+            stretch, _ = self._front_stations(state, idx[here[beyond]])
+            self.separation.add_lanes(self.lanes.stretch_lane[stretch])
         self.episodes.add(now_s, names, fx, fy, h, length, width, v, traffic.lane_id)
 
 
