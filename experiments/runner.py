@@ -44,7 +44,8 @@ RESULTS_VERSION = 9
 #: (only such runs' identities hold it, so independent runs keep their ids and draws).
 #: 1: the odometers trued up to the bodies' positions (fleet.traffic.coupled).
 #: 2: two agents waiting for each other's lane, one drives on (fleet.traffic.lane_changes.swap_ahead).
-COUPLING_VERSION = 2
+#: 3: each agent's vehicle moved sideways to where the agent's body is (fleet.traffic.sideways).
+COUPLING_VERSION = 3
 
 
 @dataclass

@@ -526,3 +526,75 @@ def test_vehicles_read_by_getters_leave_out_one_gone_and_one_teleporting():
     assert kept.tolist() == [0, 3] and values[:, 0].tolist() == [1.0, 4.0] and values.shape == (2, 4)
     kept, values = read_vehicles([], row, 4, libsumo.TraCIException)
     assert kept.size == 0 and values.shape == (0, 4)
+
+
+def _turns_sideways(tmp_path, monkeypatch, follow: bool):
+    """Five agents turning through the grid's junctions, exact localization: the run's
+    figures, and per agent-step SUMO's own view of each vehicle (its lateral offset, how far
+    its body reaches over its lane's edge, and the sideways gap from SUMO's position to the
+    agent's front bumper) where the offset is pathfleet's; ``free`` marks the steps where
+    the lane leaves room for the agent's offset and no lane change is near."""
+    from experiments import point_fleet
+    from fleet.traffic import coupled
+    from fleet.traffic.lane_changes import next_lane_change
+    from fleet.traffic.sideways import SIDEWAYS_DEADBAND
+
+    tmp_path.mkdir()
+    if not follow:  # the control: SUMO's vehicles on their lanes' centre lines
+        monkeypatch.setattr(coupled, "follow_sideways", lambda *args: None)
+    net = Path(__file__).resolve().parents[1] / "networks" / "data" / "grid.net.xml"
+    routes = ["A0A1 A1B1 B1B2", "B0B1 B1A1 A1A2", "A3A2 A2B2 B2B1", "C0C1 C1B1 B1B0", "D1C1 C1C2 C2B2"]
+    trips = "".join(f'<vehicle id="v{k}" depart="{3 * k}"><route edges="{r}"/></vehicle>'
+                    for k, r in enumerate(routes))  # fmt: skip
+    (tmp_path / "r.rou.xml").write_text(f"<routes>{trips}</routes>")
+    trip_file = tmp_path / "r.rou.xml"
+    exp = point_fleet.traffic_experiment(network=str(net), max_time_s=120.0, route_files=[trip_file])
+    point = {"Mp": 0.1, "ts": 2.0, "agents": len(routes), "localization": "truth", "amaxlat": 5.5,
+             "steer_rate_margin": 1.0}  # fmt: skip
+    seen = []
+    observe = coupled.CoupledFleet._observe
+
+    def watched(self, state):
+        traffic, a, sumo = self.traffic, state.agents, self.traffic.sumo
+        near_change = next_lane_change(self.fleet, self.lanes, state) >= 0
+        for i in np.flatnonzero(self.fleet.on_road(state) & ~traffic.gone).tolist():
+            vid = traffic.agent_ids[i]
+            lateral, lane = sumo.vehicle.getLateralLanePosition(vid), sumo.vehicle.getLaneID(vid)
+            if lateral != traffic.lateral[i]:
+                continue  # SUMO's own lane change moves it
+            room = 0.5 * (sumo.lane.getWidth(lane) - traffic.width[i])
+            x, y = sumo.vehicle.getPosition(vid)
+            h, reach = a.heading[i], traffic.front_offset[i]
+            fx, fy = a.x[i] + reach * np.cos(h), a.y[i] + reach * np.sin(h)
+            left = -(fx - x) * np.sin(h) + (fy - y) * np.cos(h)  # the agent left of SUMO's vehicle
+            changing = near_change[i] or traffic.maneuver[i] >= 0
+            free = abs(lateral + left) < room - SIDEWAYS_DEADBAND and not changing
+            seen.append((lateral, abs(lateral) - room, abs(left), free))
+        return observe(self, state)
+
+    monkeypatch.setattr(coupled.CoupledFleet, "_observe", watched)
+    built = point_fleet.build(exp, point, seed=1)
+    result, _ = point_fleet.run_in_traffic(exp, point, built, 1, None, tmp_path)
+    return result, np.array(seen, float)
+
+
+def test_sumo_has_each_agents_vehicle_where_its_body_is_sideways(tmp_path, monkeypatch):
+    """Issue 21 item 3: the agents' paths leave SUMO's centre lines through the junctions,
+    and SUMO's vehicles follow them sideways as far as their bodies stay on their lanes
+    (read back from SUMO itself: its lateral offsets, positions and lane widths). Where the
+    lane has room, SUMO's vehicle is within the issue's 1 m of the agent sideways; the
+    separation across the heading falls below the control's, with SUMO's vehicles on
+    their centre lines; and the trips take the same time."""
+    result, seen = _turns_sideways(tmp_path / "follow", monkeypatch, True)
+    monkeypatch.undo()
+    control, centred = _turns_sideways(tmp_path / "control", monkeypatch, False)
+    lateral, over_edge, gap, free = seen.T
+    assert (lateral != 0).sum() > 200  # SUMO's vehicles left their centre lines
+    assert over_edge.max() <= 1e-9  # no body over its lane's edge: SUMO sees no lane change
+    assert gap[free == 1].max() <= 1.0
+    across, across_centred = (r.meta["separation_across_p99_m"] for r in (result, control))
+    assert across < across_centred, (result.meta, control.meta)
+    assert np.abs(centred[:, 0]).max() == 0.0  # the control's vehicles kept to their centre lines
+    assert centred[:, 2][centred[:, 3] == 1].max() > gap[free == 1].max()
+    times = (r.columns["traversal_time_s"] for r in (result, control))
+    np.testing.assert_allclose(*times, rtol=0.05)

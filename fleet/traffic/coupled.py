@@ -11,7 +11,9 @@ path with SUMO's speed as its cap, the two kept level by a distance feedback. On
    agent's own plan wants this step, corrected by how far the vehicle is behind or ahead
    of the agent (``setSpeed``, with every SUMO safety check on: leaders, right of way,
    signals). A lane change under way goes at the agent's pace
-   (:func:`~fleet.traffic.lane_changes.steer_lane_changes`). A vehicle more than
+   (:func:`~fleet.traffic.lane_changes.steer_lane_changes`); out of lane changes, each
+   vehicle moves sideways to where its agent's body is, as far as its lane has room
+   (:func:`~fleet.traffic.sideways.follow_sideways`). A vehicle more than
    :data:`~fleet.traffic.sumo.RESYNC_DISTANCE` off its agent is put back at the agent
    (``moveTo``, where the guard allows).
 2. **SUMO's step** (:meth:`SumoTraffic.advance`): SUMO inserts vehicles and moves all of
@@ -30,8 +32,8 @@ path with SUMO's speed as its cap, the two kept level by a distance feedback. On
    and the FCD output, if any, of the same vehicles.
 
 SUMO moves each vehicle itself, so its junction, link and leader bookkeeping stay its
-own; it keeps vehicles on the lane's centre line, so pathfleet's own poses (a few
-centimetres off it) are the agents' true poses, for the overlap check and in the FCD
+own; pathfleet sets only its speed, its lane changes and its lateral offset on its lane.
+pathfleet's own poses are the agents' true poses, for the overlap check and in the FCD
 output. SUMO's own lane changes are off for agents (only the agent's requests are made).
 SUMO's own collision check stays on (``--collision.action warn``) and its count is
 reported beside ours.
@@ -55,6 +57,7 @@ from fleet.traffic.contacts import OverlapEpisodes, Separation
 from fleet.traffic.fcd import FcdStream
 from fleet.traffic.lane_changes import hold_for_lane_changes, steer_lane_changes
 from fleet.traffic.lanes import RouteLanes
+from fleet.traffic.sideways import follow_sideways
 from fleet.traffic.sumo import (
     RESYNC_DISTANCE,
     SYNC_TIME,
@@ -83,6 +86,7 @@ class CoupledFleet:
         self.episodes = OverlapEpisodes(traffic.index, traffic.run.dt)
         self.separation = Separation(self.lanes.lane_names)
         self.fcd: FcdStream | None = None
+        self.lane_width = np.zeros(len(self.lanes.lane_names))  # SUMO's, read when it starts [m]
 
     def run(self, max_time: float, state: FleetState | None = None, trace_agents=None) -> FleetResult:
         """The coupled loop (the module's recipe) for ``max_time`` [s], or until no agent
@@ -94,6 +98,7 @@ class CoupledFleet:
         recorder = TraceRecorder(trace_agents)
         lap = traffic.stages.lap
         with traffic:
+            self.lane_width = traffic.lane_widths(self.lanes.lane_names)
             self.fcd = None if self.fcd_file is None else FcdStream(self.fcd_file)
             try:
                 traffic.stages.start()
@@ -121,6 +126,7 @@ class CoupledFleet:
         lap("plan and route distances")
         far = traffic.command(idx, planned[0][idx], distance[idx])
         steer_lane_changes(fleet, traffic, state)
+        follow_sideways(fleet, self.lanes, traffic, state, idx, self.lane_width)
         self.resync(state, far)
         lap("commands to SUMO")
         events = traffic.advance()

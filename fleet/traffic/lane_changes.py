@@ -44,12 +44,7 @@ def hold_for_lane_changes(
       that the agent's S-curve sets the pace (:func:`steer_lane_changes`).
     """
     a, k = state.agents, state.stretch
-    last = fleet.stretch_last[fleet.route_of_agent]
-    is_change = lanes.stretch_second_lane >= 0
-    nxt = np.full_like(k, -1)
-    for ahead in range(LOOK_AHEAD, 0, -1):  # the nearest change ahead wins
-        cand = np.minimum(k + ahead, last)
-        nxt = np.where((cand > k) & is_change[cand], cand, nxt)
+    nxt = next_lane_change(fleet, lanes, state)
     idx = np.flatnonzero(fleet.on_road(state) & (nxt >= 0))
     if not idx.size:
         return
@@ -68,6 +63,19 @@ def hold_for_lane_changes(
     held = np.maximum(np.sqrt(2.0 * amax * stop) - amax * fleet.controller.dt, 0.0)
     go = swap_ahead(lanes.stretch_lane[k[idx]], lanes.stretch_lane[change], to_start, v)
     cap[idx[~go]] = np.minimum(cap[idx[~go]], held[~go])
+
+
+def next_lane_change(fleet: Fleet, lanes: RouteLanes, state: FleetState) -> np.ndarray:
+    """Each agent's nearest lane-change stretch within :data:`LOOK_AHEAD` stretches ahead
+    of its own, or -1."""
+    k = state.stretch
+    last = fleet.stretch_last[fleet.route_of_agent]
+    is_change = lanes.stretch_second_lane >= 0
+    nxt = np.full_like(k, -1)
+    for ahead in range(LOOK_AHEAD, 0, -1):  # the nearest change ahead wins
+        cand = np.minimum(k + ahead, last)
+        nxt = np.where((cand > k) & is_change[cand], cand, nxt)
+    return nxt
 
 
 def swap_ahead(lane_now, target, to_start, v) -> np.ndarray:

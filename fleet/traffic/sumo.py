@@ -171,6 +171,7 @@ class SumoTraffic:
         self.inserted = np.zeros(n, bool)  # SUMO has inserted the agent's vehicle
         self.maneuver = np.full(n, -1, np.int64)  # the lane-change stretch SUMO is steered through
         self.change_side = np.zeros(n)  # +1: that change goes left, -1 right
+        self.lateral = np.zeros(n)  # the lateral offset on its lane last given to each vehicle [m]
         self.emergency_decel = np.full(n, 9.0)  # each vehicle's, read at insertion [m/s^2]
         self.odometer_zero = np.full(n, np.nan)  # the agent's route distance at insertion [m]
         self.background: dict[str, tuple[float, float]] = {}  # id -> (length, width)
@@ -256,12 +257,14 @@ class SumoTraffic:
         lane change (``--lanechange.duration`` > 0) to a position clamped to its lane's end
         lands it on the junction's internal lane mid-manoeuvre, and a second such move, then
         a sideways step, segfaults SUMO. So a vehicle is never moved while it changes lanes
-        (SUMO reports it off its lane's centre) or while it is on a junction's internal lane,
+        (SUMO has moved it sideways since pathfleet last set its lateral offset) or while it
+        is on a junction's internal lane,
         never to a position off the lane, and never into a gap SUMO's own insertion would
         refuse (a vehicle on the lane within a car length and its gap)."""
         vehicle = self.sumo.vehicle
         vid = self.agent_ids[i]
-        if self.maneuver[i] >= 0 or abs(vehicle.getLateralLanePosition(vid)) > MANEUVER_STARTED:
+        moved_by_sumo = abs(vehicle.getLateralLanePosition(vid) - self.lateral[i]) > MANEUVER_STARTED
+        if self.maneuver[i] >= 0 or moved_by_sumo:
             return "in a lane change"
         if vehicle.getLaneID(vid).startswith(":") or lane.startswith(":"):
             return "on a junction"
@@ -360,6 +363,10 @@ class SumoTraffic:
         positions = np.array([vehicle.getLanePosition(v) for v in ids])
         return positions, np.array([vehicle.getSpeed(v) for v in ids])
 
+    def lane_widths(self, lanes) -> np.ndarray:
+        """The widths [m] of ``lanes`` (SUMO lane ids)."""
+        return np.array([self.sumo.lane.getWidth(lane) for lane in lanes], float)
+
     def finished(self) -> bool:
         """SUMO has no vehicle on the road or still to insert."""
         return self.sumo.simulation.getMinExpectedNumber() == 0
@@ -402,6 +409,29 @@ class SumoTraffic:
             except self.errors:  # SUMO no longer has the vehicle
                 out[:, n] = np.nan
         return out
+
+    def set_lateral_offsets(self, idx, offset) -> None:
+        """Agents ``idx``'s vehicles moved sideways to ``offset`` [m] from their lanes' centre
+        lines (SUMO's left: +; ``setLateralLanePosition``, which SUMO keeps from lane to lane
+        and through a ``moveTo``). A vehicle SUMO has moved sideways itself since its offset
+        was last set (a lane change of its own still under way) is left as it is, its
+        offset noted, until SUMO is done."""
+        vehicle = self.sumo.vehicle
+        moved = 0
+        for i, lat in zip(np.asarray(idx).tolist(), np.asarray(offset).tolist()):
+            vid = self.agent_ids[i]
+            try:
+                now = vehicle.getLateralLanePosition(vid)
+                if abs(now - self.lateral[i]) > MANEUVER_STARTED:
+                    self.lateral[i] = now
+                    continue
+                vehicle.setLateralLanePosition(vid, lat)
+                self.lateral[i] = lat
+                moved += 1
+            except self.errors:  # SUMO no longer has the vehicle; its arrival ends the agent
+                continue
+        if moved:
+            self.journal.call(f"vehicle.setLateralLanePosition x {moved}")
 
     def set_lateral_speed(self, idx, speed) -> None:
         """The lateral speed [m/s] of agents ``idx``'s vehicles in their lane changes."""
