@@ -86,7 +86,7 @@ class CoupledFleet:
         self.episodes = OverlapEpisodes(traffic.index, traffic.run.dt)
         self.separation = Separation(self.lanes.lane_names)
         self.fcd: FcdStream | None = None
-        self.lane_width = np.zeros(len(self.lanes.lane_names))  # SUMO's, read when it starts [m]
+        self.stretch_width = np.zeros(len(self.lanes.stretch_lane))  # each stretch's lane's, from SUMO [m]
 
     def run(self, max_time: float, state: FleetState | None = None, trace_agents=None) -> FleetResult:
         """The coupled loop (the module's recipe) for ``max_time`` [s], or until no agent
@@ -98,7 +98,7 @@ class CoupledFleet:
         recorder = TraceRecorder(trace_agents)
         lap = traffic.stages.lap
         with traffic:
-            self.lane_width = traffic.lane_widths(self.lanes.lane_names)
+            self.stretch_width = traffic.lane_widths(self.lanes.lane_names)[self.lanes.stretch_lane]
             self.fcd = None if self.fcd_file is None else FcdStream(self.fcd_file)
             try:
                 traffic.stages.start()
@@ -126,7 +126,7 @@ class CoupledFleet:
         lap("plan and route distances")
         far = traffic.command(idx, planned[0][idx], distance[idx])
         steer_lane_changes(fleet, traffic, state)
-        follow_sideways(fleet, self.lanes, traffic, state, idx, self.lane_width)
+        follow_sideways(traffic, fleet, self.lanes, state, idx, self.stretch_width)
         self.resync(state, far)
         lap("commands to SUMO")
         events = traffic.advance()

@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from fleet.fleet import Fleet, FleetState
+from fleet.jit import inline, kernel
 from fleet.traffic.bodies import fronts
 from fleet.traffic.lanes import RouteLanes
 from fleet.traffic.sumo import MANEUVER_STARTED, MAX_SPEED_LAT, MIN_SPEED_LAT, SumoTraffic
@@ -68,14 +69,28 @@ def hold_for_lane_changes(
 def next_lane_change(fleet: Fleet, lanes: RouteLanes, state: FleetState) -> np.ndarray:
     """Each agent's nearest lane-change stretch within :data:`LOOK_AHEAD` stretches ahead
     of its own, or -1."""
-    k = state.stretch
-    last = fleet.stretch_last[fleet.route_of_agent]
-    is_change = lanes.stretch_second_lane >= 0
-    nxt = np.full_like(k, -1)
-    for ahead in range(LOOK_AHEAD, 0, -1):  # the nearest change ahead wins
-        cand = np.minimum(k + ahead, last)
-        nxt = np.where((cand > k) & is_change[cand], cand, nxt)
-    return nxt
+    out = np.empty(fleet.n, np.int64)
+    _next_changes(state.stretch, fleet.stretch_last, fleet.route_of_agent, lanes.stretch_second_lane, out)
+    return out
+
+
+@inline
+def nearest_change(k, last, second_lane):
+    """The nearest lane-change stretch (one with a ``second_lane``) of the
+    :data:`LOOK_AHEAD` after stretch ``k``, up to the route's ``last``, or -1."""
+    for ahead in range(1, LOOK_AHEAD + 1):
+        candidate = k + ahead
+        if candidate > last:
+            break
+        if second_lane[candidate] >= 0:
+            return candidate
+    return -1
+
+
+@kernel
+def _next_changes(stretch, stretch_last, route_of_agent, second_lane, out):
+    for i in range(stretch.size):
+        out[i] = nearest_change(stretch[i], stretch_last[route_of_agent[i]], second_lane)
 
 
 def swap_ahead(lane_now, target, to_start, v) -> np.ndarray:

@@ -18,11 +18,13 @@ so the offset returns to the lane's centre first.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from fleet.fleet import Fleet, FleetState
-from fleet.traffic.bodies import fronts
-from fleet.traffic.lane_changes import next_lane_change
+from fleet.jit import kernel
+from fleet.traffic.lane_changes import nearest_change
 from fleet.traffic.lanes import RouteLanes
 from fleet.traffic.sumo import SumoTraffic
 
@@ -31,12 +33,13 @@ from fleet.traffic.sumo import SumoTraffic
 SIDEWAYS_DEADBAND = 0.05
 
 
-def follow_sideways(
-    fleet: Fleet, lanes: RouteLanes, traffic: SumoTraffic, state: FleetState, idx, lane_width
-) -> None:
+def follow_sideways(traffic: SumoTraffic, fleet: Fleet, lanes: RouteLanes, state: FleetState, idx,
+                    stretch_width) -> None:  # fmt: skip
     """Agents ``idx`` (on the road) have their vehicles' lateral offsets moved to their
-    front bumpers', as far as the body stays on its lane (``lane_width`` [m], by lane of
-    ``lanes``), or back to the centre line where a lane change is near or under way.
+    front bumpers', as far as the body stays on its lane (``stretch_width`` [m], the width
+    of each stretch's lane), or back to the centre line where a lane change is near
+    (:func:`~fleet.traffic.lane_changes.nearest_change`) or under way; one compiled pass
+    (:func:`_sideways_targets`), then a libsumo call for each vehicle that moves.
 
     A body over its lane's edge is, to SUMO with ``--lanechange.duration``, a lane change
     under way: it gets a shadow on the next lane, which that lane's vehicles brake for
@@ -44,14 +47,35 @@ def follow_sideways(
     if not len(idx):
         return
     a = state.agents
-    h = a.heading[idx]
-    fx, fy = fronts(a.x[idx], a.y[idx], h, traffic.front_offset[idx])
-    dx, dy = fx - traffic.position[idx, 0], fy - traffic.position[idx, 1]
-    left = -dx * np.sin(h) + dy * np.cos(h)  # the agent left of its vehicle [m]
-    now = traffic.lateral[idx]
-    changing = (next_lane_change(fleet, lanes, state)[idx] >= 0) | (traffic.maneuver[idx] >= 0)
-    room = np.maximum(0.5 * (lane_width[lanes.stretch_lane[state.stretch[idx]]] - traffic.width[idx]), 0.0)
-    wanted = np.where(changing, 0.0, np.clip(now + left, -room, room))
-    move = np.where(changing, now != 0.0, np.abs(wanted - now) > SIDEWAYS_DEADBAND)
-    move &= np.isfinite(wanted) & ~traffic.gone[idx]
-    traffic.set_lateral_offsets(idx[move], wanted[move])
+    wanted = np.empty(len(idx))
+    move = np.zeros(len(idx), np.bool_)
+    _sideways_targets(np.asarray(idx, np.int64), a.x, a.y, a.heading, traffic.front_offset, traffic.position,
+                      traffic.lateral, traffic.width, traffic.maneuver, traffic.gone, state.stretch,
+                      fleet.stretch_last, fleet.route_of_agent, lanes.stretch_second_lane, stretch_width,
+                      SIDEWAYS_DEADBAND, wanted, move)  # fmt: skip
+    if move.any():
+        traffic.set_lateral_offsets(idx[move], wanted[move])
+
+
+@kernel
+def _sideways_targets(idx, x, y, heading, front_offset, position, lateral, width, maneuver, gone,
+                      stretch, stretch_last, route_of_agent, second_lane, stretch_width, deadband,
+                      wanted, move):  # fmt: skip
+    """Each agent ``idx[n]``'s vehicle's wanted lateral offset [m] (SUMO's left: +): its
+    offset now plus the agent's front bumper's sideways gap from the vehicle's, across
+    the agent's heading, clipped to the lane's room; and whether to ``move`` it there."""
+    for n in range(idx.size):
+        i = idx[n]
+        k = stretch[i]
+        changing = maneuver[i] >= 0 or nearest_change(k, stretch_last[route_of_agent[i]], second_lane) >= 0
+        if changing:
+            wanted[n] = 0.0
+            move[n] = lateral[i] != 0.0 and not gone[i]
+            continue
+        fx = x[i] + front_offset[i] * math.cos(heading[i])
+        fy = y[i] + front_offset[i] * math.sin(heading[i])
+        left = -(fx - position[i, 0]) * math.sin(heading[i]) + (fy - position[i, 1]) * math.cos(heading[i])
+        room = max(0.5 * (stretch_width[k] - width[i]), 0.0)
+        target = min(max(lateral[i] + left, -room), room)
+        wanted[n] = target
+        move[n] = math.isfinite(target) and abs(target - lateral[i]) > deadband and not gone[i]
