@@ -56,7 +56,8 @@ class SumoCollisions:
 class Separation:
     """How far each agent's front bumper is from its SUMO vehicle's, over a run: the
     distance, and its parts along and across the agent's heading (the distance feedback
-    closes the first; the second is where the path leaves SUMO's lane centre), each binned
+    closes the first; the second is where the path leaves its lane by more than the lane's room
+    for SUMO's vehicle to follow it, :mod:`fleet.traffic.sideways`), each binned
     (:data:`SEPARATION_BINS`), with the largest distance, and the lanes (the agent's front's,
     indices into ``lane_names``) of the agent-steps beyond :data:`SEPARATION_BOUND_M`."""
 
