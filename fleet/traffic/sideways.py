@@ -36,8 +36,8 @@ SIDEWAYS_DEADBAND = 0.05
 def follow_sideways(traffic: SumoTraffic, fleet: Fleet, lanes: RouteLanes, state: FleetState, idx,
                     stretch_width) -> None:  # fmt: skip
     """Agents ``idx`` (on the road) have their vehicles' lateral offsets moved to their
-    front bumpers', as far as the body stays on its lane (``stretch_width`` [m], the width
-    of each stretch's lane), or back to the centre line where a lane change is near
+    front bumpers', as far as the body stays on its lane and the next (``stretch_width`` [m],
+    the width of each stretch's lane), or back to the centre line where a lane change is near
     (:func:`~fleet.traffic.lane_changes.nearest_change`) or under way; one compiled pass
     (:func:`_sideways_targets`), then a libsumo call for each vehicle that moves.
 
@@ -75,7 +75,9 @@ def _sideways_targets(idx, x, y, heading, front_offset, position, lateral, width
         fx = x[i] + front_offset[i] * math.cos(heading[i])
         fy = y[i] + front_offset[i] * math.sin(heading[i])
         left = -(fx - position[i, 0]) * math.sin(heading[i]) + (fy - position[i, 1]) * math.cos(heading[i])
-        room = max(0.5 * (stretch_width[k] - width[i]), 0.0)
+        # The lane ahead too: the front bumper, which SUMO places, may be on it already.
+        lane_width = min(stretch_width[k], stretch_width[min(k + 1, stretch_last[route_of_agent[i]])])
+        room = max(0.5 * (lane_width - width[i]), 0.0)
         target = min(max(lateral[i] + left, -room), room)
         wanted[n] = target
         move[n] = math.isfinite(target) and abs(target - lateral[i]) > deadband and not gone[i]
