@@ -121,12 +121,13 @@ class CoupledFleet:
         fleet, traffic = self.fleet, self.traffic
         idx = np.flatnonzero(fleet.on_road(state))
         distance = self._route_distances(state, idx)
-        self._true_up(state, idx, distance)
+        ahead, sideways = self._vehicle_offsets(state, idx)
+        self._true_up(state, idx, distance, ahead, sideways)
         planned = fleet.plan(state.agents, idx)  # once: SUMO's wish now, the agents' step below
         lap("plan and route distances")
         far = traffic.command(idx, planned[0][idx], distance[idx])
         steer_lane_changes(fleet, traffic, state)
-        follow_sideways(traffic, fleet, self.lanes, state, idx, self.stretch_width)
+        follow_sideways(traffic, fleet, self.lanes, state, idx, -sideways, self.stretch_width)
         self.resync(state, far)
         lap("commands to SUMO")
         events = traffic.advance()
@@ -194,7 +195,16 @@ class CoupledFleet:
         distance[idx] = self._front_distances(state, idx)
         return distance
 
-    def _true_up(self, state: FleetState, idx, distance) -> None:
+    def _vehicle_offsets(self, state: FleetState, idx):
+        """Agents ``idx``'s vehicles' front bumpers from the agents' [m], along the agents'
+        headings (the vehicle ahead: +) and across them (the vehicle left: +)."""
+        a, traffic = state.agents, self.traffic
+        h = a.heading[idx]
+        fx, fy = fronts(a.x[idx], a.y[idx], h, traffic.front_offset[idx])
+        dx, dy = traffic.position[idx, 0] - fx, traffic.position[idx, 1] - fy
+        return dx * np.cos(h) + dy * np.sin(h), -dx * np.sin(h) + dy * np.cos(h)
+
+    def _true_up(self, state: FleetState, idx, distance, ahead, sideways) -> None:
         """The distance feedback's odometers trued up to the bodies' positions (issue 21
         item 3). The feedback compares route distances from the lane maps with SUMO's
         odometer, and so cannot see an offset they agree on: a vehicle inserted at the end
@@ -205,16 +215,12 @@ class CoupledFleet:
         than :data:`TRUE_UP_SPEED`: a queue's standstill at a junction was slower trued up,
         1.52 against 1.27 times SUMO alone's time on ``grid_rbl``), the gap along the
         agent's heading is measured from their positions, and each odometer's zero moves
-        towards it with time constant :data:`TRUE_UP_TIME`."""
+        towards it with time constant :data:`TRUE_UP_TIME`. ``ahead``, ``sideways``: the
+        vehicles' offsets from their agents (:meth:`_vehicle_offsets`)."""
         traffic = self.traffic
         if not idx.size:
             return
         a = state.agents
-        h = a.heading[idx]
-        fx, fy = fronts(a.x[idx], a.y[idx], h, traffic.front_offset[idx])
-        dx, dy = traffic.position[idx, 0] - fx, traffic.position[idx, 1] - fy
-        ahead = dx * np.cos(h) + dy * np.sin(h)  # the vehicle ahead of the agent [m]
-        sideways = -dx * np.sin(h) + dy * np.cos(h)
         error = traffic.lead(idx, distance[idx]) + ahead  # what the maps miss: 0 when they agree
         plain = self.lanes.stretch_plain[state.stretch[idx]] & (traffic.maneuver[idx] < 0)
         near = (np.abs(sideways) < TRUE_UP_LATERAL) & (np.abs(ahead) < RESYNC_DISTANCE)

@@ -34,10 +34,11 @@ SIDEWAYS_DEADBAND = 0.05
 
 
 def follow_sideways(traffic: SumoTraffic, fleet: Fleet, lanes: RouteLanes, state: FleetState, idx,
-                    stretch_width) -> None:  # fmt: skip
-    """Agents ``idx`` (on the road) have their vehicles' lateral offsets moved to their
-    front bumpers', as far as the body stays on its lane and the next (``stretch_width`` [m],
-    the width of each stretch's lane), or back to the centre line where a lane change is near
+                    left, stretch_width) -> None:  # fmt: skip
+    """Agents ``idx`` (on the road), each ``left`` [m] of its vehicle's front bumper across
+    its heading, have their vehicles' lateral offsets moved to their front bumpers', as far
+    as the body stays on its lane and the next (``stretch_width`` [m], the width of each
+    stretch's lane), or back to the centre line where a lane change is near
     (:func:`~fleet.traffic.lane_changes.nearest_change`) or under way; one compiled pass
     (:func:`_sideways_targets`), then a libsumo call for each vehicle that moves.
 
@@ -46,24 +47,21 @@ def follow_sideways(traffic: SumoTraffic, fleet: Fleet, lanes: RouteLanes, state
     (unbounded offsets: Ingolstadt's arrivals fell from 715 to 318 of SUMO alone's 720)."""
     if not len(idx):
         return
-    a = state.agents
     wanted = np.empty(len(idx))
     move = np.zeros(len(idx), np.bool_)
-    _sideways_targets(np.asarray(idx, np.int64), a.x, a.y, a.heading, traffic.front_offset, traffic.position,
-                      traffic.lateral, traffic.width, traffic.maneuver, traffic.gone, state.stretch,
-                      fleet.stretch_last, fleet.route_of_agent, lanes.stretch_second_lane, stretch_width,
-                      SIDEWAYS_DEADBAND, wanted, move)  # fmt: skip
+    _sideways_targets(np.asarray(idx, np.int64), np.asarray(left, float), traffic.lateral, traffic.width,
+                      traffic.maneuver, traffic.gone, state.stretch, fleet.stretch_last, fleet.route_of_agent,
+                      lanes.stretch_second_lane, stretch_width, SIDEWAYS_DEADBAND, wanted, move)  # fmt: skip
     if move.any():
         traffic.set_lateral_offsets(idx[move], wanted[move])
 
 
 @kernel
-def _sideways_targets(idx, x, y, heading, front_offset, position, lateral, width, maneuver, gone,
-                      stretch, stretch_last, route_of_agent, second_lane, stretch_width, deadband,
-                      wanted, move):  # fmt: skip
+def _sideways_targets(idx, left, lateral, width, maneuver, gone, stretch, stretch_last, route_of_agent,
+                      second_lane, stretch_width, deadband, wanted, move):  # fmt: skip
     """Each agent ``idx[n]``'s vehicle's wanted lateral offset [m] (SUMO's left: +): its
-    offset now plus the agent's front bumper's sideways gap from the vehicle's, across
-    the agent's heading, clipped to the lane's room; and whether to ``move`` it there."""
+    offset now plus the agent's sideways gap ``left[n]`` from it, clipped to the lane's
+    room; and whether to ``move`` it there."""
     for n in range(idx.size):
         i = idx[n]
         k = stretch[i]
@@ -72,12 +70,9 @@ def _sideways_targets(idx, x, y, heading, front_offset, position, lateral, width
             wanted[n] = 0.0
             move[n] = lateral[i] != 0.0 and not gone[i]
             continue
-        fx = x[i] + front_offset[i] * math.cos(heading[i])
-        fy = y[i] + front_offset[i] * math.sin(heading[i])
-        left = -(fx - position[i, 0]) * math.sin(heading[i]) + (fy - position[i, 1]) * math.cos(heading[i])
         # The lane ahead too: the front bumper, which SUMO places, may be on it already.
         lane_width = min(stretch_width[k], stretch_width[min(k + 1, stretch_last[route_of_agent[i]])])
         room = max(0.5 * (lane_width - width[i]), 0.0)
-        target = min(max(lateral[i] + left, -room), room)
+        target = min(max(lateral[i] + left[n], -room), room)
         wanted[n] = target
         move[n] = math.isfinite(target) and abs(target - lateral[i]) > deadband and not gone[i]
