@@ -4,7 +4,7 @@ every probe of a tune read a route's fit instead of fitting it again.
 The cache is ``fits.sqlite`` under :func:`experiments.baseline.cache_root` (default
 ``~/.cache/pathfleet``; delete the file to clear it). An entry is keyed by the network
 file's SHA-256 and how it is read (vehicle class, turnarounds), the geometry, the
-junction tolerance, the route's edges, the vehicle preset, and the fitter's own source
+junction tolerance, the route's edges and start lane, the vehicle preset, and the fitter's own source
 (:data:`FITTER_SOURCES`): an edited network, preset or fitter fits again. A route that
 could not be fitted is kept with its reason, so it is not tried again either. Writing
 drops the fits of any other version of the fitter, so the file does not grow with each
@@ -73,8 +73,8 @@ class FitCache:
         self.file = cache_file()
 
     def key(self, route_key) -> str:
-        edges, car = route_key  # the preset, every number of it
-        blob = json.dumps([self.scope, list(edges), dataclasses.astuple(car)])
+        edges, car, start_lane = route_key  # the preset, every number of it
+        blob = json.dumps([self.scope, list(edges), dataclasses.astuple(car), start_lane])
         return hashlib.sha256(blob.encode()).hexdigest()
 
     def _connect(self):

@@ -115,7 +115,7 @@ def route_set(source: RouteSource, vehicle: VehiclePreset, geometry: str, couple
     net = RoadNetwork(net_file, allow_turnarounds=source.allow_turnarounds or from_sumo)
     tolerance = TRAFFIC_JUNCTION_TOLERANCE if coupled else None
     if not source.files and sumo is None:
-        edge_routes = [(tuple(r), vehicle) for r in random_routes(net, source.count, source.seed)]
+        edge_routes = [(tuple(r), vehicle, None) for r in random_routes(net, source.count, source.seed)]
         geometries, index, failed = _fit(net, edge_routes, geometry, tolerance)
         if not geometries:
             raise NetworkError(f"{net_file}: none of the {len(edge_routes)} routes could be fitted")
@@ -123,14 +123,23 @@ def route_set(source: RouteSource, vehicle: VehiclePreset, geometry: str, couple
     demands, vtypes, skipped = _read_demand(net, source, coupled)
     chosen = {d.id for d in demands if is_agent(d.id, source.agent_share, source.agent_seed)}
     wants = {d.id: preset_for_vclass(d.vclass, vehicle) if d.id in chosen else None for d in demands}
-    keys = list(dict.fromkeys((d.edges, wants[d.id]) for d in demands if wants[d.id]))
-    geometries, index, failed = _fit(net, keys, geometry, tolerance)
+    key_of = {d.id: _route_key(net, d, wants[d.id]) for d in demands if wants[d.id]}
+    geometries, index, failed = _fit(net, list(dict.fromkeys(key_of.values())), geometry, tolerance)
+    # A route that cannot be fitted from SUMO's lane may be from the cheapest.
+    cheapest = {vid: (*key[:2], None) for vid, key in key_of.items() if key in failed and key[2] is not None}
+    more = [key for key in dict.fromkeys(cheapest.values()) if key not in index and key not in failed]
+    if more:
+        extra, extra_index, extra_failed = _fit(net, more, geometry, tolerance)
+        index.update({key: len(geometries) + i for key, i in extra_index.items()})
+        geometries += extra
+        failed.update(extra_failed)
+    key_of.update({vid: key for vid, key in cheapest.items() if key in index})
     if failed and source.on_error == "fail":
-        (edges, _), why = next(iter(failed.items()))
+        (edges, *_), why = next(iter(failed.items()))
         raise NetworkError(f"route {' '.join(edges)} cannot be fitted: {why}")
     route_of, kept, sumo_driven = [], [], []
     for d in demands:
-        key = (d.edges, wants[d.id])
+        key = key_of.get(d.id)
         if not coupled and wants[d.id] is None:  # no SUMO to drive it
             skipped.append((d.id, f"vClass {d.vclass} has no vehicle preset; it is not an agent"))
             continue
@@ -150,9 +159,22 @@ def route_set(source: RouteSource, vehicle: VehiclePreset, geometry: str, couple
     extra = {}
     if sumo:
         extra = {"additional_files": list(sumo.additional_files), "begin": sumo.begin, "end": sumo.end}
-    presets = [car for (_, car), _ in sorted(index.items(), key=lambda item: item[1])]
+    presets = [car for (_, car, _), _ in sorted(index.items(), key=lambda item: item[1])]
     return RouteSet(geometries, kept, np.asarray(route_of, np.int64), vtypes, skipped, str(net_file),
                     presets=presets, sumo_driven=sumo_driven, **extra)  # fmt: skip
+
+
+def _route_key(net, demand, car) -> tuple:
+    """What a demand's fit depends on: its edges, its preset, and where its first edge has
+    lanes to choose from, the lane SUMO alone inserted it on (``None``: the cheapest,
+    :meth:`~networks.sumo.RoadNetwork.plan_lanes`). So an agent starts where SUMO's own
+    rule (``departLane`` ``best_prob``) puts its vehicle, not on the rightmost of the lanes
+    its route may start on: on cologne3's ``319261593#12`` that put every straight-on agent
+    in the queue for the right turn, which SUMO alone's drivers spread over both lanes."""
+    lane = demand.depart_lane
+    if lane < 0 or len(net.edge(demand.edges[0]).getLanes()) < 2:
+        lane = None
+    return demand.edges, car, lane
 
 
 def _read_demand(net, source: RouteSource, coupled: bool):
@@ -182,8 +204,9 @@ def _read_demand(net, source: RouteSource, coupled: bool):
     return found.demands, found.vtypes, list(found.skipped)
 
 
-#: Bumped whenever a change makes :func:`networks.scenario.insertion_routes` give other routes.
-INSERTION_ROUTES_VERSION = 2
+#: Bumped whenever a change makes :func:`networks.scenario.insertion_routes` give other routes
+#: (4: and the lanes SUMO inserts on; 3 was a trial that never landed).
+INSERTION_ROUTES_VERSION = 4
 
 
 def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, seed) -> dict:
@@ -200,11 +223,11 @@ def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, s
     if routes is None:
         routes = insertion_routes(net_file, route_files, additional, begin, end, dt, seed)
         write_cached(file, routes)
-    return {vid: Inserted(vtype, tuple(edges)) for vid, (vtype, edges) in routes.items()}
+    return {vid: Inserted(vtype, tuple(edges), lane) for vid, (vtype, edges, lane) in routes.items()}
 
 
 def _fit(net, keys, geometry: str, junction_tol):
-    """Each distinct ``(edges, preset)`` fitted once, or read from the fits kept on disk
+    """Each distinct ``(edges, preset, start lane)`` fitted once, or read from the fits kept on disk
     (:mod:`experiments.fit_cache`): ``(geometries, index by key, failures by key)``. In
     traffic (``junction_tol`` given) a fit must also pass
     :func:`networks.routes.lane_check` against its own lanes."""
@@ -231,11 +254,12 @@ FIT_COUNTS = Counter()
 
 
 def _fit_one(net, key, geometry: str, junction_tol) -> tuple[str, object]:
-    """``("fitted", RouteGeometry)`` or ``("failed", why)`` for one ``(edges, preset)``."""
-    edges, car = key
+    """``("fitted", RouteGeometry)`` or ``("failed", why)`` for one ``(edges, preset,
+    start lane)``."""
+    edges, car, start_lane = key
     options = {} if junction_tol is None else {"junction_tol": junction_tol}
     try:
-        fitted = build_route(net, list(edges), car, geometry, **options)
+        fitted = build_route(net, list(edges), car, geometry, start_lane=start_lane, **options)
     except NetworkError as exc:
         return "failed", str(exc).split(": ", 1)[-1]
     if junction_tol is not None and (why := lane_check(fitted, car=car, net=net)) is not None:

@@ -45,7 +45,8 @@ RESULTS_VERSION = 9
 #: 1: the odometers trued up to the bodies' positions (fleet.traffic.coupled).
 #: 2: two agents waiting for each other's lane, one drives on (fleet.traffic.lane_changes.swap_ahead).
 #: 3: each agent's vehicle moved sideways to where the agent's body is (fleet.traffic.sideways).
-COUPLING_VERSION = 3
+#: 4: each agent starts on the lane SUMO alone inserts its vehicle on (networks.sumo.plan_lanes).
+COUPLING_VERSION = 4
 
 
 @dataclass

@@ -49,7 +49,8 @@ VCLASSES = (
 @dataclass
 class Demand:
     """One vehicle of a route file: id, departure [s], vType id, and its edges (given, or
-    routed from a trip's ``from``/``to``)."""
+    routed from a trip's ``from``/``to``); with SUMO alone's insertions known, the lane
+    SUMO alone inserted it on (``-1``: not known)."""
 
     id: str
     depart: float
@@ -57,6 +58,7 @@ class Demand:
     edges: tuple[str, ...]
     attributes: dict = field(default_factory=dict, repr=False)  # the element's other attributes
     vclass: str = "passenger"  # its vType's vehicle class
+    depart_lane: int = -1
 
 
 @dataclass
@@ -267,7 +269,8 @@ class _Reader:
                 raise NetworkError(f"{self.file}: {name!r} cannot be driven: {reason}")
             self.skipped.append((name, reason))
             return
-        self.demands.append(Demand(name, float(depart), vtype, edges, attributes, vclass))
+        lane = seen.lane if seen is not None and tuple(seen.edges) == tuple(edges) else -1
+        self.demands.append(Demand(name, float(depart), vtype, edges, attributes, vclass, lane))
         if len(self.demands) > MAX_DEMANDS:
             raise NetworkError(f"{self.file}: more than {MAX_DEMANDS:,} vehicles; split the demand")
 

@@ -114,8 +114,11 @@ def build_route(
     lane_tol: float = DEFAULT_LANE_TOLERANCE,
     junction_tol: float = DEFAULT_JUNCTION_TOLERANCE,
     lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH,
+    start_lane: int | None = None,
 ) -> FittedRoute:
-    """Lanes, polyline and fit of one edge route; each lane's stretch mapped onto the fit.
+    """Lanes, polyline and fit of one edge route from ``start_lane`` (default the
+    cheapest, :meth:`~networks.sumo.RoadNetwork.plan_lanes`); each lane's stretch mapped
+    onto the fit.
 
     The fit is ``geometry`` (``"g2"``: clothoid transitions sized for the ``vehicle``'s
     steering rate; ``"g1"``: the thesis's lines and arcs) with curvature at most
@@ -128,7 +131,7 @@ def build_route(
         raise ValueError(f"geometry {geometry!r} is unknown; choose one of {list(GEOMETRIES)}")
     transitions = Transitions.for_vehicle(car) if geometry == "g2" else None
     radius = car.min_radius if min_radius is None else min_radius
-    poly = drivable_passages(net.route_polyline(edges, lane_change_length), radius)
+    poly = drivable_passages(net.route_polyline(edges, lane_change_length, start_lane), radius)
     fit = fit_polyline(poly.points, poly.junction, radius, lane_tol, junction_tol, transitions=transitions)
     seg = np.hypot(*np.diff(poly.points, axis=0).T)
     station = np.concatenate([[0.0], np.cumsum(seg)])

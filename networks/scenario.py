@@ -217,7 +217,8 @@ routes = {}
 for _ in range(steps):
     libsumo.simulationStep()
     for vid in libsumo.simulation.getDepartedIDList():
-        routes[vid] = [libsumo.vehicle.getTypeID(vid), list(libsumo.vehicle.getRoute(vid))]
+        routes[vid] = [libsumo.vehicle.getTypeID(vid), list(libsumo.vehicle.getRoute(vid)),
+                       libsumo.vehicle.getLaneIndex(vid)]
     if libsumo.simulation.getMinExpectedNumber() == 0:
         break
 libsumo.close()
@@ -226,11 +227,15 @@ open(out, "w").write(json.dumps(routes))
 
 
 class Inserted(NamedTuple):
-    """A vehicle as SUMO inserted it: the vType it drew (a ``vTypeDistribution``'s member)
-    and the route it was given."""
+    """A vehicle as SUMO inserted it: the vType it drew (a ``vTypeDistribution``'s member),
+    the route it was given, and the lane of its first edge SUMO put it on (``-1``: not
+    known). Without a ``departLane`` SUMO 1.29 takes ``best_prob``: of the lanes that go on
+    furthest along the route, the one with the most room behind its last vehicle
+    (``MSEdge::getProbableLane``); a lane list or another rule cannot say which."""
 
     vtype: str
     edges: tuple[str, ...]
+    lane: int = -1
 
 
 def insertion_routes(net_file, route_files, additional_files, begin: float, end: float, dt: float,
@@ -268,7 +273,7 @@ def insertion_routes(net_file, route_files, additional_files, begin: float, end:
             files = ", ".join(str(f) for f in route_files)
             raise NetworkError(f"{files}: SUMO alone could not route the demand: {why}")
         found = json.loads(out.read_text())
-        return {vid: Inserted(vtype, tuple(edges)) for vid, (vtype, edges) in found.items()}
+        return {vid: Inserted(vtype, tuple(edges), lane) for vid, (vtype, edges, lane) in found.items()}
 
 
 @contextmanager

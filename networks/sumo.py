@@ -218,14 +218,20 @@ class RoadNetwork:
             )
         return conns
 
-    def plan_lanes(self, edges: list[str], lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH):
+    def plan_lanes(self, edges: list[str], lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH,
+                   start_lane: int | None = None):  # fmt: skip
         """Lane per edge and connection per junction with the fewest lane changes, each made
         on the first edge with room for it.
 
         Returns ``(arrive, leave, conns)``: the lane index the vehicle arrives on and
         leaves from on each edge, and the connection used after each edge but the last.
         Dynamic programming over (edge, arrival lane), cost = lanes crossed; a change
-        needs ``lane_change_length`` metres of edge per lane crossed.
+        needs ``lane_change_length`` metres of edge per lane crossed. The vehicle starts on
+        the lane with the fewest changes: ``start_lane`` (the lane SUMO inserts it on) if
+        it is one of them, else the rightmost. A start lane that costs a change more is
+        not taken: an agent waits for its gap at rest where SUMO's driver changes moving
+        (Ingolstadt's soak: 22 such agents, 19 of them on ``315358244``, cost 24 of SUMO
+        alone's 720 arrivals and put the separation p99 at 1.12 m).
         """
         for eid in edges:
             self.edge(eid)
@@ -254,8 +260,7 @@ class RoadNetwork:
                 options = []
                 for leave, c in links.items():
                     change = abs(leave - arrive)
-                    # On the first edge the start lane is free; elsewhere a change needs room.
-                    if i > 0 and change * lane_change_length > room[i]:
+                    if change * lane_change_length > room[i]:
                         continue
                     options.append((change + best[i + 1][c.getToLane().getIndex()][0], leave, c))
                 if options:
@@ -274,7 +279,8 @@ class RoadNetwork:
                 f"way is {lane_change_length:.0f} m long per lane to change"
             )
         lane = min(start, key=lambda la: best[0][la][0])
-        # The start lane is chosen freely, so no change is needed on the first edge.
+        if start_lane in start and best[0][start_lane][0] == best[0][lane][0]:
+            lane = start_lane  # where SUMO inserts it, if that costs no more changes
         arrive, leave, used = [], [], []
         for i in range(n):
             arrive.append(lane)
@@ -300,9 +306,11 @@ class RoadNetwork:
             out.append(best_lanes.EdgeLanes(length, lanes[0].getLength(), allowed, pairs, i < len(conns)))
         return out
 
-    def route_polyline(self, edges: list[str], lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH):
-        """The polyline driven along ``edges``: lanes, lane changes and internal lanes."""
-        arrive, leave, conns = self.plan_lanes(edges, lane_change_length)
+    def route_polyline(self, edges: list[str], lane_change_length: float = DEFAULT_LANE_CHANGE_LENGTH,
+                       start_lane: int | None = None):  # fmt: skip
+        """The polyline driven along ``edges`` from ``start_lane`` (:meth:`plan_lanes`):
+        lanes, lane changes and internal lanes."""
+        arrive, leave, conns = self.plan_lanes(edges, lane_change_length, start_lane)
         points, junction, stretches = [], [], []
         changes = 0
 

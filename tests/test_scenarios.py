@@ -28,8 +28,9 @@ def scenario_key(name: str, max_time_s: float, dt: float = 1.0, home=None) -> Ro
 
 
 def sumo_at_insertion(run, until_s: float) -> dict:
-    """Each vehicle's vType and route as SUMO inserts it: SUMO alone in libsumo (a child
-    process), with ``run``'s options, stepped until ``until_s``: ``id -> [vtype, edges]``."""
+    """Each vehicle's vType, route and lane as SUMO inserts it: SUMO alone in libsumo (a
+    child process), with ``run``'s options, stepped until ``until_s``: ``id -> [vtype,
+    edges, lane index]``."""
     import subprocess
     import sys
 
@@ -40,7 +41,7 @@ def sumo_at_insertion(run, until_s: float) -> dict:
         "while s.simulation.getTime() < float(sys.argv[1]) - 1e-6:\n"
         "    s.simulationStep()\n"
         "    for v in s.simulation.getDepartedIDList():\n"
-        "        seen[v] = [s.vehicle.getTypeID(v), list(s.vehicle.getRoute(v))]\n"
+        "        seen[v] = [s.vehicle.getTypeID(v), list(s.vehicle.getRoute(v)), s.vehicle.getLaneIndex(v)]\n"
         "print(json.dumps(seen))\n"
     )
     args = [sys.executable, "-c", script, str(until_s), *run.arguments(), "--ignore-route-errors", "true"]
@@ -184,7 +185,7 @@ def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch
     demands = {d.id: d.edges for d in route_set(key, PASSENGER, "g2", True).demands}
     run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), begin=cfg.begin, end=cfg.begin + 151.0,
                   dt=0.1, seed=1)  # fmt: skip
-    sumo = {v: edges for v, (_, edges) in sumo_at_insertion(run, cfg.begin + 151.0).items()}
+    sumo = {v: edges for v, (_, edges, _) in sumo_at_insertion(run, cfg.begin + 151.0).items()}
     assert len(sumo) > 100
     assert all(demands[v] == tuple(edges) for v, edges in sumo.items())
     with sumo_router(cfg.net_file, [], cfg.route_files) as free_flow:  # what trips took before
@@ -226,9 +227,38 @@ def test_a_vehicle_of_a_vtype_distribution_is_the_member_sumo_drew_for_it():
     run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), [*cfg.additional_files], begin=cfg.begin,
                   end=cfg.end + 1.0, dt=1.0, seed=1)  # fmt: skip
     seen = sumo_at_insertion(run, cfg.end)  # those departing within the window
-    assert len(seen) > 50 and len({vtype for vtype, _ in seen.values()}) >= 3  # bicycles, buses, cars, ...
-    assert all(demands[v].vtype == vtype for v, (vtype, _) in seen.items())
-    assert all(demands[v].edges == tuple(edges) for v, (_, edges) in seen.items())
+    assert len(seen) > 50 and len({vtype for vtype, *_ in seen.values()}) >= 3  # bicycles, buses, cars, ...
+    assert all(demands[v].vtype == vtype for v, (vtype, *_) in seen.items())
+    assert all(demands[v].edges == tuple(edges) for v, (_, edges, _) in seen.items())
+
+
+def test_an_agent_starts_on_the_lane_sumo_alone_inserts_its_vehicle_on():
+    """SUMO 1.29 inserts a vehicle with no ``departLane`` by ``best_prob``: of the lanes
+    that go on furthest along its route, the one with the most room. Each agent's path now
+    starts on the lane SUMO alone inserted its vehicle on, read here from SUMO itself.
+    Before, every agent started on the rightmost of its cheapest lanes. On cologne3 that
+    put every straight-on agent of ``319261593#12`` in the right-turn queue, which SUMO
+    alone's drivers share over both lanes: 1.213 times SUMO alone's time, 1.177 now (one draw)."""
+    from fleet.traffic.sumo import SumoRun
+
+    key = scenario_key("cologne3/cologne3.sumocfg", 300.0)
+    routes = route_set(key, PASSENGER, "g2", True)
+    cfg = key.scenario
+    run = SumoRun(cfg.net_file, ",".join(map(str, cfg.route_files)), begin=cfg.begin, end=cfg.begin + 301.0,
+                  dt=key.dt, seed=key.agent_seed)  # the options pathfleet reads its insertions with
+    sumo = {v: lane for v, (_, _, lane) in sumo_at_insertion(run, cfg.begin + 300.0).items()}
+    from networks.sumo import RoadNetwork
+
+    net = RoadNetwork(cfg.net_file, allow_turnarounds=True)
+    starts, sumos = [], []
+    for d, r in zip(routes.demands, routes.route_of_demand):
+        if r >= 0 and d.id in sumo and len(net.edge(d.edges[0]).getLanes()) > 1:
+            starts.append(int(routes.geometries[r].lane[0].rsplit("_", 1)[1]))
+            sumos.append(sumo[d.id])
+    starts, sumos = np.array(starts), np.array(sumos)
+    assert starts.size > 100
+    assert (sumos > 0).mean() > 0.2  # SUMO does not start them all on the rightmost lane ...
+    assert (starts == sumos).mean() > 0.95  # ... and the agents start where SUMO does
 
 
 def test_a_change_across_two_lanes_is_one_s_curve_per_lane_as_sumo_makes_it():
