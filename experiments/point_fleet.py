@@ -219,11 +219,14 @@ def insertion_routes_cached(net_file, route_files, additional, begin, end, dt, s
     options = [float(begin), float(end), float(dt), seed]
     key = content_key([net_file, *route_files, *additional], options, INSERTION_ROUTES_VERSION)
     file = cache_root() / "insertion-routes" / f"{key}.json"
-    routes = read_cached(file)
-    if routes is None:
-        routes = insertion_routes(net_file, route_files, additional, begin, end, dt, seed)
-        write_cached(file, routes)
-    return {vid: Inserted(vtype, tuple(edges), lane) for vid, (vtype, edges, lane) in routes.items()}
+    cached = read_cached(file)
+    try:  # an entry of another shape (a damaged file, a trial's) is routed again
+        return {vid: Inserted(str(t), tuple(edges), int(lane)) for vid, (t, edges, lane) in cached.items()}
+    except (AttributeError, TypeError, ValueError):
+        pass
+    routes = insertion_routes(net_file, route_files, additional, begin, end, dt, seed)
+    write_cached(file, routes)
+    return routes
 
 
 def _fit(net, keys, geometry: str, junction_tol):

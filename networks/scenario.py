@@ -231,7 +231,7 @@ class Inserted(NamedTuple):
     the route it was given, and the lane of its first edge SUMO put it on (``-1``: not
     known). Without a ``departLane`` SUMO 1.29 takes ``best_prob``: of the lanes that go on
     furthest along the route, the one with the most room behind its last vehicle
-    (``MSEdge::getProbableLane``); a lane list or another rule cannot say which."""
+    (``MSEdge::getProbableLane``), which only the traffic of that moment decides."""
 
     vtype: str
     edges: tuple[str, ...]

@@ -205,6 +205,10 @@ def test_a_trip_drives_the_route_sumo_gave_it_at_insertion(tmp_path, monkeypatch
     edited.write_text(cfg.route_files[0].read_text().replace("57600.30", "57600.40"))
     point_fleet.insertion_routes_cached(cfg.net_file, [edited], [], cfg.begin, cfg.begin + 151.0, 0.1, 1)
     assert len(calls) == 1  # an edited file is routed again
+    for file in (tmp_path / "cache" / "insertion-routes").glob("*.json"):  # entries of another shape
+        file.write_text(json.dumps({"v": ["pkw", ["e1", "e2"]]}))  # (an older version's: no lane)
+    point_fleet.insertion_routes_cached(cfg.net_file, [edited], [], cfg.begin, cfg.begin + 151.0, 0.1, 1)
+    assert len(calls) == 2  # are routed again, not read
     point_fleet.route_set.cache_clear()
 
 
