@@ -125,15 +125,6 @@ def route_set(source: RouteSource, vehicle: VehiclePreset, geometry: str, couple
     wants = {d.id: preset_for_vclass(d.vclass, vehicle) if d.id in chosen else None for d in demands}
     key_of = {d.id: _route_key(net, d, wants[d.id]) for d in demands if wants[d.id]}
     geometries, index, failed = _fit(net, list(dict.fromkeys(key_of.values())), geometry, tolerance)
-    # A route that cannot be fitted from SUMO's lane may be from the cheapest.
-    cheapest = {vid: (*key[:2], None) for vid, key in key_of.items() if key in failed and key[2] is not None}
-    more = [key for key in dict.fromkeys(cheapest.values()) if key not in index and key not in failed]
-    if more:
-        extra, extra_index, extra_failed = _fit(net, more, geometry, tolerance)
-        index.update({key: len(geometries) + i for key, i in extra_index.items()})
-        geometries += extra
-        failed.update(extra_failed)
-    key_of.update({vid: key for vid, key in cheapest.items() if key in index})
     if failed and source.on_error == "fail":
         (edges, *_), why = next(iter(failed.items()))
         raise NetworkError(f"route {' '.join(edges)} cannot be fitted: {why}")

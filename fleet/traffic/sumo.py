@@ -263,8 +263,7 @@ class SumoTraffic:
         refuse (a vehicle on the lane within a car length and its gap)."""
         vehicle = self.sumo.vehicle
         vid = self.agent_ids[i]
-        moved_by_sumo = abs(vehicle.getLateralLanePosition(vid) - self.lateral[i]) > MANEUVER_STARTED
-        if self.maneuver[i] >= 0 or moved_by_sumo:
+        if self.maneuver[i] >= 0 or self._moved_by_sumo(i, vehicle.getLateralLanePosition(vid)):
             return "in a lane change"
         if vehicle.getLaneID(vid).startswith(":") or lane.startswith(":"):
             return "on a junction"
@@ -422,7 +421,7 @@ class SumoTraffic:
             vid = self.agent_ids[i]
             try:
                 now = vehicle.getLateralLanePosition(vid)
-                if abs(now - self.lateral[i]) > MANEUVER_STARTED:
+                if self._moved_by_sumo(i, now):
                     self.lateral[i] = now
                     continue
                 vehicle.setLateralLanePosition(vid, lat)
@@ -432,6 +431,11 @@ class SumoTraffic:
                 continue
         if moved:
             self.journal.call(f"vehicle.setLateralLanePosition x {moved}")
+
+    def _moved_by_sumo(self, i: int, lateral_now: float) -> bool:
+        """Whether SUMO has moved agent ``i``'s vehicle sideways (a lane change of its own)
+        since pathfleet last set its lateral offset."""
+        return abs(lateral_now - self.lateral[i]) > MANEUVER_STARTED
 
     def set_lateral_speed(self, idx, speed) -> None:
         """The lateral speed [m/s] of agents ``idx``'s vehicles in their lane changes."""
