@@ -17,23 +17,25 @@ code. :meth:`AgentBatch.step` reads as the thesis's loop, one named stage per ca
 from __future__ import annotations
 
 import copy
-import math
 from collections.abc import Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from typing import NamedTuple
 
 import numpy as np
 
-from fleet import rows, speed, steering, vehicle
-from fleet.jit import argument, every_row, kernel, np_max, np_min
-from fleet.localizer import LOCALIZERS, OdometryFilter, ThesisFilter
+from fleet import fused, rows, speed, steering, vehicle
+from fleet.control_pass import _control_batch
+from fleet.jit import argument, every_row
+from fleet.localizer import LOCALIZERS, OdometryFilter, OdometryFilterState, ThesisFilter
 from fleet.metrics import Metrics
-from fleet.path import PackedPaths, Path, curvature_one, heading_one, locate_one, wrap_angle, wrap_one
+from fleet.path import PackedPaths, Path, wrap_angle
 from fleet.sensors import SensorModel, Sensors, SensorState
 
 PLANNERS = ("time-optimal", "thesis")
 PLANTS = ("bicycle", "point-mass")
 FEEDFORWARDS = ("step-mean", "point", "off")
+#: The sensors' arrays the step in one call gives back (:class:`fleet.fused.OnePass`), in order.
+_SENSED = ("travel", "counts", "next_fix", "history")
 
 
 @dataclass(frozen=True)
@@ -412,10 +414,18 @@ class AgentBatch:
         self._choose_stages()
 
     def _choose_stages(self) -> None:
-        """The planner and the plant, chosen once."""
-        thesis = self.controller.planner == "thesis"
+        """The planner, the plant, the control law's flags (uncapped, capped) and the step in
+        one call where the batch has it (:func:`fleet.fused.for_batch`), chosen once."""
+        c = self.controller
+        thesis = c.planner == "thesis"
         self.speed_command = self._thesis_speed if thesis else self._profile_speed
-        self._drive = self._point_mass if self.controller.plant == "point-mass" else self._bicycle
+        self._drive = self._point_mass if c.plant == "point-mass" else self._bicycle
+        self._control_flags = tuple(
+            np.array([thesis, FEEDFORWARDS.index(c.feedforward), c.delay_compensation, c.lateral_limit,
+                      self.scheduled, capped], np.int64)
+            for capped in (False, True)
+        )  # fmt: skip
+        self._one_pass = fused.for_batch(self)
 
     #: The per-agent arrays a batch holds besides its params, profiles, sensors and filter.
     _PER_AGENT = ("path_of_agent", "planned_vmax", "planned_amaxlon", "planned_amaxlat", "end_station",
@@ -506,11 +516,8 @@ class AgentBatch:
     def tracking(self, seg, x, y, heading, active=None, previous: Tracking | None = None) -> Tracking:
         """Project poses onto the agents' paths, searching from ``seg``; with ``active``,
         the others keep their ``previous`` tracking (they have not moved) and do no work."""
-        if active is None:
-            s, e, seg = self.packed.track(seg, x, y)
-        else:
-            s, e, seg = self.packed.track(seg, x, y, active, previous.s, previous.e)
-        return Tracking(seg, s, e, wrap_angle(heading - self.packed.heading(seg, s)))
+        kept = (None, None) if active is None else (previous.s, previous.e)
+        return Tracking(*self.packed.track_pose(seg, x, y, heading, active, *kept))
 
     # -- the control law's stages (Appendix B steps 4-15) ------------------------------------
 
@@ -629,8 +636,7 @@ class AgentBatch:
         out = [np.empty(n) for _ in range(4)]
         cap = np.inf if speed_cap is None else speed_cap
         brake = p.amaxlon if cap_brake is None else cap_brake
-        flags = np.array([c.planner == "thesis", FEEDFORWARDS.index(c.feedforward), c.delay_compensation,
-                          c.lateral_limit, self.scheduled, speed_cap is not None], np.int64)  # fmt: skip
+        flags = self._control_flags[speed_cap is not None]
         _control_batch(
             *(argument(a, n) for a in (v_new, ds, moving_time, v, curvature, cap, brake)),
             argument(nav.seg, n, np.int64), *(argument(a, n) for a in (nav.s, nav.e, nav.heading_error)),
@@ -737,8 +743,36 @@ class AgentBatch:
         """Advance every agent by one control period: :meth:`control`, then the plant.
 
         ``active`` (optional mask) holds back agents that have not departed; ``planned``
-        as in :meth:`control`.
+        as in :meth:`control`. The stages of :meth:`step_by_stages` in one compiled call
+        where the batch has it (:mod:`fleet.fused`), with the same result to the bit.
         """
+        if self._one_pass is None:
+            return self.step_by_stages(state, active, speed_cap, cap_brake, planned)
+        active = ~state.arrived if active is None else active & ~state.arrived
+        planned = self.speed_command(state.nav, state.v, active) if planned is None else planned
+        cap = np.inf if speed_cap is None else speed_cap
+        brake = self.params.amaxlon if cap_brake is None else cap_brake
+        flags = self._control_flags[speed_cap is not None]
+        out = self._one_pass.step(state, active, planned, cap, brake, flags)
+        cmd = Command(out.v_cmd, out.ds_cmd, out.moving_time, out.curvature_cmd)
+        moved = Motion(*out[:9])
+        truth = Tracking(*out.truth)
+        sensors = localizer = None
+        if self.localizer is not None:
+            sensors = replace(state.sensors, step=state.sensors.step + 1, **dict(zip(_SENSED, out.sensors)))
+            localizer = OdometryFilterState(*out.filter)
+        nav = truth if self.localizer is None else Tracking(*out.nav)
+        sensed = Localized(nav, out.estimate_x, out.estimate_y, out.error, sensors, localizer)
+        metrics = Metrics(out.floats, out.counts, state.metrics.histogram)
+        reached, arrival_time = self._arrive(state, active, moved, cmd, sensed)
+        new_state = self._next_state(state, moved, truth, sensed, metrics, reached, arrival_time)
+        return new_state, StepInfo(moved.accel, cmd.curvature, moved.curvature, out.lateral_accel)
+
+    def step_by_stages(
+        self, state: AgentState, active=None, speed_cap=None, cap_brake=None, planned=None
+    ) -> tuple[AgentState, StepInfo]:
+        """:meth:`step` as a recipe of stages, each its own compiled pass: the reference
+        for the step in one call, and the step of a batch that has none."""
         active = ~state.arrived if active is None else active & ~state.arrived
         cmd = self.control(state.nav, state.v, state.curvature, speed_cap, cap_brake, planned, active)
         moved = self._move(state, cmd, active)
@@ -746,7 +780,14 @@ class AgentBatch:
         sensed = self._localize(state, moved, cmd, truth, active)
         metrics, lateral_accel = self._measure(state, active, moved, truth, sensed)
         reached, arrival_time = self._arrive(state, active, moved, cmd, sensed)
-        new_state = AgentState(
+        new_state = self._next_state(state, moved, truth, sensed, metrics, reached, arrival_time)
+        return new_state, StepInfo(moved.accel, cmd.curvature, moved.curvature, lateral_accel)
+
+    def _next_state(self, state: AgentState, moved: Motion, truth: Tracking, sensed: Localized, metrics,
+                    reached, arrival_time) -> AgentState:  # fmt: skip
+        """The state after a step: its motion, trackings, sensors, filter and metrics, with
+        the agents that ``reached`` the end parked there."""
+        return AgentState(
             t=state.t + self.controller.dt,
             x=moved.x,
             y=moved.y,
@@ -762,66 +803,6 @@ class AgentBatch:
             sensors=sensed.sensors,
             localizer=sensed.localizer,
         )
-        return new_state, StepInfo(moved.accel, cmd.curvature, moved.curvature, lateral_accel)
-
-
-@kernel
-def _control_batch(
-    planned_v, planned_ds, planned_time, v, driven, cap, brake, seg, s, e, heading_error,
-    mass, amaxlat, k_path, k_heading, min_speed, design_speed, knee_speed, end_station,
-    s0, length, path_of, first, last, h0, k0, sharpness, dt, flags, active,
-    v_out, ds_out, time_out, curvature_out,
-):  # fmt: skip
-    """:meth:`AgentBatch.control_plain` after the plan, per agent: the cap (``_cap_speed``),
-    the nominal term's curvature (``feedforward_curvature``), the errors predicted half a
-    step ahead (``tracking_errors``) and the steering law (``steering_curvature``).
-    ``flags``: thesis planner, feedforward mode (index in :data:`FEEDFORWARDS`), delay
-    compensation, lateral limit, gain scheduling, capped. An agent not ``active`` is held."""
-    thesis, feedforward, delay, lateral, scheduled, capped = flags
-    for i in range(v.size):
-        if not active[i]:
-            v_out[i], ds_out[i], time_out[i], curvature_out[i] = v[i], 0.0, dt, driven[i]
-            continue
-        vi, v_new, ds, moving = v[i], planned_v[i], planned_ds[i], planned_time[i]
-        if capped:
-            floor = np_max(vi - brake[i] * dt, 0.0)
-            limited = np_max(np_min(v_new, cap[i]), floor)
-            if limited < v_new:
-                v_new, ds, moving = limited, 0.5 * (vi + limited) * dt, dt
-        v_steer = v_new if thesis else ds / moving
-        g, si = seg[i], s[i]
-        here = curvature_one(g, si, s0, k0, sharpness)
-        rho = 0.0
-        if feedforward == 1:  # "point"
-            rho = here
-        elif feedforward == 0:  # "step-mean"
-            ahead = np_min(si + ds, end_station[i])
-            g2 = locate_one(g, ahead, s0, length, path_of, first, last)
-            heading_ahead = heading_one(g2, ahead, s0, h0, k0, sharpness)
-            turn = wrap_one(heading_ahead - heading_one(g, si, s0, h0, k0, sharpness))
-            span = ahead - si
-            rho = turn / span if span > 1e-9 else here
-        ei, psi = e[i], heading_error[i]
-        if delay:
-            half = 0.5 * ds
-            rel = driven[i] - here
-            ei = ei + half * math.sin(psi) + 0.5 * half * half * rel * math.cos(psi)
-            psi = psi + half * rel
-        if lateral:
-            reach = 0.5 * mass[i] * amaxlat[i] / k_path[i]
-            ei = np_min(np_max(ei, -reach), reach)
-        kp, kh = k_path[i], k_heading[i]
-        if scheduled and design_speed[i] > 0:
-            v_gain = np_max(v_steer, min_speed[i])
-            low = np_min(1.0, v_gain / (knee_speed[i] if knee_speed[i] > 0 else np.inf))
-            kp, kh = kp * low * low, kh * (v_gain / design_speed[i]) * low
-        force = mass[i] * v_steer * v_steer * rho - kp * ei - kh * psi
-        v_eff = np_max(v_steer, min_speed[i])
-        kappa = force / (mass[i] * v_eff * v_eff)
-        if lateral:
-            grip = amaxlat[i] / np_max(np_max(vi, v_new), min_speed[i]) ** 2
-            kappa = np_min(np_max(kappa, -grip), grip)
-        v_out[i], ds_out[i], time_out[i], curvature_out[i] = v_new, ds, moving, kappa
 
 
 def _path_indices(path_of_agent, n_agents: int, n_paths: int) -> np.ndarray:

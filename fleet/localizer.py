@@ -289,7 +289,7 @@ class OdometryFilter:
             gps_y = gps_y - state.history[:, 0, 1]
         in_a_row = state.gated_in_a_row if state.gated_in_a_row is not None else np.zeros(n, np.int64)
         yaw_rate = readings.yaw_rate if readings.yaw_rate is not None else np.full(n, np.nan)
-        x, P = np.empty_like(state.x), np.empty_like(state.P)
+        x, P = state.x.copy(), state.P.copy()  # an idle agent's rows, kept (one copy: cheaper than per row)
         counts = np.empty((3, n), np.int64)
         inputs = _floats(
             readings.d_left, readings.d_right, curvature_cmd, yaw_rate, gps_x, gps_y,
@@ -436,12 +436,13 @@ def _odometry_step(
 ):  # fmt: skip
     """The default filter's step for each agent: :func:`_predict`, then the updates of
     :func:`_position_fix` and :func:`_heading_fix`. ``counts`` gets the invalid and
-    outlier readings of the step and the GPS fixes gated out in a row."""
+    outlier readings of the step and the GPS fixes gated out in a row. An agent not
+    ``active`` keeps the rows ``x_out`` and ``P_out`` came with (the caller's copies of
+    ``x`` and ``P``)."""
     size = x.shape[1]
     work = np.empty((size, size))  # scratch, reused: nothing is allocated per agent
     for i in range(x.shape[0]):
-        if not active[i]:
-            x_out[i], P_out[i] = x[i], P[i]
+        if not active[i]:  # its rows of x_out and P_out are x's and P's already
             counts[0, i] = counts[1, i] = 0
             counts[2, i] = in_a_row[i]
             continue

@@ -284,25 +284,56 @@ def _locate(seg, s, s0, length, path_of, first, last):
         seg[i] = locate_one(seg[i], s[i], s0, length, path_of, first, last)
 
 
+@inline
+def _track_one(g, px, py, frames, path_of, first, last):
+    """Appendix B step 4, exact, for one agent from its last segment ``g``: step forward
+    (then back) while the foot point is clamped at the segment's end (start) and the next
+    segment is no further. Returns ``(s, e, segment)``."""
+    s, e, d, side = _project_one(g, px, py, frames)
+    p = path_of[g]
+    for step in (1, -1):
+        while side == step and g != (last[p] if step > 0 else first[p]):
+            s_c, e_c, d_c, side_c = _project_one(g + step, px, py, frames)
+            if d_c > d:
+                break
+            s, e, d, side, g = s_c, e_c, d_c, side_c, g + step
+    return s, e, g
+
+
 @kernel
 def _track(seg, x, y, frames, path_of, first, last, active, s_out, e_out):
-    """Appendix B step 4, exact: from the last segment, step forward (then back) while the
-    foot point is clamped at the segment's end (start) and the next segment is no further.
-    An agent not ``active`` keeps its segment and the ``s_out``, ``e_out`` it came with."""
+    """:func:`_track_one` for each agent, ``seg`` in place. An agent not ``active`` keeps its
+    segment and the ``s_out``, ``e_out`` it came with."""
     for i in range(seg.size):
-        if not active[i]:
-            continue
-        g = seg[i]
-        px, py = x[i], y[i]
-        s, e, d, side = _project_one(g, px, py, frames)
-        p = path_of[g]
-        for step in (1, -1):
-            while side == step and g != (last[p] if step > 0 else first[p]):
-                s_c, e_c, d_c, side_c = _project_one(g + step, px, py, frames)
-                if d_c > d:
-                    break
-                s, e, d, side, g = s_c, e_c, d_c, side_c, g + step
-        seg[i], s_out[i], e_out[i] = g, s, e
+        if active[i]:
+            s_out[i], e_out[i], seg[i] = _track_one(seg[i], x[i], y[i], frames, path_of, first, last)
+
+
+@kernel
+def _track_pose(seg, x, y, heading, s, e, frames, path_of, first, last, s0, h0, k0, sharpness, clothoid,
+                active, seg_out, s_out, e_out, heading_error_out):  # fmt: skip
+    """:meth:`PackedPaths.track_pose` in one pass: :func:`_track_one` for each ``active``
+    agent (the others keep their ``seg``, ``s`` and ``e``), then every agent's heading
+    error against the path there, as :meth:`PackedPaths.heading` and :func:`wrap_angle`
+    give it (lines and arcs by their own formula, as there)."""
+    for i in range(seg.size):
+        if active[i]:
+            s_out[i], e_out[i], seg_out[i] = _track_one(seg[i], x[i], y[i], frames, path_of, first, last)
+        else:
+            s_out[i], e_out[i], seg_out[i] = s[i], e[i], seg[i]
+        g = seg_out[i]
+        u = s_out[i] - s0[g]
+        path_heading = h0[g] + u * (k0[g] + 0.5 * sharpness[g] * u) if clothoid else h0[g] + u * k0[g]
+        heading_error_out[i] = wrap_one(heading[i] - path_heading)
+
+
+def _rows(value, n: int) -> np.ndarray:
+    """``value`` as :func:`_track_pose` takes a per-agent column: a float array of ``n``
+    as it is, strided or not (a filter's estimate is a column of its state: copying it
+    would cost more than the pass), else :func:`~fleet.jit.argument`'s."""
+    if type(value) is np.ndarray and value.dtype == np.float64 and value.shape == (n,):
+        return value
+    return argument(value, n)
 
 
 # ----------------------------------------------------------------------------- segments and paths
@@ -645,3 +676,19 @@ class PackedPaths:
         _track(*flat, self.frames, self.path_of, self.first, self.last, every_row(active, seg.size),
                s_out.reshape(-1), e_out.reshape(-1))  # fmt: skip
         return s_out, e_out, seg
+
+    def track_pose(self, seg, x, y, heading, active=None, s=None, e=None):
+        """:meth:`track` of agents' poses and their heading errors against the path at the
+        foot points (``wrap_angle(heading - self.heading(seg, s))``), in one compiled pass
+        (:func:`_track_pose`; one call a step instead of a dozen, issue 23 item 2). With
+        ``active``, the others keep ``seg``, ``s`` and ``e``. Arrays of shape ``(N,)``;
+        returns ``(seg, s, e, heading_error)``."""
+        n = np.shape(seg)[0]
+        seg = argument(seg, n, np.int64)
+        if active is None:
+            s = e = np.zeros(n)  # read only where an agent is not active: nowhere
+        out = np.empty(n, np.int64), np.empty(n), np.empty(n), np.empty(n)
+        _track_pose(seg, *(_rows(a, n) for a in (x, y, heading, s, e)), self.frames, self.path_of,
+                    self.first, self.last, self.s0, self.h0, self.curvature, self.sharpness,
+                    self.any_clothoid, every_row(active, n), *out)  # fmt: skip
+        return out

@@ -128,3 +128,76 @@ def test_the_compiled_control_law_is_the_plain_one(controller):
     np.testing.assert_array_equal(part.v[idle], v[idle])
     np.testing.assert_array_equal(part.curvature[idle], driven[idle])
     assert (part.ds[idle] == 0).all() and (part.moving_time[idle] == controller.dt).all()
+
+
+def _state_arrays(state, prefix="state"):
+    """Every array of an agent state's tree, by its path of field names."""
+    from dataclasses import fields, is_dataclass
+
+    out = {}
+    for f in fields(state):
+        value = getattr(state, f.name)
+        if is_dataclass(value):
+            out.update(_state_arrays(value, f"{prefix}.{f.name}"))
+        elif value is not None:
+            out[f"{prefix}.{f.name}"] = np.asarray(value)
+    return out
+
+
+@pytest.mark.parametrize("sensing", ["exact", "gps", "encoders, heading and latency"])
+def test_the_step_in_one_call_is_the_step_by_stages_to_the_bit(sensing):
+    """The agents' step in one compiled call (:mod:`fleet.fused`, issue 23 item 2) gives
+    what :meth:`AgentBatch.step_by_stages` gives, every array of the state equal to the
+    last bit after 800 steps of a fleet on two paths (one with clothoids), with each
+    agent idle on about a third of the steps, under caps, and most of them arriving."""
+    from fleet.sensors import SensorModel
+
+    n = 120
+    rng = np.random.default_rng(5)
+    turns = [(4.0, 0.0), (3.0, 0.0, 0.4), (4.0, 0.4), (3.0, 0.4, -0.25), (5.0, -0.25)]
+    paths = [appendix_c_path(), chain(0.0, 0.0, 0.3, turns)]
+    models = {
+        "exact": None,
+        "gps": SensorModel(gps_sigma=1.0, gps_rate_hz=4.0, gps_dropout=0.1, encoder_sigma=np.inf, seed=2),
+        "encoders, heading and latency": SensorModel(
+            gps_sigma=rng.uniform(0.1, 2.0, n), gps_rate_hz=10.0, gps_latency_s=0.2, gps_outlier=0.05,
+            gps_outlier_m=10.0, encoder_sigma=0.05, heading_sigma=0.02, wheel_travel_sigma=0.003,
+            slip_sigma=0.02, seed=4,
+        ),  # fmt: skip
+    }
+    model = models[sensing]
+    params = AgentParams.designed(n, 0.1, 2.0, vehicle_preset="rc10t3")
+    batch = AgentBatch(paths, rng.integers(0, 2, n), params, Controller(), sensors=model,
+                       localizer=None if model is None else "default")  # fmt: skip
+    assert batch._one_pass is not None
+    one, staged = batch.initial_state(), batch.initial_state()  # each its own: the histogram grows in place
+    for _ in range(800):
+        active, cap = rng.uniform(size=n) < 0.7, rng.uniform(0.0, 6.0, n)
+        one, one_info = batch.step(one, active, cap, 3.0)
+        staged, staged_info = batch.step_by_stages(staged, active, cap, 3.0)
+    got, want = _state_arrays(one), _state_arrays(staged)
+    assert got.keys() == want.keys()
+    for name in got:
+        np.testing.assert_array_equal(got[name], want[name], err_msg=name)
+    for name in ("accel", "curvature_cmd", "curvature", "lateral_accel"):
+        np.testing.assert_array_equal(getattr(one_info, name), getattr(staged_info, name), err_msg=name)
+    assert one.arrived.mean() > 0.5 and one.metrics.steps.min() > 0
+
+
+def test_batches_without_a_step_in_one_call_step_by_stages():
+    """A point-mass plant, the thesis's filter or a gyro step by stages (no one-call step)."""
+    from fleet.sensors import SensorModel
+
+    params = AgentParams.designed(2, 0.1, 2.0, vehicle_preset="rc10t3")
+    gps = SensorModel(gps_sigma=1.0, gps_rate_hz=4.0, encoder_sigma=np.inf)
+    gyro = SensorModel(gps_sigma=1.0, gps_rate_hz=4.0, encoder_sigma=np.inf, gyro_rate_hz=50.0,
+                       gyro_sigma=0.01)  # fmt: skip
+
+    def one_pass(controller=None, sensors=None, localizer=None):
+        controller = Controller() if controller is None else controller
+        return AgentBatch([appendix_c_path()], [0, 0], params, controller, sensors, localizer)._one_pass
+
+    assert one_pass(Controller(plant="point-mass")) is None
+    assert one_pass(sensors=gps, localizer="thesis") is None
+    assert one_pass(sensors=gyro, localizer="default") is None
+    assert one_pass(sensors=gps, localizer="default") is not None and one_pass() is not None

@@ -516,16 +516,17 @@ def test_vehicles_read_by_getters_leave_out_one_gone_and_one_teleporting():
 
     from fleet.traffic.sumo import read_vehicles
 
-    def row(vid):
+    def position(vid):
         if vid == "gone":
             raise libsumo.TraCIException(f"Vehicle '{vid}' is not known")
-        x = -1073741824.0 if vid == "teleporting" else float(len(vid))
-        return x, 2.0, 3.0, 4.0
+        return (-1073741824.0 if vid == "teleporting" else float(len(vid))), 2.0
 
-    kept, values = read_vehicles(["a", "gone", "teleporting", "dddd"], row, 4, libsumo.TraCIException)
-    assert kept.tolist() == [0, 3] and values[:, 0].tolist() == [1.0, 4.0] and values.shape == (2, 4)
-    kept, values = read_vehicles([], row, 4, libsumo.TraCIException)
-    assert kept.size == 0 and values.shape == (0, 4)
+    getters = [position, lambda vid: 3.0, lambda vid: float(len(vid)) + 0.5]
+    kept, xy, values = read_vehicles(["a", "gone", "teleporting", "dddd"], getters, libsumo.TraCIException)
+    assert kept.tolist() == [0, 3] and xy[:, 0].tolist() == [1.0, 4.0] and xy.shape == (2, 2)
+    assert values.tolist() == [[3.0, 3.0], [1.5, 4.5]]
+    kept, xy, values = read_vehicles([], getters, libsumo.TraCIException)
+    assert kept.size == 0 and xy.shape == (0, 2) and values.shape == (2, 0)
 
 
 def _turns_sideways(tmp_path, monkeypatch, follow: bool):

@@ -8,7 +8,7 @@ import numpy as np
 from fleet.traffic.bodies import centres, overlapping_pairs, pair_names
 from fleet.traffic.contacts import SumoCollisions
 from fleet.traffic.lanes import edge_and_index
-from fleet.traffic.sumo import SumoRun, read_vehicles, start_with
+from fleet.traffic.sumo import SumoRun, read_vehicles, start_with, vehicle_function
 
 
 def run_alone(run: SumoRun, fcd_file, max_steps: int, measure: bool = False, extra=()) -> dict:
@@ -64,11 +64,11 @@ class _AloneBodies:
             self.in_sumo.pop(vid, None)
             if vid in self.departed:
                 self.durations[vid] = round(now - self.departed[vid], 6)
-        position, angle, speed = s.vehicle.getPosition, s.vehicle.getAngle, s.vehicle.getSpeed
         ids = list(self.in_sumo)
-        kept, values = read_vehicles(ids, lambda v: (*position(v), angle(v), speed(v)), 4, s.TraCIException)
+        getters = [vehicle_function(s, name) for name in ("getPosition", "getAngle", "getSpeed")]
+        kept, position, (sumo_angle, v) = read_vehicles(ids, getters, s.TraCIException)
         ids = [ids[k] for k in kept.tolist()]
-        fx, fy, sumo_angle, v = values.T
+        fx, fy = position.T
         heading = np.radians(90.0 - sumo_angle)
         self.metres += float(v.sum()) * self.dt
         dims = np.array([self.body[vid] for vid in ids]).reshape(-1, 2)

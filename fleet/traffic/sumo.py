@@ -216,7 +216,7 @@ class SumoTraffic:
         behind = self.lead(idx, route_distance)
         far = np.abs(behind) > RESYNC_DISTANCE
         ask = np.maximum(wish + np.where(far, 0.0, behind) / SYNC_TIME, 0.0)
-        set_speed = self.sumo.vehicle.setSpeed
+        set_speed = vehicle_function(self.sumo, "setSpeed")
         for i, v in zip(np.asarray(idx).tolist(), ask.tolist()):
             try:
                 set_speed(self.agent_ids[i], v)
@@ -302,12 +302,10 @@ class SumoTraffic:
         """Front bumper, speed and odometer of each agent's vehicle in SUMO
         (:func:`read_vehicles`); a vehicle SUMO no longer has keeps its last values."""
         idx = np.flatnonzero(self.inserted & ~self.gone)
-        vehicle = self.sumo.vehicle
-        position, speed, distance = vehicle.getPosition, vehicle.getSpeed, vehicle.getDistance
-        ids = self.id_array[idx].tolist()
-        kept, values = read_vehicles(ids, lambda v: (*position(v), speed(v), distance(v)), 4, self.errors)
+        getters = [vehicle_function(self.sumo, name) for name in ("getPosition", "getSpeed", "getDistance")]
+        kept, position, (speed, distance) = read_vehicles(self.id_array[idx].tolist(), getters, self.errors)
         idx = idx[kept]
-        self.position[idx], self.speed[idx], self.distance[idx] = values[:, :2], values[:, 2], values[:, 3]
+        self.position[idx], self.speed[idx], self.distance[idx] = position, speed, distance
 
     def _departures(self, ids) -> np.ndarray:
         s = self.sumo
@@ -415,16 +413,17 @@ class SumoTraffic:
         and through a ``moveTo``). A vehicle SUMO has moved sideways itself since its offset
         was last set (a lane change of its own still under way) is left as it is, its
         offset noted, until SUMO is done."""
-        vehicle = self.sumo.vehicle
+        lateral_of = vehicle_function(self.sumo, "getLateralLanePosition")
+        set_lateral = vehicle_function(self.sumo, "setLateralLanePosition")
         moved = 0
         for i, lat in zip(np.asarray(idx).tolist(), np.asarray(offset).tolist()):
             vid = self.agent_ids[i]
             try:
-                now = vehicle.getLateralLanePosition(vid)
+                now = lateral_of(vid)
                 if self._moved_by_sumo(i, now):
                     self.lateral[i] = now
                     continue
-                vehicle.setLateralLanePosition(vid, lat)
+                set_lateral(vid, lat)
                 self.lateral[i] = lat
                 moved += 1
             except self.errors:  # SUMO no longer has the vehicle; its arrival ends the agent
@@ -472,19 +471,28 @@ class SumoTraffic:
     def background_fronts(self):
         """Background vehicles' front bumpers, headings [rad], lengths, widths, speeds and
         ids, as SUMO has them now (:func:`read_vehicles`: one off the road is left out)."""
-        vehicle = self.sumo.vehicle
-        position, angle, speed = vehicle.getPosition, vehicle.getAngle, vehicle.getSpeed
         ids = list(self.background)
-        kept, values = read_vehicles(ids, lambda v: (*position(v), angle(v), speed(v)), 4, self.errors)
+        getters = [vehicle_function(self.sumo, name) for name in ("getPosition", "getAngle", "getSpeed")]
+        kept, position, (sumo_angle, v) = read_vehicles(ids, getters, self.errors)
         ids = [ids[k] for k in kept.tolist()]
         dims = np.array([self.background[vid] for vid in ids], float).reshape(-1, 2)
-        x, y, sumo_angle, v = values.T
+        x, y = position.T
         return x, y, np.radians(90.0 - sumo_angle), dims[:, 0], dims[:, 1], v, np.array(ids, dtype=object)
 
 
-def read_vehicles(ids: list, row, width: int, errors) -> tuple[np.ndarray, np.ndarray]:
-    """``row(id)`` of each vehicle, a tuple of ``width`` values from libsumo's getters,
-    its position first: which of ``ids`` SUMO has on the road (indices) and their rows.
+def vehicle_function(sumo, name: str):
+    """libsumo's ``vehicle.<name>`` as its compiled function, without the Python wrapper
+    libsumo puts around it (a Python call less per vehicle and value, a fifth of a read's
+    cost: issue 23); the wrapper where there is no compiled one (TraCI)."""
+    native = getattr(getattr(sumo, "_libsumo", None), f"vehicle_{name}", None)
+    return getattr(sumo.vehicle, name) if native is None else native
+
+
+def read_vehicles(ids: list, getters, errors) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each vehicle's values by ``getters`` (libsumo's, the position's first, then one value
+    each): which of ``ids`` SUMO has on the road (indices), their positions ``(k, 2)`` and
+    the other values ``(len(getters), k)``. Read a value at a time for all the vehicles,
+    not a vehicle at a time (no tuple per vehicle).
 
     Getters, one call a value, not subscriptions: SUMO computes every subscribed value
     inside its own step, and on ``town`` at 1,000 vehicles three variables subscribed for
@@ -492,19 +500,22 @@ def read_vehicles(ids: list, row, width: int, errors) -> tuple[np.ndarray, np.nd
     third of that (``benchmarks/sumo_reads.py``). A vehicle that has left SUMO (``errors``)
     or is teleporting (at SUMO's invalid position) is left out."""
     try:
-        rows, kept = [row(vid) for vid in ids], np.arange(len(ids))
+        columns, kept = [[get(vid) for vid in ids] for get in getters], np.arange(len(ids))
     except errors:  # one has left SUMO unannounced: read the others one by one
-        rows, kept = [], []
+        columns, kept = [[] for _ in getters], []
         for k, vid in enumerate(ids):
             try:
-                rows.append(row(vid))
-                kept.append(k)
+                row = [get(vid) for get in getters]
             except errors:
                 continue
+            for column, value in zip(columns, row):
+                column.append(value)
+            kept.append(k)
         kept = np.asarray(kept, dtype=np.int64)
-    values = np.array(rows, float).reshape(len(rows), width)
-    on_road = values[:, 0] > INVALID_COORDINATE
-    return kept[on_road], values[on_road]
+    position = np.array(columns[0], float).reshape(len(kept), 2)
+    values = np.array(columns[1:], float).reshape(len(getters) - 1, len(kept))
+    on_road = position[:, 0] > INVALID_COORDINATE
+    return kept[on_road], position[on_road], values[:, on_road]
 
 
 class StageClock:
