@@ -20,7 +20,7 @@ import numpy as np
 
 from fleet import rows
 from fleet.agent import AgentBatch, AgentParams, AgentState, Controller, Trace, TraceRecorder
-from fleet.jit import argument, kernel
+from fleet.jit import argument, inline, kernel
 from fleet.sensors import SensorModel
 
 #: The agents on the road (and those due to depart) step as a batch of their own when they
@@ -393,13 +393,19 @@ class Fleet:
         }
 
 
+@inline
+def locate_stretch_one(g, s, last, end):
+    """The stretch of station ``s`` on a route, searched forward from stretch ``g`` to the
+    route's ``last``, for kernels."""
+    while g < last and s >= end[g]:
+        g += 1
+    return g
+
+
 @kernel
 def _locate_stretches(k, s, last, end, out):
     for i in range(k.size):
-        g = k[i]
-        while g < last[i] and s[i] >= end[g]:
-            g += 1
-        out[i] = g
+        out[i] = locate_stretch_one(k[i], s[i], last[i], end)
 
 
 def _rows_of(values, idx):

@@ -327,15 +327,6 @@ def _track_pose(seg, x, y, heading, s, e, frames, path_of, first, last, s0, h0, 
         heading_error_out[i] = wrap_one(heading[i] - path_heading)
 
 
-def _rows(value, n: int) -> np.ndarray:
-    """``value`` as :func:`_track_pose` takes a per-agent column: a float array of ``n``
-    as it is, strided or not (a filter's estimate is a column of its state: copying it
-    would cost more than the pass), else :func:`~fleet.jit.argument`'s."""
-    if type(value) is np.ndarray and value.dtype == np.float64 and value.shape == (n,):
-        return value
-    return argument(value, n)
-
-
 # ----------------------------------------------------------------------------- segments and paths
 
 
@@ -688,7 +679,7 @@ class PackedPaths:
         if active is None:
             s = e = np.zeros(n)  # read only where an agent is not active: nowhere
         out = np.empty(n, np.int64), np.empty(n), np.empty(n), np.empty(n)
-        _track_pose(seg, *(_rows(a, n) for a in (x, y, heading, s, e)), self.frames, self.path_of,
+        _track_pose(seg, *(argument(a, n) for a in (x, y, heading, s, e)), self.frames, self.path_of,
                     self.first, self.last, self.s0, self.h0, self.curvature, self.sharpness,
                     self.any_clothoid, every_row(active, n), *out)  # fmt: skip
         return out

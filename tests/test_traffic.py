@@ -4,6 +4,7 @@ overlaps against shapely, a SUMO scenario with background vehicles and SUMO's ou
 import functools
 import gzip
 import json
+import math
 import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -161,8 +162,8 @@ def test_an_offset_the_lane_maps_cannot_see_is_closed_from_the_positions(tmp_pat
     from experiments import point_fleet
     from fleet.traffic import coupled
 
-    if not true_up:  # the control: no true-up at all
-        monkeypatch.setattr(coupled.CoupledFleet, "_true_up", lambda *args: None)
+    if not true_up:  # the control: no true-up at all (an odometer's zero never moves)
+        monkeypatch.setattr(coupled, "TRUE_UP_TIME", math.inf)
     bindir = Path(sys.executable).parent
     (tmp_path / "n.nod.xml").write_text('<nodes><node id="A" x="0" y="0"/><node id="B" x="3.5" y="0"/>'
                                         '<node id="C" x="400" y="0"/></nodes>')  # fmt: skip

@@ -46,17 +46,19 @@ and nothing calls back up.
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import replace
 
 import numpy as np
 
 from fleet.agent import TraceRecorder
-from fleet.fleet import Fleet, FleetResult, FleetState
+from fleet.fleet import Fleet, FleetResult, FleetState, locate_stretch_one
+from fleet.jit import kernel
 from fleet.traffic.bodies import fronts
 from fleet.traffic.contacts import OverlapEpisodes, Separation
 from fleet.traffic.fcd import FcdStream
 from fleet.traffic.lane_changes import hold_for_lane_changes, steer_lane_changes
-from fleet.traffic.lanes import RouteLanes
+from fleet.traffic.lanes import RouteLanes, lane_position_one
 from fleet.traffic.sideways import follow_sideways
 from fleet.traffic.sumo import (
     RESYNC_DISTANCE,
@@ -87,6 +89,7 @@ class CoupledFleet:
         self.separation = Separation(self.lanes.lane_names)
         self.fcd: FcdStream | None = None
         self.stretch_width = np.zeros(len(self.lanes.stretch_lane))  # each stretch's lane's, from SUMO [m]
+        self._route_last = fleet.stretch_last[fleet.route_of_agent]  # each agent's route's last stretch
 
     def run(self, max_time: float, state: FleetState | None = None, trace_agents=None) -> FleetResult:
         """The coupled loop (the module's recipe) for ``max_time`` [s], or until no agent
@@ -120,9 +123,7 @@ class CoupledFleet:
         vehicle left."""
         fleet, traffic = self.fleet, self.traffic
         idx = np.flatnonzero(fleet.on_road(state))
-        distance = self._route_distances(state, idx)
-        ahead, sideways = self._vehicle_offsets(state, idx)
-        self._true_up(state, idx, distance, ahead, sideways)
+        distance, ahead, sideways = self._front_feedback(state, idx)
         planned = fleet.plan(state.agents, idx)  # once: SUMO's wish now, the agents' step below
         lap("plan and route distances")
         far = traffic.command(idx, planned[0][idx], distance[idx])
@@ -189,44 +190,37 @@ class CoupledFleet:
         """Agents ``idx``'s front bumpers' distances along their routes, as SUMO measures [m]."""
         return self.lanes.route_distance(*self._front_stations(state, idx))
 
-    def _route_distances(self, state: FleetState, idx) -> np.ndarray:
-        """Each agent's front along its route before the step [m], NaN off the road."""
-        distance = np.full(self.fleet.n, np.nan)
-        distance[idx] = self._front_distances(state, idx)
-        return distance
+    def _front_feedback(self, state: FleetState, idx):
+        """Stage 1's measures, one compiled pass (:func:`_front_feedback`): each agent's
+        front along its route before the step [m] (NaN off the road, as SUMO measures:
+        :meth:`_front_distances`), agents ``idx``'s vehicles' front bumpers from the agents'
+        [m], along the agents' headings (the vehicle ahead: +) and across them (the vehicle
+        left: +), and the distance feedback's odometers trued up to the bodies' positions
+        (issue 21 item 3).
 
-    def _vehicle_offsets(self, state: FleetState, idx):
-        """Agents ``idx``'s vehicles' front bumpers from the agents' [m], along the agents'
-        headings (the vehicle ahead: +) and across them (the vehicle left: +)."""
-        a, traffic = state.agents, self.traffic
-        h = a.heading[idx]
-        fx, fy = fronts(a.x[idx], a.y[idx], h, traffic.front_offset[idx])
-        dx, dy = traffic.position[idx, 0] - fx, traffic.position[idx, 1] - fy
-        return dx * np.cos(h) + dy * np.sin(h), -dx * np.sin(h) + dy * np.cos(h)
-
-    def _true_up(self, state: FleetState, idx, distance, ahead, sideways) -> None:
-        """The distance feedback's odometers trued up to the bodies' positions (issue 21
-        item 3). The feedback compares route distances from the lane maps with SUMO's
-        odometer, and so cannot see an offset they agree on: a vehicle inserted at the end
-        of a first lane shorter than itself, or a lane change between lanes whose positions
-        do not line up (SUMO keeps the lane position). Where the agent's front is on a
-        plain lane (:attr:`RouteLanes.stretch_plain`) within :data:`TRUE_UP_LATERAL`
-        sideways of its vehicle's front, neither is changing lanes and both move (at more
-        than :data:`TRUE_UP_SPEED`: a queue's standstill at a junction was slower trued up,
-        1.52 against 1.27 times SUMO alone's time on ``grid_rbl``), the gap along the
-        agent's heading is measured from their positions, and each odometer's zero moves
-        towards it with time constant :data:`TRUE_UP_TIME`. ``ahead``, ``sideways``: the
-        vehicles' offsets from their agents (:meth:`_vehicle_offsets`)."""
-        traffic = self.traffic
-        if not idx.size:
-            return
-        a = state.agents
-        error = traffic.lead(idx, distance[idx]) + ahead  # what the maps miss: 0 when they agree
-        plain = self.lanes.stretch_plain[state.stretch[idx]] & (traffic.maneuver[idx] < 0)
-        near = (np.abs(sideways) < TRUE_UP_LATERAL) & (np.abs(ahead) < RESYNC_DISTANCE)
-        moving = (a.v[idx] > TRUE_UP_SPEED) & (traffic.speed[idx] > TRUE_UP_SPEED)
-        ok = plain & near & moving & ~traffic.gone[idx] & np.isfinite(error)
-        traffic.odometer_zero[idx[ok]] += error[ok] * min(self.fleet.controller.dt / TRUE_UP_TIME, 1.0)
+        The feedback compares route distances from the lane maps with SUMO's odometer, and
+        so cannot see an offset they agree on: a vehicle inserted at the end of a first lane
+        shorter than itself, or a lane change between lanes whose positions do not line up
+        (SUMO keeps the lane position). Where the agent's front is on a plain lane
+        (:attr:`RouteLanes.stretch_plain`) within :data:`TRUE_UP_LATERAL` sideways of its
+        vehicle's front, neither is changing lanes and both move (at more than
+        :data:`TRUE_UP_SPEED`: a queue's standstill at a junction was slower trued up, 1.52
+        against 1.27 times SUMO alone's time on ``grid_rbl``), the gap along the agent's
+        heading is measured from their positions, and each odometer's zero moves towards it
+        with time constant :data:`TRUE_UP_TIME` (infinite: no true-up)."""
+        a, traffic, lanes, fleet = state.agents, self.traffic, self.lanes, self.fleet
+        distance = np.full(fleet.n, np.nan)
+        ahead, sideways = np.empty(idx.size), np.empty(idx.size)
+        heading = a.heading[idx]
+        gain = min(fleet.controller.dt / TRUE_UP_TIME, 1.0)
+        _front_feedback(
+            idx, np.cos(heading), np.sin(heading), a.truth.s, a.x, a.y, a.v, traffic.front_offset,
+            state.stretch, self._route_last, fleet.stretch_end, lanes.stretch_distance,
+            lanes.stretch_lane_start, lanes.stretch_plain, lanes.map_key, lanes.map_pos, traffic.position,
+            traffic.distance, traffic.speed, traffic.maneuver, traffic.gone, traffic.odometer_zero, gain,
+            distance, ahead, sideways,
+        )  # fmt: skip
+        return distance, ahead, sideways
 
     def resync(self, state: FleetState, far) -> None:
         """Agents ``far``'s vehicles put back at their agents' front bumpers, where the guard
@@ -325,3 +319,32 @@ def _sumo_arrivals(state: FleetState, events: StepEvents) -> FleetState:
     arrived[fresh], arrival[fresh] = True, events.time
     agents = replace(a, arrived=arrived, arrival_time=arrival, v=np.where(arrived, 0.0, a.v))
     return replace(state, agents=agents)
+
+
+@kernel
+def _front_feedback(
+    idx, cos_heading, sin_heading, station, x, y, v, front_offset, stretch, route_last, stretch_end,
+    stretch_distance, stretch_lane_start, stretch_plain, keys, positions, position, odometer, sumo_speed,
+    maneuver, gone, odometer_zero, gain, distance, ahead, sideways,
+):  # fmt: skip
+    """:meth:`CoupledFleet._front_feedback` per agent ``idx[j]`` (``cos_heading``,
+    ``sin_heading`` of its heading by numpy, as the numpy stages had them): the front's
+    route distance (:meth:`RouteLanes.route_distance` of its stretch, searched forward),
+    the vehicle's offsets, and the odometer's zero trued up, in place."""
+    for j in range(idx.size):
+        i = idx[j]
+        s = station[i] + front_offset[i]
+        k = locate_stretch_one(stretch[i], s, route_last[i], stretch_end)
+        d = stretch_distance[k] + lane_position_one(k, s, keys, positions, False) - stretch_lane_start[k]
+        distance[i] = d
+        c, sn = cos_heading[j], sin_heading[j]
+        dx = position[i, 0] - (x[i] + front_offset[i] * c)
+        dy = position[i, 1] - (y[i] + front_offset[i] * sn)
+        along, across = dx * c + dy * sn, -dx * sn + dy * c
+        ahead[j], sideways[j] = along, across
+        error = d - odometer_zero[i] - odometer[i] + along  # what the maps miss: 0 when they agree
+        plain = stretch_plain[stretch[i]] and maneuver[i] < 0
+        near = abs(across) < TRUE_UP_LATERAL and abs(along) < RESYNC_DISTANCE
+        moving = v[i] > TRUE_UP_SPEED and sumo_speed[i] > TRUE_UP_SPEED
+        if plain and near and moving and not gone[i] and math.isfinite(error):
+            odometer_zero[i] += error * gain

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from fleet.fleet import RouteGeometry
-from fleet.jit import argument, kernel, np_max, np_min
+from fleet.jit import argument, inline, kernel, np_max, np_min
 
 #: Stretch index scale in the key ``stretch*_STRETCH_KEY + station`` of the lane maps [m].
 _STRETCH_KEY = 1e7
@@ -75,8 +75,10 @@ class RouteLanes:
                 keys.append(k * _STRETCH_KEY + np.asarray(stations, float))
                 values.append(np.asarray(positions, float))
                 k += 1
-        self._map_key = np.concatenate(keys) if keys else np.zeros(0)
-        self._map_pos = np.concatenate(values) if values else np.zeros(0)
+        # The lane maps' samples, all stretches' in one sorted array: stretch * key + station,
+        # and the lane position at each.
+        self.map_key = np.concatenate(keys) if keys else np.zeros(0)
+        self.map_pos = np.concatenate(values) if values else np.zeros(0)
         # SUMO's distance along each route where each stretch starts: the lane advance of
         # the stretches before it, summed per route. Along one edge the advance runs in
         # lane positions, which its lanes share: SUMO's vehicle keeps its lane position
@@ -85,10 +87,10 @@ class RouteLanes:
         # route distance by what their positions differ there, instead of adding it to
         # every metre after (Ingolstadt's lane 4 of ``137133006#0``: 1.1 m for the rest of
         # each trip that changed onto it, which the feedback held as a gap).
-        first = np.searchsorted(self._map_key, np.arange(k) * _STRETCH_KEY)
-        last = np.searchsorted(self._map_key, (np.arange(k) + 1) * _STRETCH_KEY) - 1
-        self.stretch_lane_start = self._map_pos[first] if k else np.zeros(0)
-        advance = self._map_pos[last] - self._map_pos[first] if k else np.zeros(0)
+        first = np.searchsorted(self.map_key, np.arange(k) * _STRETCH_KEY)
+        last = np.searchsorted(self.map_key, (np.arange(k) + 1) * _STRETCH_KEY) - 1
+        self.stretch_lane_start = self.map_pos[first] if k else np.zeros(0)
+        advance = self.map_pos[last] - self.map_pos[first] if k else np.zeros(0)
         route_of = np.searchsorted(self.stretch_first, np.arange(k), side="right") - 1
         same_edge = (route_of[1:] == route_of[:-1]) & (np.array(edges[1:]) == np.array(edges[:-1]))
         advance[:-1][same_edge] = (self.stretch_lane_start[1:] - self.stretch_lane_start[:-1])[same_edge]
@@ -111,10 +113,10 @@ class RouteLanes:
         """The path station [m] of SUMO lane position ``lane_pos`` [m] on stretch ``k``: the
         inverse of :meth:`lane_position` over the stretch's samples, one metre per metre past
         them."""
-        first = np.searchsorted(self._map_key, k * _STRETCH_KEY)
-        last = np.searchsorted(self._map_key, (k + 1) * _STRETCH_KEY) - 1
-        s0, s1 = self._map_key[first] - k * _STRETCH_KEY, self._map_key[last] - k * _STRETCH_KEY
-        p0, p1 = self._map_pos[first], self._map_pos[last]
+        first = np.searchsorted(self.map_key, k * _STRETCH_KEY)
+        last = np.searchsorted(self.map_key, (k + 1) * _STRETCH_KEY) - 1
+        s0, s1 = self.map_key[first] - k * _STRETCH_KEY, self.map_key[last] - k * _STRETCH_KEY
+        p0, p1 = self.map_pos[first], self.map_pos[last]
         inside = s0 + (lane_pos - p0) * (s1 - s0) / np.maximum(p1 - p0, 1e-9)
         return np.where(lane_pos <= p1, inside, s1 + (lane_pos - p1))
 
@@ -127,46 +129,51 @@ class RouteLanes:
         k = np.asarray(k, dtype=np.int64)
         out = np.empty(k.shape)
         stations = argument(np.broadcast_to(s, k.shape).reshape(-1), k.size)
-        _lane_positions(argument(k.reshape(-1), k.size, np.int64), stations, self._map_key, self._map_pos,
+        _lane_positions(argument(k.reshape(-1), k.size, np.int64), stations, self.map_key, self.map_pos,
                         on_lane, out.reshape(-1))  # fmt: skip
         return out
 
     def lane_position_plain(self, k, s, on_lane: bool = False) -> np.ndarray:
         """:meth:`lane_position` in numpy, the reference it is tested against."""
         key = k * _STRETCH_KEY + s
-        hi = np.clip(np.searchsorted(self._map_key, key, side="right"), 1, self._map_key.size - 1)
+        hi = np.clip(np.searchsorted(self.map_key, key, side="right"), 1, self.map_key.size - 1)
         lo = hi - 1
-        same = (self._map_key[lo] // _STRETCH_KEY == k) & (self._map_key[hi] // _STRETCH_KEY == k)
-        span = np.where(same, self._map_key[hi] - self._map_key[lo], 1.0)
-        u = np.where(same, np.clip((key - self._map_key[lo]) / span, 0.0, 1.0), 0.0)
-        pos = self._map_pos[lo] + u * (self._map_pos[hi] - self._map_pos[lo])
+        same = (self.map_key[lo] // _STRETCH_KEY == k) & (self.map_key[hi] // _STRETCH_KEY == k)
+        span = np.where(same, self.map_key[hi] - self.map_key[lo], 1.0)
+        u = np.where(same, np.clip((key - self.map_key[lo]) / span, 0.0, 1.0), 0.0)
+        pos = self.map_pos[lo] + u * (self.map_pos[hi] - self.map_pos[lo])
         # Before the first sample of the stretch or past its last: run with the station.
-        first = np.searchsorted(self._map_key, k * _STRETCH_KEY)
-        start_key = self._map_key[first]
+        first = np.searchsorted(self.map_key, k * _STRETCH_KEY)
+        start_key = self.map_key[first]
         before = key < start_key
-        pos = np.where(before, self._map_pos[first] + (key - start_key), pos)
-        last = np.searchsorted(self._map_key, (k + 1) * _STRETCH_KEY) - 1
-        after = key > self._map_key[last]
-        pos = np.where(after, self._map_pos[last] + (key - self._map_key[last]), pos)
-        return np.clip(pos, self._map_pos[first], self._map_pos[last]) if on_lane else pos
+        pos = np.where(before, self.map_pos[first] + (key - start_key), pos)
+        last = np.searchsorted(self.map_key, (k + 1) * _STRETCH_KEY) - 1
+        after = key > self.map_key[last]
+        pos = np.where(after, self.map_pos[last] + (key - self.map_key[last]), pos)
+        return np.clip(pos, self.map_pos[first], self.map_pos[last]) if on_lane else pos
+
+
+@inline
+def lane_position_one(k, s, keys, positions, on_lane):
+    """:meth:`RouteLanes.lane_position_plain` of station ``s`` on stretch ``k``, for kernels."""
+    key = k * _STRETCH_KEY + s
+    hi = min(max(np.searchsorted(keys, key, side="right"), 1), keys.size - 1)
+    lo = hi - 1
+    u = 0.0
+    if keys[lo] // _STRETCH_KEY == k and keys[hi] // _STRETCH_KEY == k:
+        u = np_min(np_max((key - keys[lo]) / (keys[hi] - keys[lo]), 0.0), 1.0)
+    pos = positions[lo] + u * (positions[hi] - positions[lo])
+    first = np.searchsorted(keys, k * _STRETCH_KEY)
+    last = np.searchsorted(keys, (k + 1) * _STRETCH_KEY) - 1
+    if key < keys[first]:  # before the stretch's first sample or past its last: with the station
+        pos = positions[first] + (key - keys[first])
+    if key > keys[last]:
+        pos = positions[last] + (key - keys[last])
+    return np_min(np_max(pos, positions[first]), positions[last]) if on_lane else pos
 
 
 @kernel
 def _lane_positions(k, s, keys, positions, on_lane, out):
-    """:meth:`RouteLanes.lane_position_plain` per agent: on stretch ``k[i]``, station ``s[i]``."""
-    top = keys.size - 1
+    """:func:`lane_position_one` per agent: on stretch ``k[i]``, station ``s[i]``."""
     for i in range(k.size):
-        key = k[i] * _STRETCH_KEY + s[i]
-        hi = min(max(np.searchsorted(keys, key, side="right"), 1), top)
-        lo = hi - 1
-        u = 0.0
-        if keys[lo] // _STRETCH_KEY == k[i] and keys[hi] // _STRETCH_KEY == k[i]:
-            u = np_min(np_max((key - keys[lo]) / (keys[hi] - keys[lo]), 0.0), 1.0)
-        pos = positions[lo] + u * (positions[hi] - positions[lo])
-        first = np.searchsorted(keys, k[i] * _STRETCH_KEY)
-        last = np.searchsorted(keys, (k[i] + 1) * _STRETCH_KEY) - 1
-        if key < keys[first]:  # before the stretch's first sample or past its last: with the station
-            pos = positions[first] + (key - keys[first])
-        if key > keys[last]:
-            pos = positions[last] + (key - keys[last])
-        out[i] = np_min(np_max(pos, positions[first]), positions[last]) if on_lane else pos
+        out[i] = lane_position_one(k[i], s[i], keys, positions, on_lane)

@@ -117,7 +117,7 @@ SYNC_TIME = 1.0
 #: A vehicle this far [m] from its agent along the route is put back at the agent.
 RESYNC_DISTANCE = 3.0
 #: How fast [s] the odometers are trued up to the bodies' positions
-#: (:meth:`fleet.traffic.coupled.CoupledFleet._true_up`): an
+#: (:meth:`fleet.traffic.coupled.CoupledFleet._front_feedback`): an
 #: offset the lane maps cannot see fades in about this.
 TRUE_UP_TIME = 2.0
 #: Trued up only where the agent's front is this close [m] sideways to its vehicle's, on a
