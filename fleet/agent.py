@@ -723,9 +723,11 @@ class AgentBatch:
         )  # fmt: skip
         return metrics, lateral_accel
 
-    def _arrive(self, state: AgentState, active, moved: Motion, cmd: Command, sensed: Localized):
+    def _arrive(self, state: AgentState, active, moved: Motion, cmd: Command, sensed: Localized,
+                s_before=None):  # fmt: skip
         """Who reached the end this step, where the agent believes it is, and when
-        (within the step); past the end the projection clamps, so the end tangent measures."""
+        (within the step); past the end the projection clamps, so the end tangent measures.
+        ``s_before``: the estimated stations before the step (default ``state``'s)."""
         s = sensed.nav.s
         reached = active & (s >= self.end_station - self.controller.arrival_tolerance)
         if not reached.any():
@@ -734,17 +736,21 @@ class AgentBatch:
         beyond = (sensed.x - ex) * np.cos(eh) + (sensed.y - ey) * np.sin(eh)
         reach = np.where(beyond > 0, self.end_station + beyond, s)
         goal = np.minimum(reach, self.end_station)
-        crossing = _crossing_time(state.nav.s, reach, goal, state.v, moved.accel, cmd.moving_time)
+        s_before = state.nav.s if s_before is None else s_before
+        crossing = _crossing_time(s_before, reach, goal, state.v, moved.accel, cmd.moving_time)
         return reached, np.where(reached, state.t + crossing, state.arrival_time)
 
     def step(
-        self, state: AgentState, active=None, speed_cap=None, cap_brake=None, planned=None
-    ) -> tuple[AgentState, StepInfo]:
+        self, state: AgentState, active=None, speed_cap=None, cap_brake=None, planned=None,
+        spent: bool = False,
+    ) -> tuple[AgentState, StepInfo]:  # fmt: skip
         """Advance every agent by one control period: :meth:`control`, then the plant.
 
         ``active`` (optional mask) holds back agents that have not departed; ``planned``
         as in :meth:`control`. The stages of :meth:`step_by_stages` in one compiled call
-        where the batch has it (:mod:`fleet.fused`), with the same result to the bit.
+        where the batch has it (:mod:`fleet.fused`), with the same result to the bit; with
+        ``spent`` (the caller has no further use for ``state``) that call writes the new
+        state into ``state``'s arrays, and an idle agent costs no copy.
         """
         if self._one_pass is None:
             return self.step_by_stages(state, active, speed_cap, cap_brake, planned)
@@ -753,7 +759,8 @@ class AgentBatch:
         cap = np.inf if speed_cap is None else speed_cap
         brake = self.params.amaxlon if cap_brake is None else cap_brake
         flags = self._control_flags[speed_cap is not None]
-        out = self._one_pass.step(state, active, planned, cap, brake, flags)
+        s_before = state.nav.s.copy() if spent else state.nav.s  # for an arrival's time
+        out = self._one_pass.step(state, active, planned, cap, brake, flags, spent)
         cmd = Command(out.v_cmd, out.ds_cmd, out.moving_time, out.curvature_cmd)
         moved = Motion(*out[:9])
         truth = Tracking(*out.truth)
@@ -764,7 +771,7 @@ class AgentBatch:
         nav = truth if self.localizer is None else Tracking(*out.nav)
         sensed = Localized(nav, out.estimate_x, out.estimate_y, out.error, sensors, localizer)
         metrics = Metrics(out.floats, out.counts, state.metrics.histogram)
-        reached, arrival_time = self._arrive(state, active, moved, cmd, sensed)
+        reached, arrival_time = self._arrive(state, active, moved, cmd, sensed, s_before)
         new_state = self._next_state(state, moved, truth, sensed, metrics, reached, arrival_time)
         return new_state, StepInfo(moved.accel, cmd.curvature, moved.curvature, out.lateral_accel)
 

@@ -279,12 +279,12 @@ class Fleet:
         pool = None if active.all() else self._pool_for(active, due)
         if pool is None:
             planned = self._planned(agents, planned, active)
-            return self.batch.step(agents, active, speed_cap, cap_brake, planned)[0]
+            return self.batch.step(agents, active, speed_cap, cap_brake, planned, spent=True)[0]
         own = rows.take(agents, pool, self.n)
         mine = None if planned is None else tuple(p[pool] for p in planned)
         stepped, _ = self._pool_batch.step(
             own, active[pool], _rows_of(speed_cap, pool), _rows_of(cap_brake, pool),
-            self._planned(own, mine, active[pool], self._pool_batch),
+            self._planned(own, mine, active[pool], self._pool_batch), spent=True,
         )  # fmt: skip
         return rows.put(agents, stepped, pool, self.n, in_place=True)
 

@@ -94,33 +94,57 @@ class FusedStep:
                                  np.zeros(0, bool), np.zeros(0, bool))  # fmt: skip
             self.filter_model = (np.zeros(0, CONSTANTS), np.zeros(1, FLOORS)[0], self.dt, False)
 
-    def step(self, state, active, planned, cap, brake, flags) -> OnePass:
+    def step(self, state, active, planned, cap, brake, flags, spent: bool = False) -> OnePass:
         """One step of ``state`` (an :class:`~fleet.agent.AgentState`) for the ``active``
         agents under ``planned`` (end speed, distance, moving time), ``cap`` and ``brake``
-        (arrays) and the control law's ``flags``."""
+        (arrays) and the control law's ``flags``. With ``spent`` the step writes into
+        ``state``'s own arrays (the caller has no further use for it): nothing is allocated
+        for them and an idle agent's rows are not copied; else it writes new ones."""
         n = self.n
         truth, nav = state.truth, state.nav
-        motion = (state.x, state.y, state.heading, state.v, state.steer, state.curvature)
+        moving = (state.x, state.y, state.heading, state.v, state.steer, state.curvature)
         tracking = (truth.seg, truth.s, truth.e, nav.seg, nav.s, nav.e, nav.heading_error)
+        # A first state's estimate may be its truth, the same arrays: each gets its own.
+        shared = any(a is b for a, b in zip((nav.seg, nav.s, nav.e), (truth.seg, truth.s, truth.e)))
+        own = spent and not shared
+        truth_out = (truth.seg, truth.s, truth.e, truth.heading_error) if own else _tracking_arrays(n)
+        nav_out = (nav.seg, nav.s, nav.e, nav.heading_error) if own else _tracking_arrays(n)
+        motion = (state.x, state.y, state.heading, state.steer, state.curvature)
+        motion_out = motion if spent else tuple(np.empty(n) for _ in motion)
         if self.sensing:
             sensors, f = state.sensors, state.localizer
             in_a_row = np.zeros(n, np.int64) if f.gated_in_a_row is None else f.gated_in_a_row
             sensed = (sensors.step + 1, state.t + self.dt, sensors.travel, sensors.counts, sensors.next_fix,
                       sensors.history, sensors.slip)  # fmt: skip
             filtered = (f.x, f.P, f.history, f.rejected_invalid, f.rejected_outlier, in_a_row)
+            sensed_out = (sensors.travel, sensors.next_fix, sensors.history)
+            filtered_out = (f.x, f.P, f.history)
+            if not spent:  # the filter's idle rows are kept by one copy: cheaper than per row
+                sensed_out = tuple(np.empty_like(a) for a in sensed_out)
+                filtered_out = (f.x.copy(), f.P.copy(), np.empty_like(f.history))
         else:
             empty, rows2 = np.zeros(0), np.zeros((0, 2))
             sensed = (0, 0.0, rows2, rows2, empty, np.zeros((0, 1, 2)), rows2)
+            sensed_out = (rows2, empty, np.zeros((0, 1, 2)))
             counts = (np.zeros(0, np.int64),) * 3
             filtered = (np.zeros((0, 5)), np.zeros((0, 5, 5)), np.zeros((0, 1, 2)), *counts)
+            filtered_out = filtered[:3]
         metrics = state.metrics
+        metrics_out = (metrics.floats, metrics.counts)
+        if not spent:
+            metrics_out = tuple(a.copy() for a in metrics_out)
         out = _agent_step(
-            argument(active, n, np.bool_), motion, tracking, tuple(argument(a, n) for a in planned),
+            argument(active, n, np.bool_), moving, tracking, tuple(argument(a, n) for a in planned),
             argument(cap, n), argument(brake, n), flags, self.dt, self.control, self.plant, self.paths,
-            self.sensing, sensed, self.sensor_model, filtered, self.filter_model,
-            metrics.floats, metrics.counts, metrics.histogram, self.limits,
+            self.sensing, sensed, self.sensor_model, filtered, self.filter_model, metrics.histogram,
+            self.limits, motion_out, truth_out, nav_out, sensed_out, filtered_out, metrics_out,
         )  # fmt: skip
         return OnePass(*out)
+
+
+def _tracking_arrays(n: int) -> tuple:
+    """New arrays for a tracking: segment, station, cross-track and heading errors."""
+    return np.empty(n, np.int64), np.empty(n), np.empty(n), np.empty(n)
 
 
 def for_batch(batch) -> FusedStep | None:
@@ -137,12 +161,16 @@ def for_batch(batch) -> FusedStep | None:
 @kernel
 def _agent_step(
     active, motion, tracking, planned, cap, brake, flags, dt, control, plant, paths, sensing, sensed,
-    sensor_model, filtered, filter_model, floats0, counts0, histogram, limits,
+    sensor_model, filtered, filter_model, histogram, limits, motion_out, truth_out, nav_out, sensed_out,
+    filtered_out, metrics_out,
 ):  # fmt: skip
     """:meth:`fleet.agent.AgentBatch.step`'s stages for a batch: ``_control``, ``_move``
     (the bicycle), the truth's tracking, the sensors' readings and the default filter's
     step (with ``sensing``), the estimate's tracking and ``_measure``; the tuples are those
-    :meth:`FusedStep.step` gathers. The histogram is added to in place; the rest is new."""
+    :meth:`FusedStep.step` gathers. The new state goes into the ``*_out`` arrays, which may
+    be the state's own: each stage reads an agent's row before it writes it. The filter's
+    and the metrics' outputs come holding their inputs' values (only active rows change),
+    and the histogram is added to in place."""
     n = active.size
     x, y, heading, v, steer, driven = motion
     truth_seg, truth_s, truth_e, nav_seg, nav_s, nav_e, nav_heading_error = tracking
@@ -156,8 +184,7 @@ def _agent_step(
                    v_cmd, ds_cmd, moving_time, curvature_cmd)  # fmt: skip
     # The plant drives the command plus the unknown bias (AgentBatch._move).
     bias, wheelbase, max_steer, max_steer_rate = plant
-    new_x, new_y, new_heading, new_steer = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    curvature = np.empty(n)
+    new_x, new_y, new_heading, new_steer, curvature = motion_out
     _bicycle_batch(x, y, heading, steer, curvature_cmd + bias, ds_cmd, active, dt, wheelbase, max_steer,
                    max_steer_rate, new_x, new_y, new_heading, new_steer, curvature, driven)  # fmt: skip
     new_v, ds, accel, v_peak = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
@@ -167,7 +194,7 @@ def _agent_step(
         accel[i] = (v_cmd[i] - v[i]) / moving_time[i]
         v_peak[i] = np_max(v[i], v_cmd[i])
     frames, paths_of, firsts, lasts, seg_s0, seg_h0, seg_k0, seg_sharpness, clothoid = paths
-    truth = (np.empty(n, np.int64), np.empty(n), np.empty(n), np.empty(n))
+    truth = truth_out
     _track_pose(truth_seg, new_x, new_y, new_heading, truth_s, truth_e, frames, paths_of, firsts, lasts,
                 seg_s0, seg_h0, seg_k0, seg_sharpness, clothoid, active, *truth)  # fmt: skip
     # Sensors and the default filter (AgentBatch._localize).
@@ -175,9 +202,9 @@ def _agent_step(
     filter_x0, P0, filter_history0, rejected_invalid, rejected_outlier, in_a_row = filtered
     constants, floors, filter_dt, latency = filter_model
     if sensing:
-        travel, wheel_counts = np.empty((n, 2)), np.empty((n, 2))
-        history = np.empty((n, history0.shape[1], 2))
-        next_fix, odometry, gps_valid = np.empty(n), np.empty((2, n)), np.empty(n, np.bool_)
+        travel, next_fix, history = sensed_out
+        wheel_counts = np.empty((n, 2))  # new: the step reads the old counts after writing each
+        odometry, gps_valid = np.empty((2, n)), np.empty(n, np.bool_)
         gps_x, gps_y, encoder_x, encoder_y = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
         sensed_heading = np.empty(n)
         (base, track, count_length, travel_sigma, gps_rate, gps_sigma, dropout, outlier, outlier_m, invalid,
@@ -191,15 +218,14 @@ def _agent_step(
             for i in range(n):
                 gps_x[i] -= filter_history0[i, 0, 0]
                 gps_y[i] -= filter_history0[i, 0, 1]
-        filter_x, P = filter_x0.copy(), P0.copy()  # an idle agent's rows, kept
+        filter_x, P, filter_history = filtered_out
         counts = np.empty((3, n), np.int64)
         servo_curvature = curvature - bias  # the default filter's turn model
         yaw_rate = np.full(n, math.nan)
         _odometry_step(filter_x0, P0, odometry[0], odometry[1], servo_curvature, yaw_rate, gps_x, gps_y,
                        encoder_x, encoder_y, sensed_heading, gps_valid, constants, floors, filter_dt, latency,
                        in_a_row, active, filter_x, P, counts)  # fmt: skip
-        if latency:
-            filter_history = np.empty_like(filter_history0)
+        if latency:  # the estimate's history, one step on (oldest first)
             steps = filter_history0.shape[1]
             for i in range(n):
                 for j in range(steps - 1):
@@ -210,7 +236,7 @@ def _agent_step(
         else:
             filter_history = filter_history0
         estimate_x, estimate_y = filter_x[:, 0], filter_x[:, 1]
-        nav = (np.empty(n, np.int64), np.empty(n), np.empty(n), np.empty(n))
+        nav = nav_out
         _track_pose(nav_seg, estimate_x, estimate_y, filter_x[:, 2], nav_s, nav_e, frames, paths_of, firsts,
                     lasts, seg_s0, seg_h0, seg_k0, seg_sharpness, clothoid, active, *nav)  # fmt: skip
         error = np.hypot(estimate_x - new_x, estimate_y - new_y)
@@ -224,7 +250,7 @@ def _agent_step(
     # The metrics (AgentBatch._measure).
     lateral_accel = v_peak**2 * np.abs(curvature)
     vmax, amaxlat_limit, amaxlon, error_bound = limits
-    floats, metric_counts = floats0.copy(), counts0.copy()
+    floats, metric_counts = metrics_out
     _accumulate(active, truth[2], v_peak, lateral_accel, np.abs(accel), error, vmax, amaxlat_limit, amaxlon,
                 error_bound, ds, floats, metric_counts, histogram)  # fmt: skip
     return (new_x, new_y, new_heading, new_steer, curvature, new_v, ds, accel, v_peak, v_cmd, ds_cmd,

@@ -170,18 +170,28 @@ def test_the_step_in_one_call_is_the_step_by_stages_to_the_bit(sensing):
     batch = AgentBatch(paths, rng.integers(0, 2, n), params, Controller(), sensors=model,
                        localizer=None if model is None else "default")  # fmt: skip
     assert batch._one_pass is not None
-    one, staged = batch.initial_state(), batch.initial_state()  # each its own: the histogram grows in place
+    # Each its own state: the histogram grows in place, and a spent state's arrays too.
+    one, spent, staged = batch.initial_state(), batch.initial_state(), batch.initial_state()
     for _ in range(800):
         active, cap = rng.uniform(size=n) < 0.7, rng.uniform(0.0, 6.0, n)
         one, one_info = batch.step(one, active, cap, 3.0)
+        spent, spent_info = batch.step(spent, active, cap, 3.0, spent=True)
         staged, staged_info = batch.step_by_stages(staged, active, cap, 3.0)
-    got, want = _state_arrays(one), _state_arrays(staged)
-    assert got.keys() == want.keys()
-    for name in got:
-        np.testing.assert_array_equal(got[name], want[name], err_msg=name)
-    for name in ("accel", "curvature_cmd", "curvature", "lateral_accel"):
-        np.testing.assert_array_equal(getattr(one_info, name), getattr(staged_info, name), err_msg=name)
+    want = _state_arrays(staged)
+    for got in (_state_arrays(one), _state_arrays(spent)):
+        assert got.keys() == want.keys()
+        for name in got:
+            np.testing.assert_array_equal(got[name], want[name], err_msg=name)
+    for info in (one_info, spent_info):
+        for name in ("accel", "curvature_cmd", "curvature", "lateral_accel"):
+            np.testing.assert_array_equal(getattr(info, name), getattr(staged_info, name), err_msg=name)
     assert one.arrived.mean() > 0.5 and one.metrics.steps.min() > 0
+    # A state not spent is left as it was (but for its histogram, which grows in place).
+    kept = {name: value.copy() for name, value in _state_arrays(one).items()}
+    batch.step(one, active, cap, 3.0)
+    for name, value in _state_arrays(one).items():
+        if "histogram" not in name:
+            np.testing.assert_array_equal(value, kept[name], err_msg=name)
 
 
 def test_batches_without_a_step_in_one_call_step_by_stages():
