@@ -148,8 +148,15 @@ class OverlapEpisodes:
         its deepest penetration; ``lane_of(id)`` is a vehicle's lane (``""`` if gone)."""
         cx, cy = centres(fx, fy, heading, length)
         i, j = overlapping_pairs(cx, cy, heading, length, width)
+        self.add_pairs(time_s, names, cx, cy, heading, length, width, speed, i, j, lane_of)
+
+    def add_pairs(self, time_s: float, names, cx, cy, heading, length, width, speed, i, j, lane_of) -> None:
+        """:meth:`add` of bodies by their centres ``cx``, ``cy`` [m] whose overlapping pairs
+        ``(i, j)`` are found (:func:`~fleet.traffic.bodies.overlapping_pairs`); ``names``
+        may be a callable that gives them (made only when a pair overlaps now or did)."""
         if not i.size and not self.now:  # nothing overlaps, nor did
             return
+        names = names() if callable(names) else names
         depth = overlap_depths(cx, cy, heading, length, width, i, j)
         vx, vy = speed * np.cos(heading), speed * np.sin(heading)
         relative = np.hypot(vx[i] - vx[j], vy[i] - vy[j])

@@ -54,8 +54,14 @@ import numpy as np
 from fleet.agent import TraceRecorder
 from fleet.fleet import Fleet, FleetResult, FleetState, locate_stretch_one
 from fleet.jit import kernel
-from fleet.traffic.bodies import fronts
-from fleet.traffic.contacts import OverlapEpisodes, Separation
+from fleet.traffic.bodies import _grid_pairs
+from fleet.traffic.contacts import (
+    SEPARATION_BINS,
+    SEPARATION_BOUND_M,
+    OverlapEpisodes,
+    Separation,
+    _bin_separations,
+)
 from fleet.traffic.fcd import FcdStream
 from fleet.traffic.lane_changes import hold_for_lane_changes, steer_lane_changes
 from fleet.traffic.lanes import RouteLanes, lane_position_one
@@ -260,29 +266,37 @@ class CoupledFleet:
     def _observe(self, state: FleetState) -> None:
         """This step's bodies, agents' and background vehicles' (front bumpers, as SUMO
         places vehicles): the FCD output's rows, each agent's separation from its vehicle,
-        and the overlap episodes."""
+        and the overlap episodes. One compiled pass (:func:`_step_bodies`) lays out the
+        bodies, measures the separations and finds the overlapping pairs; the names are
+        made only when FCD is written or a pair overlaps."""
         traffic, a = self.traffic, state.agents
         idx = np.flatnonzero(self.fleet.on_road(state))
         bx, by, bh, bl, bw, bv, background = traffic.background_fronts()
-        names = np.concatenate([traffic.id_array[idx], background])
-        heading = a.heading[idx]
-        agent_x, agent_y = fronts(a.x[idx], a.y[idx], heading, traffic.front_offset[idx])
-        fx, fy = np.concatenate([agent_x, bx]), np.concatenate([agent_y, by])
-        h, length = np.concatenate([heading, bh]), np.concatenate([traffic.length[idx], bl])
-        width, v = np.concatenate([traffic.width[idx], bw]), np.concatenate([a.v[idx], bv])
-        now_s = traffic.time()
+        heading = np.concatenate([a.heading[idx], bh])
+        cos_h, sin_h = np.cos(heading), np.sin(heading)
+        sep = self.separation
+        fx, fy, length, width, v, cx, cy, beyond, largest, i, j = _step_bodies(
+            idx, a.x, a.y, a.v, traffic.front_offset, traffic.length, traffic.width, traffic.gone,
+            traffic.position, bx, by, bl, bw, bv, heading, cos_h, sin_h, SEPARATION_BINS, SEPARATION_BOUND_M,
+            sep.counts, sep.along, sep.across,
+        )  # fmt: skip
+        if i.size and i[0] < 0:
+            raise ValueError("overlapping_pairs: poses must be finite; drop diverged vehicles first")
+        sep.largest = max(sep.largest, largest)
+        if beyond.size:  # where the agent-steps beyond the bound are: the lanes of their fronts
+            stretch, _ = self._front_stations(state, beyond)
+            sep.add_lanes(self.lanes.stretch_lane[stretch])
+
+        def names():
+            return np.concatenate([traffic.id_array[idx], background])
+
         if self.fcd is not None:
             traffic.stages.lap("overlap check")
-            self.fcd.step(now_s, names, fx, fy, h, v)
+            self.fcd.step(traffic.time(), names(), fx, fy, heading, v)
             traffic.stages.lap("FCD output")
-        here = np.flatnonzero(~traffic.gone[idx])
-        vehicle = traffic.position[idx[here]]
-        dx, dy = vehicle[:, 0] - agent_x[here], vehicle[:, 1] - agent_y[here]
-        beyond = self.separation.add(dx, dy, heading[here])
-        if beyond.any():  # where the agent-steps beyond the bound are: the lanes of their fronts
-            stretch, _ = self._front_stations(state, idx[here[beyond]])
-            self.separation.add_lanes(self.lanes.stretch_lane[stretch])
-        self.episodes.add(now_s, names, fx, fy, h, length, width, v, traffic.lane_id)
+        if i.size or self.episodes.now:
+            self.episodes.add_pairs(traffic.time(), names, cx, cy, heading, length, width, v, i, j,
+                                    traffic.lane_id)  # fmt: skip
 
 
 def _unplanned(planned, idx):
@@ -348,3 +362,53 @@ def _front_feedback(
         moving = v[i] > TRUE_UP_SPEED and sumo_speed[i] > TRUE_UP_SPEED
         if plain and near and moving and not gone[i] and math.isfinite(error):
             odometer_zero[i] += error * gain
+
+
+@kernel
+def _step_bodies(
+    idx, x, y, v, front_offset, agent_length, agent_width, gone, position, bx, by, bl, bw, bv, heading,
+    cos_h, sin_h, bins, bound, counts, along, across,
+):  # fmt: skip
+    """:meth:`CoupledFleet._observe`'s bodies in one pass: the agents ``idx`` (their fronts
+    from their rear axles, :func:`~fleet.traffic.bodies.fronts`) then the background
+    vehicles, with ``heading`` and its cosine and sine (numpy's) for all of them in that
+    order; each agent's separation from its vehicle binned (:func:`_bin_separations`; the
+    agents whose vehicle is ``gone`` are not measured); the bodies' centres and their
+    overlapping pairs (:func:`_grid_pairs`). Returns the fronts, lengths, widths, speeds,
+    centres, the agents beyond the separation bound, the largest separation and the pairs
+    (one pair ``(-1, -1)`` if a pose is not finite)."""
+    k, m = idx.size, idx.size + bx.size
+    fx, fy, length, width, speed = np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m)
+    cx, cy = np.empty(m), np.empty(m)
+    here = 0
+    for j in range(k):
+        if not gone[idx[j]]:
+            here += 1
+    dx, dy, h_here, measured = np.empty(here), np.empty(here), np.empty(here), np.empty(here, np.int64)
+    n_here = 0
+    for j in range(m):
+        if j < k:
+            i = idx[j]
+            fx[j] = x[i] + front_offset[i] * cos_h[j]
+            fy[j] = y[i] + front_offset[i] * sin_h[j]
+            length[j], width[j], speed[j] = agent_length[i], agent_width[i], v[i]
+            if not gone[i]:
+                dx[n_here], dy[n_here] = position[i, 0] - fx[j], position[i, 1] - fy[j]
+                h_here[n_here], measured[n_here] = heading[j], i
+                n_here += 1
+        else:
+            b = j - k
+            fx[j], fy[j], length[j], width[j], speed[j] = bx[b], by[b], bl[b], bw[b], bv[b]
+        cx[j] = fx[j] - 0.5 * length[j] * cos_h[j]
+        cy[j] = fy[j] - 0.5 * length[j] * sin_h[j]
+    beyond_mask = np.zeros(here, np.bool_)
+    largest = _bin_separations(dx, dy, h_here, bins, bound, counts, along, across, beyond_mask)
+    beyond = measured[beyond_mask]
+    if m < 2:
+        empty = np.zeros(0, np.int64)
+        return fx, fy, length, width, speed, cx, cy, beyond, largest, empty, empty
+    i_pairs, j_pairs, count = _grid_pairs(cx, cy, heading, length, width)
+    if count < 0:
+        bad = np.full(1, -1, np.int64)
+        return fx, fy, length, width, speed, cx, cy, beyond, largest, bad, bad
+    return fx, fy, length, width, speed, cx, cy, beyond, largest, i_pairs[:count], j_pairs[:count]
