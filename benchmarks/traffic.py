@@ -22,7 +22,8 @@ co-simulation per vehicle-step.
 
 ``--scenario`` runs the user's own ``.sumocfg`` instead, as shipped, every vehicle an
 agent, over ``--max-time`` seconds of its window: SUMO alone with the options the
-co-simulation gives SUMO, and the co-simulation. Its rows add ``fit_s`` (the routes
+co-simulation gives SUMO, and the co-simulation, the best of ``--repeats`` runs of each,
+alternating (one fit: the fit is timed once). Its rows add ``fit_s`` (the routes
 fitted with an empty fit cache), ``build_s`` (the fleet built again, its fits from the
 cache), ``wall_s`` (the loop), the whole run's cost against SUMO alone's wall time, cold
 and with fits cached, and the loop's wall time per stage (``stage:<name>``). With
@@ -99,9 +100,13 @@ def rows_for(vehicles: int, routes: int, repeats: int) -> list[dict]:
     return [sumo, coupled]
 
 
-def scenario_rows(sumocfg: Path, max_time_s: float, fcd: bool = False) -> list[dict]:
+def scenario_rows(
+    sumocfg: Path, max_time_s: float, fcd: bool = False, repeats: int = 1
+) -> list[dict]:
     """SUMO alone and the co-simulation on a scenario of the user's, every vehicle an agent;
-    with ``fcd`` each writes its FCD too, and SUMO alone also runs without it."""
+    with ``fcd`` each writes its FCD too, and SUMO alone also runs without it. ``repeats``
+    runs of each, alternating, the best of each counting (the co-simulation's stages are
+    its best run's): on a shared machine one run of each can be minutes apart in load."""
     exp = point_fleet.traffic_experiment(scenario=str(sumocfg.resolve()), dt=DT, max_time_s=max_time_s)
     point = {"Mp": 0.1, "ts": 2.0, "amaxlat": 5.5, "steer_rate_margin": 1.0, "localization": "gps1m4hz"}
     steps = int(max_time_s / DT)
@@ -119,20 +124,26 @@ def scenario_rows(sumocfg: Path, max_time_s: float, fcd: bool = False) -> list[d
         start = time.perf_counter()
         built = point_fleet.build(exp, point, seed=1)
         build_s = time.perf_counter() - start
-        coupled_fleet = point_fleet.traffic_for(exp, point, built, 1, None, Path(tmp))
-        start = time.perf_counter()
-        alone = run_alone(coupled_fleet.traffic.run, None, steps)
-        alone_s = time.perf_counter() - start
-        fcd_alone_s = 0.0
-        if fcd:  # both write FCD: SUMO alone its own, timed against the run without
+        alone_s = fcd_alone_s = coupled_s = np.inf
+        for _ in range(repeats):
+            coupled_fleet = point_fleet.traffic_for(exp, point, built, 1, None, Path(tmp))
             start = time.perf_counter()
-            run_alone(coupled_fleet.traffic.run, Path(tmp) / "alone.fcd.xml", steps)
-            alone_s, fcd_alone_s = time.perf_counter() - start, time.perf_counter() - start - alone_s
-            coupled_fleet.fcd_file = Path(tmp) / "coupled.fcd.xml"
-        state = point_fleet.start_state(built)
-        start = time.perf_counter()
-        result = coupled_fleet.run(max_time_s, state=state)
-        coupled_s = time.perf_counter() - start
+            alone = run_alone(coupled_fleet.traffic.run, None, steps)
+            plain_s = time.perf_counter() - start
+            if fcd:  # both write FCD: SUMO alone its own, timed against the run without
+                start = time.perf_counter()
+                run_alone(coupled_fleet.traffic.run, Path(tmp) / "alone.fcd.xml", steps)
+                with_fcd_s = time.perf_counter() - start
+                if with_fcd_s < alone_s:
+                    alone_s, fcd_alone_s = with_fcd_s, with_fcd_s - plain_s
+                coupled_fleet.fcd_file = Path(tmp) / "coupled.fcd.xml"
+            else:
+                alone_s = min(alone_s, plain_s)
+            state = point_fleet.start_state(built)
+            start = time.perf_counter()
+            run = coupled_fleet.run(max_time_s, state=state)
+            if time.perf_counter() - start < coupled_s:
+                coupled_s, result, stages = time.perf_counter() - start, run, coupled_fleet.traffic.stages
     vehicles = len(built.crowd.demands)
     sumo = {"system": "sumo", "vehicles": vehicles, "agents": 0, "vehicle_steps": alone["vehicle_steps"],
             "wall_s": alone_s, "fit_s": 0.0, "build_s": 0.0}  # fmt: skip
@@ -146,7 +157,7 @@ def scenario_rows(sumocfg: Path, max_time_s: float, fcd: bool = False) -> list[d
         row["cost_per_vehicle_step_x_sumo"] = sumo["vehicle_steps_per_s"] / row["vehicle_steps_per_s"]
         row["run_cold_x_sumo"] = (row["fit_s"] + row["wall_s"]) / alone_s
         row["run_cached_x_sumo"] = (row["build_s"] + row["wall_s"]) / alone_s
-    coupled.update({f"stage:{k}": v for k, v in coupled_fleet.traffic.stages.seconds.items()})
+    coupled.update({f"stage:{k}": v for k, v in stages.seconds.items()})
     if fcd:
         coupled["fcd_s"] = coupled.get("stage:FCD output", 0.0)
     return [sumo, coupled]
@@ -191,7 +202,7 @@ def main(argv=None) -> int:
     if args.scenario is not None:
         if not args.scenario.is_file():
             parser.error(f"--scenario {args.scenario}: no such file; give a SUMO .sumocfg")
-        rows = scenario_rows(args.scenario, args.max_time, args.fcd)
+        rows = scenario_rows(args.scenario, args.max_time, args.fcd, args.repeats)
         columns = SCENARIO_COLUMNS + ([("fcd_s", "FCD [s]", ".2f")] if args.fcd else [])
         emit(rows, columns, args.json)
         if not args.json:

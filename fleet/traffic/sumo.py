@@ -515,6 +515,8 @@ def read_vehicles(ids: list, getters, errors) -> tuple[np.ndarray, np.ndarray, n
     position = np.array(columns[0], float).reshape(len(kept), 2)
     values = np.array(columns[1:], float).reshape(len(getters) - 1, len(kept))
     on_road = position[:, 0] > INVALID_COORDINATE
+    if on_road.all():  # the usual step: none teleporting
+        return kept, position, values
     return kept[on_road], position[on_road], values[:, on_road]
 
 
