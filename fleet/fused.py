@@ -3,12 +3,16 @@
 :meth:`fleet.agent.AgentBatch.step` is a recipe of stages, each a compiled pass over the
 batch with numpy between them: the control law (Appendix B steps 11-15), the plant, the
 projection of the truth (step 4), the sensors, the default filter, the projection of the
-estimate, and the metrics. Between the passes a step made some 300 Python and numpy calls:
-at 500 agents with 60 on the road they cost more than the passes' own work (160 us a step
-against about 60). :func:`_agent_step` runs the same passes, the same kernels, from one
-compiled function, with what lay between them (the plant's command, the motion's speed and
-distance, the filter's latency shift and history, the estimate's error) in its loops; the
-staged step stays as the reference it is held equal to, bit for bit (``tests/test_agent.py``).
+estimate, and the metrics. Between the passes a step made some 300 Python and numpy calls,
+which cost more than the passes' own work. :func:`_agent_step` runs the same passes, the same
+kernels, from one compiled function, with what lay between them (the plant's command, the
+motion's speed and distance, the filter's latency shift and history, the estimate's error)
+in its loops; the staged step stays as the reference it is held equal to, bit for bit
+(``tests/test_agent.py``). A state the caller has spent is stepped in its own arrays: each
+stage reads an agent's row before it writes it, so nothing is allocated for the new state
+and an idle agent's rows are not copied. At 500 agents with 60 on the road, GPS and the
+default filter, a step took 187-207 us by stages, 107 us in one call and 86 us in one call
+on a spent state (one core, the best of nine blocks, alternating with the code before).
 
 It covers what the coupled runs and the benchmarks drive: the bicycle plant, without
 sensors or with them and the default filter, no gyro. Another batch (the point mass, the

@@ -72,7 +72,7 @@ def test_traffic_benchmark_on_a_users_scenario_times_both_systems_and_every_stag
     from experiments.config import resco_home
 
     cfg = resco_home() / "cologne8" / "cologne8.sumocfg"
-    rows = json_rows("traffic.py", "--scenario", str(cfg), "--max-time", "60")
+    rows = json_rows("traffic.py", "--scenario", str(cfg), "--max-time", "120")
     sumo, coupled = (next(r for r in rows if r["system"] == name) for name in ("sumo", "pathfleet+sumo"))
     assert coupled["vehicles"] == sumo["vehicles"] > 0 and coupled["agents"] > 0.8 * coupled["vehicles"]
     # the same demand: the vehicle-steps of the two runs within a fifth of each other
