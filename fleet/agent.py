@@ -34,6 +34,12 @@ from fleet.sensors import SensorModel, Sensors, SensorState
 PLANNERS = ("time-optimal", "thesis")
 PLANTS = ("bicycle", "point-mass")
 FEEDFORWARDS = ("step-mean", "point", "off")
+#: Batches up to this size step in one call (:mod:`fleet.fused`) even when their state is
+#: not spent. Larger ones step faster by stages unless in place: at 1,000 and 100,000 agents
+#: all on the road, one call into new arrays made 2.3 and 2.2 M agent-steps/s against 2.9
+#: and 2.4 by stages (no sensors; 1.2 and 1.1 against 1.25 and 1.2 M with them), where in
+#: place it is the faster; at 300 agents with sensors one call took 205 us, the stages 376.
+ONE_CALL_MAX_AGENTS = 512
 #: The sensors' arrays the step in one call gives back (:class:`fleet.fused.OnePass`), in order.
 _SENSED = ("travel", "counts", "next_fix", "history")
 
@@ -750,9 +756,10 @@ class AgentBatch:
         as in :meth:`control`. The stages of :meth:`step_by_stages` in one compiled call
         where the batch has it (:mod:`fleet.fused`), with the same result to the bit; with
         ``spent`` (the caller has no further use for ``state``) that call writes the new
-        state into ``state``'s arrays, and an idle agent costs no copy.
+        state into ``state``'s arrays, and an idle agent costs no copy. A batch of more than
+        :data:`ONE_CALL_MAX_AGENTS` that is not spent steps by stages.
         """
-        if self._one_pass is None:
+        if self._one_pass is None or not (spent or self.n <= ONE_CALL_MAX_AGENTS):
             return self.step_by_stages(state, active, speed_cap, cap_brake, planned)
         active = ~state.arrived if active is None else active & ~state.arrived
         planned = self.speed_command(state.nav, state.v, active) if planned is None else planned

@@ -28,7 +28,7 @@ import numpy as np
 
 from fleet.control_pass import _control_batch
 from fleet.jit import argument, kernel, np_max
-from fleet.localizer import CONSTANTS, FLOORS, OdometryFilter, _odometry_step
+from fleet.localizer import CONSTANTS, FLOORS, OdometryFilter, _kept_rows, _odometry_step
 from fleet.metrics import _accumulate
 from fleet.path import _track_pose
 from fleet.sensors import _read_batch
@@ -125,7 +125,7 @@ class FusedStep:
             filtered_out = (f.x, f.P, f.history)
             if not spent:  # the filter's idle rows are kept by one copy: cheaper than per row
                 sensed_out = tuple(np.empty_like(a) for a in sensed_out)
-                filtered_out = (f.x.copy(), f.P.copy(), np.empty_like(f.history))
+                filtered_out = (*_kept_rows(f.x, f.P, active), np.empty_like(f.history))
         else:
             empty, rows2 = np.zeros(0), np.zeros((0, 2))
             sensed = (0, 0.0, rows2, rows2, empty, np.zeros((0, 1, 2)), rows2)

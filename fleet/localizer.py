@@ -289,7 +289,7 @@ class OdometryFilter:
             gps_y = gps_y - state.history[:, 0, 1]
         in_a_row = state.gated_in_a_row if state.gated_in_a_row is not None else np.zeros(n, np.int64)
         yaw_rate = readings.yaw_rate if readings.yaw_rate is not None else np.full(n, np.nan)
-        x, P = state.x.copy(), state.P.copy()  # an idle agent's rows, kept (one copy: cheaper than per row)
+        x, P = _kept_rows(state.x, state.P, active)
         counts = np.empty((3, n), np.int64)
         inputs = _floats(
             readings.d_left, readings.d_right, curvature_cmd, yaw_rate, gps_x, gps_y,
@@ -308,6 +308,15 @@ class OdometryFilter:
         return OdometryFilterState(
             x, P, history, state.rejected_invalid + counts[0], state.rejected_outlier + counts[1], counts[2]
         )
+
+
+def _kept_rows(x, P, active):
+    """Arrays for the filter's new ``x`` and ``P``: where an agent is idle (not ``active``)
+    they hold its rows as they were (one copy: cheaper than a row at a time); with every
+    agent active, new arrays that the step fills."""
+    if active is None or np.all(active):
+        return np.empty_like(x), np.empty_like(P)
+    return x.copy(), P.copy()
 
 
 def _floats(*arrays, n):

@@ -284,31 +284,6 @@ def _locate(seg, s, s0, length, path_of, first, last):
         seg[i] = locate_one(seg[i], s[i], s0, length, path_of, first, last)
 
 
-@inline
-def _track_one(g, px, py, frames, path_of, first, last):
-    """Appendix B step 4, exact, for one agent from its last segment ``g``: step forward
-    (then back) while the foot point is clamped at the segment's end (start) and the next
-    segment is no further. Returns ``(s, e, segment)``."""
-    s, e, d, side = _project_one(g, px, py, frames)
-    p = path_of[g]
-    for step in (1, -1):
-        while side == step and g != (last[p] if step > 0 else first[p]):
-            s_c, e_c, d_c, side_c = _project_one(g + step, px, py, frames)
-            if d_c > d:
-                break
-            s, e, d, side, g = s_c, e_c, d_c, side_c, g + step
-    return s, e, g
-
-
-@kernel
-def _track(seg, x, y, frames, path_of, first, last, active, s_out, e_out):
-    """:func:`_track_one` for each agent, ``seg`` in place. An agent not ``active`` keeps its
-    segment and the ``s_out``, ``e_out`` it came with."""
-    for i in range(seg.size):
-        if active[i]:
-            s_out[i], e_out[i], seg[i] = _track_one(seg[i], x[i], y[i], frames, path_of, first, last)
-
-
 @kernel
 def _track_pose(seg, x, y, heading, s, e, frames, path_of, first, last, s0, h0, k0, sharpness, clothoid,
                 active, seg_out, s_out, e_out, heading_error_out):  # fmt: skip
@@ -317,11 +292,21 @@ def _track_pose(seg, x, y, heading, s, e, frames, path_of, first, last, s0, h0, 
     error against the path there, as :meth:`PackedPaths.heading` and :func:`wrap_angle`
     give it (lines and arcs by their own formula, as there)."""
     for i in range(seg.size):
-        if active[i]:
-            s_out[i], e_out[i], seg_out[i] = _track_one(seg[i], x[i], y[i], frames, path_of, first, last)
+        g = seg[i]
+        if active[i]:  # Appendix B step 4: forward (then back) while the foot point is clamped
+            px, py = x[i], y[i]  # at the segment's end (start) and the next segment is no further
+            s_i, e_i, d, side = _project_one(g, px, py, frames)
+            p = path_of[g]
+            for step in (1, -1):
+                while side == step and g != (last[p] if step > 0 else first[p]):
+                    s_c, e_c, d_c, side_c = _project_one(g + step, px, py, frames)
+                    if d_c > d:
+                        break
+                    s_i, e_i, d, side, g = s_c, e_c, d_c, side_c, g + step
+            s_out[i], e_out[i] = s_i, e_i
         else:
-            s_out[i], e_out[i], seg_out[i] = s[i], e[i], seg[i]
-        g = seg_out[i]
+            s_out[i], e_out[i] = s[i], e[i]
+        seg_out[i] = g
         u = s_out[i] - s0[g]
         path_heading = h0[g] + u * (k0[g] + 0.5 * sharpness[g] * u) if clothoid else h0[g] + u * k0[g]
         heading_error_out[i] = wrap_one(heading[i] - path_heading)
@@ -651,22 +636,18 @@ class PackedPaths:
         Projects onto the last segment; where the foot point is clamped at its end
         (start), the search moves to the next (previous) segment while that is
         closer, as the thesis steps forward while the next point is closer. One
-        compiled pass over the batch (:func:`_track`); most agents stop after one
-        projection. With ``active``, the others do no work and keep their ``seg``,
-        ``s`` and ``e`` (agents off the road: issue 23 item 1). Returns ``(s, e, seg)``.
-        """
-        seg = np.array(seg, dtype=np.int64, copy=True)
-        x, y = np.ascontiguousarray(x, float), np.ascontiguousarray(y, float)
-        if active is None or np.all(active):  # every agent moves: no rows to keep
-            s_out, e_out = np.empty(seg.shape), np.empty(seg.shape)
-            active = None
-        else:
-            s_out, e_out = np.array(s, float, copy=True), np.array(e, float, copy=True)
-            active = np.broadcast_to(np.asarray(active, np.bool_), seg.shape).reshape(-1)
-        flat = (a.reshape(-1) for a in (seg, x, y))
-        _track(*flat, self.frames, self.path_of, self.first, self.last, every_row(active, seg.size),
-               s_out.reshape(-1), e_out.reshape(-1))  # fmt: skip
-        return s_out, e_out, seg
+        compiled pass over the batch (:func:`_track_pose`, its heading errors unused);
+        most agents stop after one projection. With ``active``, the others do no work and
+        keep their ``seg``, ``s`` and ``e`` (agents off the road: issue 23 item 1). Returns
+        ``(s, e, seg)``."""
+        shape = np.shape(seg)
+
+        def flat(a, dtype=float):
+            return None if a is None else np.asarray(np.broadcast_to(a, shape), dtype).reshape(-1)
+
+        x, active = flat(x), flat(active, np.bool_)
+        seg, s, e, _ = self.track_pose(flat(seg, np.int64), x, flat(y), x, active, flat(s), flat(e))
+        return s.reshape(shape), e.reshape(shape), seg.reshape(shape)
 
     def track_pose(self, seg, x, y, heading, active=None, s=None, e=None):
         """:meth:`track` of agents' poses and their heading errors against the path at the
