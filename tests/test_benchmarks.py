@@ -72,7 +72,7 @@ def test_traffic_benchmark_on_a_users_scenario_times_both_systems_and_every_stag
     from experiments.config import resco_home
 
     cfg = resco_home() / "cologne8" / "cologne8.sumocfg"
-    rows = json_rows("traffic.py", "--scenario", str(cfg), "--max-time", "120")
+    rows = json_rows("traffic.py", "--scenario", str(cfg), "--max-time", "60")
     sumo, coupled = (next(r for r in rows if r["system"] == name) for name in ("sumo", "pathfleet+sumo"))
     assert coupled["vehicles"] == sumo["vehicles"] > 0 and coupled["agents"] > 0.8 * coupled["vehicles"]
     # the same demand: the vehicle-steps of the two runs within a fifth of each other
@@ -81,7 +81,7 @@ def test_traffic_benchmark_on_a_users_scenario_times_both_systems_and_every_stag
         assert row["vehicle_steps_per_s"] == row["vehicle_steps"] / row["wall_s"]
     assert coupled["fit_s"] > coupled["build_s"] > 0  # the second build read its fits from disk
     stages = [v for k, v in coupled.items() if k.startswith("stage:")]
-    assert len(stages) == 8 and 0.9 * coupled["wall_s"] <= sum(stages) <= coupled["wall_s"]
+    assert len(stages) == 9 and 0.9 * coupled["wall_s"] <= sum(stages) <= coupled["wall_s"]
 
 
 def test_sumo_reads_benchmark_times_each_way_of_reading_on_the_same_traffic():

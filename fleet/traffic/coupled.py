@@ -100,17 +100,18 @@ class CoupledFleet:
     def run(self, max_time: float, state: FleetState | None = None, trace_agents=None) -> FleetResult:
         """The coupled loop (the module's recipe) for ``max_time`` [s], or until no agent
         is on the road and SUMO has no vehicle left to run; per-agent results, the run's
-        totals and its overlap episodes. The stages' wall times are
-        ``traffic.stages`` (:class:`~fleet.traffic.sumo.StageClock`)."""
+        totals and its overlap episodes. The stages' wall times, SUMO's start-up and close
+        among them, are ``traffic.stages`` (:class:`~fleet.traffic.sumo.StageClock`)."""
         fleet, traffic = self.fleet, self.traffic
         state = fleet.initial_state() if state is None else state
         recorder = TraceRecorder(trace_agents)
         lap = traffic.stages.lap
+        traffic.stages.start()
         with traffic:
             self.stretch_width = traffic.lane_widths(self.lanes.lane_names)[self.lanes.stretch_lane]
             self.fcd = None if self.fcd_file is None else FcdStream(self.fcd_file)
+            lap("SUMO's start-up and close")
             try:
-                traffic.stages.start()
                 for _ in range(fleet.steps_for(max_time)):
                     lap("trace recording")
                     state, done = self._step(state, lap)
@@ -120,6 +121,8 @@ class CoupledFleet:
             finally:
                 if self.fcd is not None:
                     self.fcd.close()
+                lap("trace recording")
+        lap("SUMO's start-up and close")
         columns = fleet.results(state, self.episodes.agent_events, censored=True)
         return FleetResult(columns, self.episodes.events, state.steps, recorder.trace(), self.totals(),
                            list(self.episodes.records))  # fmt: skip
