@@ -39,6 +39,7 @@ from pathlib import Path
 
 from experiments import point_fleet
 from experiments.tables import emit, single_core
+from fleet.traffic.coupled import START_UP_STAGE
 from fleet.traffic.sumo import AGENT_LANE_CHANGE_MODE, start_with
 from networks.data.make_networks import town
 
@@ -107,7 +108,8 @@ def record_coupled(setup: tuple, out: str) -> None:
     for name in COMMANDS:
         setattr(libsumo.vehicle, name, recorded(name, getattr(libsumo.vehicle, name)))
     coupled.run(steps * DT, state=state)
-    wall_s = sum(coupled.traffic.stages.seconds.values())  # the loop, as the other modes time (not the start)
+    stages = coupled.traffic.stages.seconds
+    wall_s = sum(v for k, v in stages.items() if k != START_UP_STAGE)  # the loop, as the other modes time
     row = {"mode": "coupled", "vehicle_steps": clock["vehicle_steps"], "wall_s": wall_s,
            "step_s": clock["step_s"], "calls_s": wall_s - clock["step_s"]}  # fmt: skip
     Path(out).write_bytes(pickle.dumps((row, calls)))

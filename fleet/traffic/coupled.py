@@ -76,6 +76,9 @@ from fleet.traffic.sumo import (
     SumoTraffic,
 )  # fmt: skip
 
+#: The clock's stage outside the loop: starting SUMO and closing it.
+START_UP_STAGE = "SUMO's start-up and close"
+
 
 class CoupledFleet:
     """A fleet whose agents drive in SUMO's traffic.
@@ -110,7 +113,7 @@ class CoupledFleet:
         with traffic:
             self.stretch_width = traffic.lane_widths(self.lanes.lane_names)[self.lanes.stretch_lane]
             self.fcd = None if self.fcd_file is None else FcdStream(self.fcd_file)
-            lap("SUMO's start-up and close")
+            lap(START_UP_STAGE)
             try:
                 for _ in range(fleet.steps_for(max_time)):
                     lap("trace recording")
@@ -122,7 +125,7 @@ class CoupledFleet:
                 if self.fcd is not None:
                     self.fcd.close()
                 lap("trace recording")
-        lap("SUMO's start-up and close")
+        lap(START_UP_STAGE)
         columns = fleet.results(state, self.episodes.agent_events, censored=True)
         return FleetResult(columns, self.episodes.events, state.steps, recorder.trace(), self.totals(),
                            list(self.episodes.records))  # fmt: skip
