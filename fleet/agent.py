@@ -640,9 +640,7 @@ class AgentBatch:
         v_new, ds, moving_time = self.speed_command(nav, v, active) if planned is None else planned
         n, p, c, packed = self.n, self.params, self.controller, self.packed
         out = [np.empty(n) for _ in range(4)]
-        cap = np.inf if speed_cap is None else speed_cap
-        brake = p.amaxlon if cap_brake is None else cap_brake
-        flags = self._control_flags[speed_cap is not None]
+        cap, brake, flags = self._cap_arguments(speed_cap, cap_brake)
         _control_batch(
             *(argument(a, n) for a in (v_new, ds, moving_time, v, curvature, cap, brake)),
             argument(nav.seg, n, np.int64), *(argument(a, n) for a in (nav.s, nav.e, nav.heading_error)),
@@ -652,6 +650,13 @@ class AgentBatch:
             every_row(active, n), *out,
         )  # fmt: skip
         return Command(*out)
+
+    def _cap_arguments(self, speed_cap, cap_brake):
+        """The compiled control law's cap, braking and flags for :meth:`control`'s
+        ``speed_cap`` and ``cap_brake`` (none: no cap; braking at ``amaxlon``)."""
+        cap = np.inf if speed_cap is None else speed_cap
+        brake = self.params.amaxlon if cap_brake is None else cap_brake
+        return cap, brake, self._control_flags[speed_cap is not None]
 
     def control_plain(self, nav: Tracking, v, curvature, speed_cap=None, cap_brake=None,
                       planned=None) -> Command:  # fmt: skip
@@ -763,9 +768,7 @@ class AgentBatch:
             return self.step_by_stages(state, active, speed_cap, cap_brake, planned)
         active = ~state.arrived if active is None else active & ~state.arrived
         planned = self.speed_command(state.nav, state.v, active) if planned is None else planned
-        cap = np.inf if speed_cap is None else speed_cap
-        brake = self.params.amaxlon if cap_brake is None else cap_brake
-        flags = self._control_flags[speed_cap is not None]
+        cap, brake, flags = self._cap_arguments(speed_cap, cap_brake)
         s_before = state.nav.s.copy() if spent else state.nav.s  # for an arrival's time
         out = self._one_pass.step(state, active, planned, cap, brake, flags, spent)
         cmd = Command(out.v_cmd, out.ds_cmd, out.moving_time, out.curvature_cmd)

@@ -81,7 +81,6 @@ class FusedStep:
         self.paths = (packed.frames, packed.path_of, packed.first, packed.last, packed.s0, packed.h0,
                       packed.curvature, packed.sharpness, packed.any_clothoid)  # fmt: skip
         self.limits = tuple(argument(a, n) for a in (p.vmax, p.amaxlat, p.amaxlon, p.error_bound))
-        self.end = batch.end_station - batch.controller.arrival_tolerance
         self.sensing = batch.sensors is not None
         if self.sensing:
             s, m = batch.sensors, batch.sensors.model

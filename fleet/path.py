@@ -287,8 +287,8 @@ def _locate(seg, s, s0, length, path_of, first, last):
 @kernel
 def _track_pose(seg, x, y, heading, s, e, frames, path_of, first, last, s0, h0, k0, sharpness, clothoid,
                 active, seg_out, s_out, e_out, heading_error_out):  # fmt: skip
-    """:meth:`PackedPaths.track_pose` in one pass: :func:`_track_one` for each ``active``
-    agent (the others keep their ``seg``, ``s`` and ``e``), then every agent's heading
+    """:meth:`PackedPaths.track_pose` in one pass: the incremental projection for each
+    ``active`` agent (the others keep their ``seg``, ``s`` and ``e``), then every agent's heading
     error against the path there, as :meth:`PackedPaths.heading` and :func:`wrap_angle`
     give it (lines and arcs by their own formula, as there)."""
     for i in range(seg.size):

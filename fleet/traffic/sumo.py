@@ -133,6 +133,11 @@ AGENT_LANE_CHANGE_MODE = 2 << 8
 SUMO_LANE_CHANGE_MODE = 0b011001010101
 
 
+#: The libsumo vehicle functions the loop calls for every vehicle each step, bound once
+#: (:func:`vehicle_function`) when SUMO starts.
+PER_VEHICLE_CALLS = ("getPosition", "getSpeed", "getDistance", "getAngle", "setSpeed",
+                     "getLateralLanePosition", "setLateralLanePosition")  # fmt: skip
+
 #: SUMO gives a vehicle off the road (teleporting) this position (``INVALID_DOUBLE_VALUE``, -2^30 m).
 INVALID_COORDINATE = -1e9
 #: SUMO's lateral speed [m/s] while it waits for the agent's S-curve, and at most.
@@ -184,6 +189,7 @@ class SumoTraffic:
         self.teleports = 0
         self.sumo_collisions = SumoCollisions()
         self.sumo = None
+        self.call: dict = {}  # libsumo's per-vehicle functions by name, bound when SUMO starts
 
     # -- lifecycle ----------------------------------------------------------------------
 
@@ -197,6 +203,7 @@ class SumoTraffic:
         s.simulation.subscribe(
             [s.VAR_DEPARTED_VEHICLES_IDS, s.VAR_ARRIVED_VEHICLES_IDS, s.VAR_TELEPORT_STARTING_VEHICLES_IDS]
         )
+        self.call = {name: vehicle_function(s, name) for name in PER_VEHICLE_CALLS}
         return self
 
     def __exit__(self, *exc):
@@ -216,7 +223,7 @@ class SumoTraffic:
         behind = self.lead(idx, route_distance)
         far = np.abs(behind) > RESYNC_DISTANCE
         ask = np.maximum(wish + np.where(far, 0.0, behind) / SYNC_TIME, 0.0)
-        set_speed = vehicle_function(self.sumo, "setSpeed")
+        set_speed = self.call["setSpeed"]
         for i, v in zip(np.asarray(idx).tolist(), ask.tolist()):
             try:
                 set_speed(self.agent_ids[i], v)
@@ -302,7 +309,7 @@ class SumoTraffic:
         """Front bumper, speed and odometer of each agent's vehicle in SUMO
         (:func:`read_vehicles`); a vehicle SUMO no longer has keeps its last values."""
         idx = np.flatnonzero(self.inserted & ~self.gone)
-        getters = [vehicle_function(self.sumo, name) for name in ("getPosition", "getSpeed", "getDistance")]
+        getters = [self.call[name] for name in ("getPosition", "getSpeed", "getDistance")]
         kept, position, (speed, distance) = read_vehicles(self.id_array[idx].tolist(), getters, self.errors)
         idx = idx[kept]
         self.position[idx], self.speed[idx], self.distance[idx] = position, speed, distance
@@ -413,8 +420,7 @@ class SumoTraffic:
         and through a ``moveTo``). A vehicle SUMO has moved sideways itself since its offset
         was last set (a lane change of its own still under way) is left as it is, its
         offset noted, until SUMO is done."""
-        lateral_of = vehicle_function(self.sumo, "getLateralLanePosition")
-        set_lateral = vehicle_function(self.sumo, "setLateralLanePosition")
+        lateral_of, set_lateral = self.call["getLateralLanePosition"], self.call["setLateralLanePosition"]
         moved = 0
         for i, lat in zip(np.asarray(idx).tolist(), np.asarray(offset).tolist()):
             vid = self.agent_ids[i]
@@ -472,7 +478,7 @@ class SumoTraffic:
         """Background vehicles' front bumpers, headings [rad], lengths, widths, speeds and
         ids, as SUMO has them now (:func:`read_vehicles`: one off the road is left out)."""
         ids = list(self.background)
-        getters = [vehicle_function(self.sumo, name) for name in ("getPosition", "getAngle", "getSpeed")]
+        getters = [self.call[name] for name in ("getPosition", "getAngle", "getSpeed")]
         kept, position, (sumo_angle, v) = read_vehicles(ids, getters, self.errors)
         ids = [ids[k] for k in kept.tolist()]
         dims = np.array([self.background[vid] for vid in ids], float).reshape(-1, 2)
