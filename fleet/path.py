@@ -234,15 +234,37 @@ def _project_clothoid(dx, dy, ds, half, k, c, s0):
     return s, e, distance, side
 
 
+#: Slack [m] on :func:`closest_in_span`'s bound, far above the rounding of a projection.
+_BOUND_SLACK = 1e-9
+
+
+@kernel
+def closest_in_span(first, last, px, py, frames, likely=-1):
+    """The closest point to ``(px, py)`` over global segments ``first..last``: ``(s, e,
+    segment)``; of equally close segments, the first. For kernels.
+
+    With ``likely``, a segment in the span near the point, its distance bounds the search:
+    a segment whose midpoint is farther than that plus its half-length cannot be closer
+    (no point of it is nearer than its midpoint less half its arc), and is not projected.
+    The answer is the full search's."""
+    bound = np.inf
+    if first <= likely <= last:
+        bound = _project_one(likely, px, py, frames)[2] + _BOUND_SLACK
+    best_s, best_e, best_d, best = 0.0, 0.0, np.inf, first
+    for g in range(first, last + 1):
+        f = frames[g]
+        if math.hypot(px - f.xm, py - f.ym) - 0.5 * f.length > bound:
+            continue
+        s, e, d, _ = _project_one(g, px, py, frames)
+        if d < best_d:
+            best_s, best_e, best_d, best = s, e, d, g
+    return best_s, best_e, best
+
+
 @kernel
 def _project_spans(first, last, x, y, frames, s_out, e_out, seg_out):
     for i in range(first.size):
-        best_s, best_e, best_d, best = 0.0, 0.0, np.inf, first[i]
-        for g in range(first[i], last[i] + 1):
-            s, e, d, _ = _project_one(g, x[i], y[i], frames)
-            if d < best_d:
-                best_s, best_e, best_d, best = s, e, d, g
-        s_out[i], e_out[i], seg_out[i] = best_s, best_e, best
+        s_out[i], e_out[i], seg_out[i] = closest_in_span(first[i], last[i], x[i], y[i], frames)
 
 
 @inline
@@ -421,6 +443,8 @@ class Path:
                     "drop the segment or give it a positive length"
                 )
         self.segments = tuple(segments)
+        # Each segment's start pose as arrays, built once: every pose lookup reads them.
+        self._starts_xyh = tuple(np.array([getattr(s, f) for s in segments]) for f in ("x", "y", "heading"))
         if len(segments) > 1:
             x0, y0, h0 = self._columns()
             lengths = np.array([s.length for s in segments])
@@ -461,11 +485,7 @@ class Path:
         return np.clip(idx, 0, len(self.segments) - 1)
 
     def _columns(self):
-        return (
-            np.array([s.x for s in self.segments]),
-            np.array([s.y for s in self.segments]),
-            np.array([s.heading for s in self.segments]),
-        )
+        return self._starts_xyh
 
     def pose(self, s):
         """Exact ``(x, y, heading)`` at stations ``s`` [m], clamped to ``[0, length]``."""

@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from fleet.jit import kernel
-from fleet.path import PackedPaths, Path, chain, wrap_angle
+from fleet.path import PackedPaths, Path, chain, closest_in_span, wrap_angle
 from fleet.speed import DEFAULT_STEER_RATE_MARGIN
 
 DEFAULT_LANE_TOLERANCE = 0.05
@@ -527,10 +527,12 @@ def _merge_short_chords(pts, tol, span, min_radius, transitions):
     Returns the points, their tolerances and original spans, ``(length, heading,
     turn)``, the vertices' ``(cut, tangent length)`` and the chord ends' arc tangent
     lengths."""
+    known = None
     while True:
         geometry = _geometry(pts)
         length, heading, turn = geometry
-        cut, reach, _ = unavoidable_cuts(turn, min_radius, transitions)
+        known = _cuts_after_merge(turn, known, min_radius, transitions)
+        cut, reach = known[1:]
         t_min = np.concatenate([[0.0], reach, [0.0]])
         need = t_min[:-1] + t_min[1:]  # per chord
         arcs = np.concatenate([[0.0], min_radius * np.tan(0.5 * np.abs(turn)), [0.0]])
@@ -562,6 +564,22 @@ def _merge_short_chords(pts, tol, span, min_radius, transitions):
         if merged is None:
             return done
         pts, tol, span = merged
+
+
+def _cuts_after_merge(turn, before, min_radius, transitions):
+    """``(turn, cut, reach)`` of each vertex (:func:`unavoidable_cuts`), reusing
+    ``before``'s for the vertices a merge left as they were: the same turn either side
+    of the merged stretch. A merge changes two or three vertices of a few hundred, and
+    the loop merges up to a hundred times a route."""
+    if before is None or len(before[0]) != len(turn) + 1:
+        return (turn, *unavoidable_cuts(turn, min_radius, transitions)[:2])
+    old, n = before[0], len(turn)
+    same_front = np.flatnonzero(old[:n] != turn)
+    head = int(same_front[0]) if same_front.size else n
+    same_back = np.flatnonzero(old[::-1][: n - head] != turn[::-1][: n - head])
+    tail = int(same_back[0]) if same_back.size else n - head
+    middle = unavoidable_cuts(turn[head : n - tail], min_radius, transitions)[:2]
+    return (turn, *(np.concatenate([b[:head], m, b[len(b) - tail :]]) for b, m in zip(before[1:], middle)))
 
 
 def _assemble(length, curves):
@@ -782,26 +800,40 @@ def polyline_distance(points, queries, stations=None, query_stations=None, windo
     ``chunk``, each as wide as its own widest window: a few chords on a straight
     road, however many a junction's curve has.
     """
-    a, b = points[:-1], points[1:]
+    chords = len(points) - 1
     if stations is None or query_stations is None:
-        lo = np.zeros(len(queries), int)
-        hi = np.full(len(queries), len(a))
+        lo = np.zeros(len(queries), np.int64)
+        hi = np.full(len(queries), chords, np.int64)
     else:
-        lo = np.clip(np.searchsorted(stations, query_stations - window) - 1, 0, len(a) - 1)
-        hi = np.clip(np.searchsorted(stations, query_stations + window), 1, len(a))
+        lo = np.clip(np.searchsorted(stations, query_stations - window) - 1, 0, chords - 1)
+        hi = np.clip(np.searchsorted(stations, query_stations + window), 1, chords)
     out = np.empty(len(queries))
-    for start in range(0, len(queries), chunk):
-        part = slice(start, start + chunk)
-        width = int(np.max(hi[part] - lo[part], initial=1))
-        idx = np.minimum(lo[part, None] + np.arange(width)[None, :], len(a) - 1)
-        pa, pb = a[idx], b[idx]
-        ab = pb - pa
-        aq = queries[part, None, :] - pa
-        denom = np.maximum(np.einsum("nkd,nkd->nk", ab, ab), 1e-18)
-        u = np.clip(np.einsum("nkd,nkd->nk", aq, ab) / denom, 0.0, 1.0)
-        diff = aq - u[..., None] * ab
-        out[part] = np.sqrt(np.min(np.einsum("nkd,nkd->nk", diff, diff), axis=1))
+    points, queries = np.ascontiguousarray(points, float), np.ascontiguousarray(queries, float)
+    _chunked_distances(points, queries, lo.astype(np.int64), hi.astype(np.int64), chunk, out)
     return out
+
+
+@kernel
+def _chunked_distances(points, queries, lo, hi, chunk, out):
+    """:func:`polyline_distance`'s search: each query over the chords from its ``lo`` on,
+    as many as the widest window of its chunk (clamped to the last chord)."""
+    last_chord = points.shape[0] - 2
+    for start in range(0, queries.shape[0], chunk):
+        stop = min(start + chunk, queries.shape[0])
+        width = 1
+        for i in range(start, stop):
+            width = max(width, hi[i] - lo[i])
+        for i in range(start, stop):
+            best = np.inf
+            for k in range(width):
+                j = min(lo[i] + k, last_chord)
+                abx, aby = points[j + 1, 0] - points[j, 0], points[j + 1, 1] - points[j, 1]
+                aqx, aqy = queries[i, 0] - points[j, 0], queries[i, 1] - points[j, 1]
+                denom = max(abx * abx + aby * aby, 1e-18)
+                u = min(max((aqx * abx + aqy * aby) / denom, 0.0), 1.0)
+                dx, dy = aqx - u * abx, aqy - u * aby
+                best = min(best, dx * dx + dy * dy)
+            out[i] = math.sqrt(best)
 
 
 def measure_fit(
@@ -870,19 +902,36 @@ def aligned_stations(path, q, qs, run: float = ALIGN_RUN_M) -> np.ndarray:
     by run. A global scale of stations drifts wherever the fit is longer or shorter than
     its polyline (a loop driven wider than drawn, a cut chain of corners), and a
     drifted window finds the wrong pass of a route that comes back past itself."""
-    packed = PackedPaths([path])  # packed once: Path.project packs on every call
-    x, y = np.ascontiguousarray(q[:, 0]), np.ascontiguousarray(q[:, 1])
-    s = np.empty(len(q))
+    packed = PackedPaths([path])
     edges = np.searchsorted(qs, np.arange(0.0, qs[-1] + run, run), side="left")
-    edges = np.unique(np.append(edges, len(q)))
-    reached = 0.0
-    for a, b in zip(edges[:-1], edges[1:]):
-        guess = reached + (qs[a:b] - qs[a])
-        first = path.segment_index(np.clip(guess - run, 0.0, path.length)).astype(np.int64)
-        last = path.segment_index(np.clip(guess + 1.5 * run, 0.0, path.length)).astype(np.int64)
-        s[a:b] = packed.project_span(x[a:b], y[a:b], first, last)[0]
-        reached = max(reached, float(s[b - 1]))
+    edges = np.unique(np.append(edges, len(q))).astype(np.int64)
+    x, y = np.ascontiguousarray(q[:, 0], float), np.ascontiguousarray(q[:, 1], float)
+    s = np.empty(len(q))
+    qs = np.ascontiguousarray(qs, float)
+    _aligned_runs(x, y, qs, edges, path.starts, path.length, run, packed.frames, s)
     return s
+
+
+@kernel
+def _aligned_runs(x, y, qs, edges, starts, length, run, frames, s_out):
+    """:func:`aligned_stations`' runs, each window from ``run`` behind to 1.5 ``run``
+    ahead of where the run before it reached."""
+    reached = 0.0
+    for r in range(edges.size - 1):
+        a, b = edges[r], edges[r + 1]
+        for i in range(a, b):
+            guess = reached + (qs[i] - qs[a])
+            first = _segment_at(starts, length, guess - run)
+            last = _segment_at(starts, length, guess + 1.5 * run)
+            likely = _segment_at(starts, length, guess)
+            s_out[i] = closest_in_span(first, last, x[i], y[i], frames, likely)[0]
+        reached = max(reached, s_out[b - 1])
+
+
+@kernel
+def _segment_at(starts, length, s):
+    """:meth:`~fleet.path.Path.segment_index` of station ``s`` clamped to ``[0, length]``."""
+    return min(max(np.searchsorted(starts, min(max(s, 0.0), length), side="right") - 1, 0), starts.size - 1)
 
 
 def _polyline_samples(points, station, allow, tol, spacing: float):

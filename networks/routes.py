@@ -144,10 +144,10 @@ def build_route(
     ends = np.append(starts[1:], fit.path.length)
     stretches = []
     edge_of = [st.lane.rsplit("_", 1)[0] for st in poly.stretches]
+    x, y = fit.path.position(np.column_stack([starts, ends]))
     for j, (a, b, st) in enumerate(zip(starts, ends, poly.stretches)):
         lane = net.net.getLane(st.lane)
-        x, y = fit.path.position(np.array([a, b]))
-        ends_pos = lane_positions(np.column_stack([x, y]), lane.getShape(), lane.getLength())
+        ends_pos = lane_positions(np.column_stack([x[j], y[j]]), lane.getShape(), lane.getLength())
         # A stretch entered from another edge starts at its lane's start, and one that
         # leaves for another edge ends at its lane's end, exactly: the fit's corners cut
         # a junction, SUMO's lanes do not. Only a lane change's pieces end mid-lane.

@@ -152,10 +152,27 @@ def check_route(points, junction, fit, min_radius, flagged, transitions=TRANSITI
     # The fit measures itself every 0.25 m; between samples a curve of the least radius
     # strays up to 0.25^2/(8 R) from a chord: that, and this check's own spacing, is slack.
     slack = spacing + 0.25**2 / (8 * min_radius)
-    d_poly, _ = cKDTree(chain).query(poly)
-    assert np.all(d_poly <= per_point + slack)
-    d_chain, nearest = cKDTree(poly).query(chain)
+    # Each dense point within its allowance of the other curve's dense points: proved
+    # cheaply where it holds with room to spare, measured point by point elsewhere.
+    unproved = unproved_by_coarse_points(poly, chain, per_point + slack)
+    d_poly, _ = cKDTree(chain).query(poly[unproved])
+    assert np.all(d_poly <= per_point[unproved] + slack)
+    unproved = unproved_by_coarse_points(chain, poly, np.full(len(chain), per_point.min() + slack))
+    d_chain, nearest = cKDTree(poly).query(chain[unproved])
     assert np.all(d_chain <= per_point[nearest] + slack)
+
+
+def unproved_by_coarse_points(queries, targets, limit, step=5):
+    """Which ``queries`` are not proved within ``limit`` of ``targets`` by every
+    ``step``-th of each: a query's distance to all the targets is at most its
+    representative's distance to every ``step``-th target plus the two points' distance
+    (the triangle inequality). Those shown within their limit that way are within it by
+    the full check too; the rest are left to it."""
+    reps = np.arange(0, len(queries), step)
+    d_rep, _ = cKDTree(targets[::step]).query(queries[reps])
+    owner = np.minimum(np.rint(np.arange(len(queries)) / step).astype(int), len(reps) - 1)
+    bound = d_rep[owner] + np.hypot(*(queries - queries[reps[owner]]).T)
+    return bound > limit
 
 
 @pytest.mark.parametrize("name", ["grid", "spider", "curvy", "DRT"])
