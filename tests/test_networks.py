@@ -16,7 +16,7 @@ from scipy.special import fresnel
 
 from fleet.path import wrap_angle
 from fleet.vehicle import preset
-from networks.fit import Transitions, fit_polyline
+from networks.fit import Transitions, fit_polyline, polyline_distance, unavoidable_cuts
 from networks.inspect import JUNCTION_SHAPES, inspect_network, segment_records
 from networks.route_files import read_route_file
 from networks.routes import build_route, lane_check, random_routes
@@ -736,3 +736,38 @@ def _densify(points, spacing: float):
         k = max(1, int(math.ceil(math.hypot(*(b - a)) / spacing)))
         out.append(a + (b - a) * (np.arange(1, k + 1) / k)[:, None])
     return np.vstack(out)
+
+
+def test_the_back_distance_is_shapelys_distance_to_the_polyline():
+    """``polyline_distance`` over the whole polyline against shapely's, on a random walk of
+    chords (some of zero length) and points around it."""
+    import shapely
+
+    rng = np.random.default_rng(4)
+    steps = rng.normal(0.0, 3.0, (300, 2))
+    steps[rng.random(300) < 0.05] = 0.0  # repeated points: chords of zero length
+    points = np.cumsum(steps, axis=0)
+    queries = points[rng.integers(0, 300, 2000)] + rng.normal(0.0, 4.0, (2000, 2))
+    line = shapely.LineString(points)
+    expected = shapely.distance(line, shapely.points(queries))
+    assert np.max(np.abs(polyline_distance(points, queries, chunk=256) - expected)) < 1e-9
+
+
+def test_the_merge_loop_reuses_only_the_cuts_a_merge_left_alone():
+    """The merge loop's cuts after a merge (two vertices become one, the turns either side
+    kept) are :func:`unavoidable_cuts` of the new turns, to the bit, for clothoid curves
+    and for the thesis's arcs."""
+    from networks.fit import _cuts_after_merge
+
+    rng = np.random.default_rng(5)
+    for transitions in (TRANSITIONS, None):
+        for _ in range(50):
+            before = rng.uniform(-2.5, 2.5, int(rng.integers(3, 40)))
+            j = int(rng.integers(0, before.size - 1))  # vertices j and j + 1 merge
+            after = np.concatenate([before[:j], [before[j] + before[j + 1]], before[j + 2 :]])
+            if rng.random() < 0.5 and j > 0:
+                after[j - 1] += 0.1  # the merged point moved: its neighbour's turn changed too
+            known = (before, *unavoidable_cuts(before, R_CAR, transitions)[:2])
+            turn, cut, reach = _cuts_after_merge(after, known, R_CAR, transitions)
+            fresh_cut, fresh_reach, _ = unavoidable_cuts(after, R_CAR, transitions)
+            assert np.array_equal(cut, fresh_cut) and np.array_equal(reach, fresh_reach)

@@ -148,3 +148,37 @@ def test_tracking_passes_joints_far_down_a_long_route():
         s, e, seg = packed.track(packed.first + 2, x, y)
         assert np.array_equal(seg, packed.first + 3)
         assert np.max(np.abs(s - (joint + ahead))) < 1e-9
+
+
+def test_a_span_search_bounded_by_its_likely_segment_finds_what_the_full_search_finds():
+    """``closest_in_span`` with a likely segment skips segments that cannot be closer; its
+    answer must be the full search's to the bit, whatever segment it is told is likely, and
+    no farther than the closest of 20,000 points sampled along the span (independently of
+    the projection)."""
+    from fleet.path import closest_in_span
+
+    rng = np.random.default_rng(7)
+    pieces = []
+    for _ in range(40):  # lines, arcs and clothoids between them, as the fitter builds
+        k = rng.choice([-1, 1]) * rng.uniform(0.02, 0.25)
+        pieces += [(rng.uniform(0.5, 20), 0.0), (rng.uniform(0.5, 6), 0.0, k), (rng.uniform(0.2, 8), k),
+                   (rng.uniform(0.5, 6), k, 0.0)]  # fmt: skip
+    path = chain(0.0, 0.0, 0.0, pieces)
+    frames = PackedPaths([path]).frames
+    n = len(path)
+    for _ in range(400):
+        first = int(rng.integers(0, n))
+        last = int(rng.integers(first, min(first + 25, n)))
+        s_true = rng.uniform(path.starts[first], path.starts[last] + path.lengths[last])
+        x, y, h = path.pose(s_true)
+        off = rng.normal(0.0, 3.0)
+        px, py = float(x - np.sin(h) * off), float(y + np.cos(h) * off)
+        full = closest_in_span(first, last, px, py, frames)
+        for likely in (first, last, int(rng.integers(first, last + 1)), int(rng.integers(0, n))):
+            assert closest_in_span(first, last, px, py, frames, likely) == full
+        span = np.linspace(path.starts[first], path.starts[last] + path.lengths[last], 20_000)
+        sx, sy = path.position(span)
+        fx, fy = path.position(full[0])
+        step = span[1] - span[0]
+        assert np.hypot(fx - px, fy - py) <= np.min(np.hypot(sx - px, sy - py)) + 1e-9
+        assert np.min(np.hypot(sx - fx, sy - fy)) <= step  # the foot point is on the span
