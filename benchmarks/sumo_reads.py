@@ -16,10 +16,12 @@ in four ways, alternately, the best of ``--repeats`` each:
   traffic, so its vehicle-steps differ);
 * ``coupled``: the co-simulation itself, every vehicle an agent, run once in a child process
   (after an untimed warm-up run of :data:`WARM_UP_S`) that records every command it gives
-  SUMO's vehicles (speeds, lane changes, lane-change modes, moves), step by step;
+  SUMO's vehicles (speeds, lane changes, lane-change modes, lateral offsets and speeds,
+  moves), step by step;
 * ``replayed``: those commands given to libsumo alone, each before the step it came before,
-  and the same reads as ``getters``: the same traffic as ``coupled`` to the vehicle-step, with
-  no pathfleet code between SUMO's steps. Its ``step_s`` against ``coupled``'s is what
+  and the same reads as ``getters``: the same traffic as ``coupled``, to the vehicle-step and
+  to the vehicles' positions at the end (``traffic_print``), with no pathfleet code between
+  SUMO's steps. Its ``step_s`` against ``coupled``'s is what
   pathfleet's work between the steps costs SUMO's own step (its caches: on Ingolstadt,
   replayed in a fresh process, 10 s against 21 s inside the co-simulation).
 
@@ -30,6 +32,7 @@ everything pathfleet does); the cost is per vehicle-step against ``plain`` in th
 from __future__ import annotations
 
 import argparse
+import math
 import multiprocessing
 import pickle
 import sys
@@ -50,7 +53,14 @@ DT = 0.1
 #: The co-simulation runs this long [s] untimed first, in the same process.
 WARM_UP_S = 20.0
 #: The vehicle commands the co-simulation gives SUMO (``libsumo.vehicle``'s setters it calls).
-COMMANDS = ("setSpeed", "changeLane", "setLaneChangeMode", "setMaxSpeedLat", "moveTo", "remove")
+COMMANDS = ("setSpeed", "changeLane", "setLaneChangeMode", "setMaxSpeedLat", "setLateralLanePosition",
+            "moveTo", "remove")  # fmt: skip
+
+
+def traffic_print(s) -> float:
+    """The vehicles' positions summed [m]: two runs whose traffic is the same to the
+    vehicle give the same sum."""
+    return float(sum(sum(s.vehicle.getPosition(v)) for v in s.vehicle.getIDList()))
 
 
 def sumo_run(vehicles: int, scenario: Path | None, max_time_s: float, routes: int = 200):
@@ -96,6 +106,8 @@ def record_coupled(setup: tuple, out: str) -> None:
         clock["step_s"] += time.perf_counter() - before
         clock["steps"] += 1
         clock["vehicle_steps"] += libsumo.vehicle.getIDCount()
+        if clock["steps"] == steps:  # the last step: the traffic as it ends
+            clock["traffic_print"] = traffic_print(libsumo)
 
     def recorded(name, command):
         def call(*args):
@@ -105,13 +117,20 @@ def record_coupled(setup: tuple, out: str) -> None:
         return call
 
     libsumo.simulationStep = timed_step
+    # The coupling calls libsumo's compiled functions where it has them (sumo.vehicle_function),
+    # which libsumo's wrappers call too: those are what is recorded.
+    native = getattr(libsumo, "_libsumo", None)
     for name in COMMANDS:
-        setattr(libsumo.vehicle, name, recorded(name, getattr(libsumo.vehicle, name)))
+        owner, attribute = libsumo.vehicle, name
+        if native is not None and hasattr(native, f"vehicle_{name}"):
+            owner, attribute = native, f"vehicle_{name}"
+        setattr(owner, attribute, recorded(name, getattr(owner, attribute)))
     coupled.run(steps * DT, state=state)
     stages = coupled.traffic.stages.seconds
     wall_s = sum(v for k, v in stages.items() if k != START_UP_STAGE)  # the loop, as the other modes time
     row = {"mode": "coupled", "vehicle_steps": clock["vehicle_steps"], "wall_s": wall_s,
-           "step_s": clock["step_s"], "calls_s": wall_s - clock["step_s"]}  # fmt: skip
+           "step_s": clock["step_s"], "calls_s": wall_s - clock["step_s"],
+           "traffic_print": clock.get("traffic_print", math.nan)}  # fmt: skip
     Path(out).write_bytes(pickle.dumps((row, calls)))
 
 
@@ -139,7 +158,7 @@ def time_mode(run, steps: int, mode: str, commands: dict | None = None) -> dict:
     s.simulation.subscribe([s.VAR_DEPARTED_VEHICLES_IDS, s.VAR_ARRIVED_VEHICLES_IDS])
     variables = [s.VAR_SPEED, s.VAR_DISTANCE, s.VAR_POSITION]
     live: dict[str, None] = {}
-    vehicle_steps, step_s = 0, 0.0
+    vehicle_steps, step_s, fingerprint = 0, 0.0, math.nan
     start = time.perf_counter()
     try:
         for k in range(steps):
@@ -154,6 +173,8 @@ def time_mode(run, steps: int, mode: str, commands: dict | None = None) -> dict:
             s.simulationStep()
             step_s += time.perf_counter() - before
             vehicle_steps += s.vehicle.getIDCount()
+            if k == steps - 1:
+                fingerprint = traffic_print(s)
             if mode == "plain":
                 continue
             events = s.simulation.getSubscriptionResults()
@@ -178,7 +199,7 @@ def time_mode(run, steps: int, mode: str, commands: dict | None = None) -> dict:
         wall_s = time.perf_counter() - start
         s.close()
     return {"mode": mode, "vehicle_steps": vehicle_steps, "wall_s": wall_s, "step_s": step_s,
-            "calls_s": wall_s - step_s}  # fmt: skip
+            "calls_s": wall_s - step_s, "traffic_print": fingerprint}  # fmt: skip
 
 
 def rows_for(run, steps: int, repeats: int, label: str, setup: tuple) -> list[dict]:

@@ -94,6 +94,9 @@ def test_sumo_reads_benchmark_times_each_way_of_reading_on_the_same_traffic():
     # SUMO alone given the co-simulation's recorded commands drives the co-simulation's traffic,
     # to the vehicle-step: every command pathfleet gives SUMO is recorded
     assert by_mode["replayed"]["vehicle_steps"] == by_mode["coupled"]["vehicle_steps"]
+    # and to every vehicle's position at the end (SUMO's own drivers end elsewhere)
+    assert abs(by_mode["replayed"]["traffic_print"] - by_mode["coupled"]["traffic_print"]) < 1e-6
+    assert abs(by_mode["plain"]["traffic_print"] - by_mode["coupled"]["traffic_print"]) > 1.0
     assert by_mode["plain"]["cost_x_plain"] == 1.0
     for row in rows:
         assert abs(row["step_s"] + row["calls_s"] - row["wall_s"]) < 1e-9 and row["step_s"] > 0
