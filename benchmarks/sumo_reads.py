@@ -158,7 +158,7 @@ def time_mode(run, steps: int, mode: str, commands: dict | None = None) -> dict:
     s.simulation.subscribe([s.VAR_DEPARTED_VEHICLES_IDS, s.VAR_ARRIVED_VEHICLES_IDS])
     variables = [s.VAR_SPEED, s.VAR_DISTANCE, s.VAR_POSITION]
     live: dict[str, None] = {}
-    vehicle_steps, step_s, fingerprint = 0, 0.0, math.nan
+    vehicle_steps, step_s = 0, 0.0
     start = time.perf_counter()
     try:
         for k in range(steps):
@@ -173,8 +173,6 @@ def time_mode(run, steps: int, mode: str, commands: dict | None = None) -> dict:
             s.simulationStep()
             step_s += time.perf_counter() - before
             vehicle_steps += s.vehicle.getIDCount()
-            if k == steps - 1:
-                fingerprint = traffic_print(s)
             if mode == "plain":
                 continue
             events = s.simulation.getSubscriptionResults()
@@ -195,8 +193,9 @@ def time_mode(run, steps: int, mode: str, commands: dict | None = None) -> dict:
                 set_speed = s.vehicle.setSpeed
                 for vid, (v, _, _) in zip(live, values):
                     set_speed(vid, v + 0.3)
-    finally:
         wall_s = time.perf_counter() - start
+        fingerprint = traffic_print(s)  # untimed: the traffic as the last step left it
+    finally:
         s.close()
     return {"mode": mode, "vehicle_steps": vehicle_steps, "wall_s": wall_s, "step_s": step_s,
             "calls_s": wall_s - step_s, "traffic_print": fingerprint}  # fmt: skip

@@ -444,9 +444,9 @@ class Path:
                 )
         self.segments = tuple(segments)
         # Each segment's start pose as arrays, built once: every pose lookup reads them.
-        self._starts_xyh = tuple(np.array([getattr(s, f) for s in segments]) for f in ("x", "y", "heading"))
+        self.start_poses = tuple(np.array([getattr(s, f) for s in segments]) for f in ("x", "y", "heading"))
         if len(segments) > 1:
-            x0, y0, h0 = self._columns()
+            x0, y0, h0 = self.start_poses
             lengths = np.array([s.length for s in segments])
             k0 = np.array([s.curvature for s in segments])
             sharp = np.array([s.sharpness for s in segments])
@@ -484,14 +484,11 @@ class Path:
         idx = np.searchsorted(self.starts, np.asarray(s, float), side="right") - 1
         return np.clip(idx, 0, len(self.segments) - 1)
 
-    def _columns(self):
-        return self._starts_xyh
-
     def pose(self, s):
         """Exact ``(x, y, heading)`` at stations ``s`` [m], clamped to ``[0, length]``."""
         s = np.clip(np.asarray(s, float), 0.0, self.length)
         idx = self.segment_index(s)
-        x0, y0, h0 = self._columns()
+        x0, y0, h0 = self.start_poses
         return advance_pose(
             x0[idx], y0[idx], h0[idx], s - self.starts[idx], self.curvatures[idx], self.sharpness[idx]
         )
@@ -579,7 +576,7 @@ class PackedPaths:
         }
         path_of, first, last, total = [], [], [], 0
         for p, path in enumerate(paths):
-            x0, y0, h0 = path._columns()
+            x0, y0, h0 = path.start_poses
             for key, value in zip(
                 columns, (x0, y0, h0, path.lengths, path.curvatures, path.sharpness, path.starts)
             ):

@@ -570,14 +570,14 @@ def _cuts_after_merge(turn, before, min_radius, transitions):
     """``(turn, cut, reach)`` of each vertex (:func:`unavoidable_cuts`), reusing
     ``before``'s for the vertices a merge left as they were: the same turn either side
     of the merged stretch. A merge changes two or three vertices of a few hundred, and
-    the loop merges up to a hundred times a route."""
+    the loop ran some 90 times a route on DRT's routes."""
     if before is None or len(before[0]) != len(turn) + 1:
         return (turn, *unavoidable_cuts(turn, min_radius, transitions)[:2])
     old, n = before[0], len(turn)
-    same_front = np.flatnonzero(old[:n] != turn)
-    head = int(same_front[0]) if same_front.size else n
-    same_back = np.flatnonzero(old[::-1][: n - head] != turn[::-1][: n - head])
-    tail = int(same_back[0]) if same_back.size else n - head
+    differ_front = np.flatnonzero(old[:n] != turn)
+    head = int(differ_front[0]) if differ_front.size else n  # vertices the same from the start
+    differ_back = np.flatnonzero(old[::-1][: n - head] != turn[::-1][: n - head])
+    tail = int(differ_back[0]) if differ_back.size else n - head  # and from the end
     middle = unavoidable_cuts(turn[head : n - tail], min_radius, transitions)[:2]
     return (turn, *(np.concatenate([b[:head], m, b[len(b) - tail :]]) for b, m in zip(before[1:], middle)))
 
@@ -809,7 +809,7 @@ def polyline_distance(points, queries, stations=None, query_stations=None, windo
         hi = np.clip(np.searchsorted(stations, query_stations + window), 1, chords)
     out = np.empty(len(queries))
     points, queries = np.ascontiguousarray(points, float), np.ascontiguousarray(queries, float)
-    _chunked_distances(points, queries, lo.astype(np.int64), hi.astype(np.int64), chunk, out)
+    _chunked_distances(points, queries, lo, hi, chunk, out)
     return out
 
 
